@@ -1,0 +1,49 @@
+#pragma once
+/// @file Helpers shared by the CLI verbs: JSON conversion of Eigen types, option groups, tables.
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "dodeca/config/configuration.hpp"
+#include "dodeca/types.hpp"
+
+namespace dodeca::cli {
+
+/// Row-major nested arrays: a matrix becomes [[row0...], [row1...]], a vector [v0, v1, ...].
+nlohmann::json to_json(const Eigen::MatrixXd& m);
+nlohmann::json to_json_vector(const Eigen::VectorXd& v);
+
+/// CONFIG plus module-parameter overrides shared by every verb that takes a configuration.
+struct ConfigArgs {
+  std::string config;
+  std::vector<std::string> overrides;  ///< --set key=value (module parameter overrides)
+  double rotor_tol_deg = 0.5;
+};
+
+/// Adds the CONFIG positional and --set to `cmd`.
+void add_config_args(CLI::App* cmd, ConfigArgs& args);
+
+/// Loads CONFIG (built-in or file) and applies overrides. @throws InputError.
+Configuration load_config_args(const ConfigArgs& args);
+
+/// Prints `j` as one JSON object on stdout (the --json contract).
+void print_json(const nlohmann::json& j);
+
+/// A plain-text table with aligned columns.
+class Table {
+ public:
+  explicit Table(std::vector<std::string> header) : header_(std::move(header)) {}
+  void add_row(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  [[nodiscard]] std::string str() const;
+
+ private:
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+/// Fixed-point formatting with `digits` decimals.
+std::string fmt(double v, int digits = 3);
+
+}  // namespace dodeca::cli

@@ -1,0 +1,9 @@
+# Google Benchmark drivers: bench/*_bench.cpp, one executable each.
+find_package(benchmark REQUIRED)
+file(GLOB bsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src IN LISTS bsrcs)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE dodeca::dodeca benchmark::benchmark dodeca_warnings)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,27 @@
+# dodeca_module(<name> DEPS <targets...>)
+# Creates static library dodeca_<name> from src/<name>/*.cpp (globbed, so adding a file needs no
+# CMake edit), public headers in include/. Extra third-party dependencies of a module are added in
+# cmake/deps_<name>.cmake if that file exists (it sees the target as DODECA_TARGET).
+set(DODECA_MODULES "" CACHE INTERNAL "")
+function(dodeca_module name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  set(tgt dodeca_${name})
+  add_library(${tgt} STATIC ${srcs})
+  target_include_directories(${tgt} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_link_libraries(${tgt} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
+                                       PRIVATE dodeca_warnings)
+  foreach(d IN LISTS ARG_DEPS)
+    if(TARGET ${d})
+      target_link_libraries(${tgt} PUBLIC ${d})
+    endif()
+  endforeach()
+  set(DODECA_TARGET ${tgt})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/cmake/deps_${name}.cmake)
+    include(${PROJECT_SOURCE_DIR}/cmake/deps_${name}.cmake)
+  endif()
+  set(DODECA_MODULES ${DODECA_MODULES} ${name} CACHE INTERNAL "")
+endfunction()

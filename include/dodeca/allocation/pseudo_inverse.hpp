@@ -1,0 +1,35 @@
+#pragma once
+/// @file Moore–Penrose allocation and the projector on range(M_tt) (Section III.A–B, Fact III.1).
+/// Compiled into the dynamics library (src/dynamics/pseudo_inverse.cpp): the vehicle summary
+/// reports the minimum-norm hover input, and allocation depends on dynamics, not the reverse.
+
+#include "dodeca/types.hpp"
+
+namespace dodeca::allocation {
+
+/// Moore–Penrose inverse M_tt⁺ (n × 6) by SVD, singular values below
+/// tol::kRankRelative · σ_max treated as zero (Fact III.2: a proper allocation matrix).
+[[nodiscard]] AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt);
+
+/// Orthogonal projector H on range(M_tt) (6 × 6), from the same SVD and threshold (Fact III.1).
+[[nodiscard]] Matrix6 range_projector(const ActuationMatrix& M_tt);
+
+/// Orthonormal basis K (6 × rank) of range(M_tt); H = K Kᵀ.
+[[nodiscard]] Eigen::Matrix<double, 6, Eigen::Dynamic> range_basis(const ActuationMatrix& M_tt);
+
+/// Residuals of the two conditions of Fact III.1 for a candidate allocation matrix C.
+struct ProperCheck {
+  double allocation_residual = 0.0;  ///< ‖M_tt C − H‖_max (Definition III.4 ⇔ M_tt C = H)
+  double proper_residual = 0.0;      ///< ‖C H − C‖_max (Definition III.5 ⇔ C H = C)
+  double scale = 1.0;                ///< ‖M_tt⁺‖_max: natural size of the entries of C
+  /// True if both residuals are ≤ `tol` (absolute for the first; the second relative to `scale`).
+  [[nodiscard]] bool ok(double tol) const noexcept {
+    return allocation_residual <= tol && proper_residual <= tol * scale;
+  }
+};
+
+/// Checks Fact III.1: is C a proper control allocation matrix of M_tt?
+/// @throws InputError if C is not n × 6 with n = M_tt.cols() or has a non-finite entry.
+[[nodiscard]] ProperCheck check_proper(const ActuationMatrix& M_tt, const AllocationMatrix& C);
+
+}  // namespace dodeca::allocation

@@ -1,0 +1,41 @@
+#pragma once
+/// @file Error vocabulary and CLI exit codes (DESIGN §6).
+///
+/// Bad caller input throws `InputError` (exit code 2). Expected numerical outcomes are results,
+/// not exceptions: they carry a `SolveStatus`; the CLI maps `kInfeasible` to exit code 3 and
+/// solver failures or limits to 4. `InfeasibleError` / `SolverError` exist for code paths where a
+/// result object cannot be returned (e.g. a CLI verb that cannot proceed).
+
+#include <stdexcept>
+#include <string>
+
+namespace dodeca {
+
+/// Process exit codes of the CLI contract (DESIGN §6).
+enum class ExitCode : int { kOk = 0, kBadInput = 2, kInfeasible = 3, kSolverFailure = 4 };
+
+/// Outcome of an optimisation or numerical procedure.
+enum class SolveStatus { kOptimal, kFeasible, kInfeasible, kLimit, kFailure };
+
+[[nodiscard]] const char* to_string(SolveStatus s) noexcept;
+[[nodiscard]] ExitCode exit_code_for(SolveStatus s) noexcept;
+
+/// Malformed input, impossible configuration, wrong sizes: the message names the field at fault.
+class InputError : public std::invalid_argument {
+ public:
+  explicit InputError(const std::string& what) : std::invalid_argument(what) {}
+};
+
+/// A well-posed request that has no solution (non-hoverable vehicle, infeasible program).
+class InfeasibleError : public std::runtime_error {
+ public:
+  explicit InfeasibleError(const std::string& what) : std::runtime_error(what) {}
+};
+
+/// A solver failed or hit a limit; the message carries the solver's own status.
+class SolverError : public std::runtime_error {
+ public:
+  explicit SolverError(const std::string& what) : std::runtime_error(what) {}
+};
+
+}  // namespace dodeca

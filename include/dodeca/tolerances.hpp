@@ -1,0 +1,28 @@
+#pragma once
+/// @file Named numerical tolerances. No bare tolerance literal appears elsewhere in the library.
+
+namespace dodeca::tol {
+
+/// Geometric identity of points in inradius units (vertices, joints, lattice positions).
+/// Module coordinates are O(10); double round-off is ~1e-15 relative, so 1e-9 is safe.
+inline constexpr double kGeometry = 1e-9;
+
+/// Rank decisions (DOF, projector on range(M_tt)): singular value sigma_i counts when
+/// sigma_i > kRankRelative * sigma_max. Structurally missing directions of M_tt come out at
+/// ~1e-15 * sigma_max, the weakest genuine ones of any realistic vehicle above 1e-6 * sigma_max.
+inline constexpr double kRankRelative = 1e-9;
+
+/// Default angular tolerance when matching a rotor direction of a file to H (DESIGN §3).
+inline constexpr double kRotorMatchDeg = 0.5;
+
+/// Feasibility of linear equalities / bounds in LP results (hover feasibility), relative to
+/// the magnitude of the data (N, N m).
+inline constexpr double kLpFeasibility = 1e-7;
+
+/// Check of an orthogonal rotation matrix (R^T R = I, det R = 1).
+inline constexpr double kRotation = 1e-12;
+
+/// Symmetry of input matrices (inertia, covariance), relative to their norm.
+inline constexpr double kSymmetric = 1e-12;
+
+}  // namespace dodeca::tol
