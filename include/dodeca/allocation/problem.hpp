@@ -1,0 +1,63 @@
+#pragma once
+/// @file The data every allocation program of Section III works on, validated once.
+///
+/// Convention used throughout the allocation module: a command t is allocated as
+///   u = u^h + C (t − t^h),
+/// so that t = t^h gives the hover input u^h exactly, whatever the proper matrix C (Programs III.2
+/// and III.3 write the box as A (u^h + C t) ≤ b with t the deviation from hover; eq. (15) assumes
+/// C t^h = u^h, which this convention makes true by construction).
+
+#include <optional>
+#include <string>
+
+#include "dodeca/config/configuration.hpp"
+#include "dodeca/types.hpp"
+
+namespace dodeca::allocation {
+
+/// Relative asymmetry ‖Q − Qᵀ‖_max / ‖Q‖_max accepted for the matrices Q (Program III.3) and Σ (eq. 12).
+inline constexpr double kSymmetryRelative = 1e-10;
+/// Most negative eigenvalue accepted (relative to the largest) before Q or Σ is declared not PSD.
+inline constexpr double kPsdRelative = 1e-10;
+
+/// Raw input of the allocation programs.
+struct AllocationProblem {
+  ActuationMatrix M_tt;              ///< 6 × n actuation matrix (Definition III.1)
+  Wrench t_h = Wrench::Zero();       ///< hover actuation vector (eq. 10)
+  double u_min = 0.0;                ///< lower input bound (eq. 1)
+  double u_max = 1.0;                ///< upper input bound (eq. 1)
+  std::optional<VectorX> u_h;        ///< hover input; default M_tt⁺ t^h (Section III.B.2)
+};
+
+/// Builds the problem of a configuration: M_tt, t^h (eq. 10), the module's u bounds.
+[[nodiscard]] AllocationProblem make_problem(const Configuration& config,
+                                             std::optional<VectorX> u_h = std::nullopt);
+
+/// A validated problem with the derived quantities of Section III.
+///
+/// Invariants: K is 6 × rank with orthonormal columns spanning range(M_tt), H = K Kᵀ,
+/// M_tt u_h = t_h to tol::kLpFeasibility (relative), u_min < u_h < u_max componentwise, and
+/// margin(j) = min(u_max − u_h(j), u_h(j) − u_min) > 0: the distance of module j's hover input to
+/// the nearer bound, i.e. b_i − A_i u^h of Program III.2 for the binding one of its two rows.
+struct PreparedProblem {
+  ActuationMatrix M_tt;
+  Wrench t_h = Wrench::Zero();
+  double u_min = 0.0;
+  double u_max = 1.0;
+  VectorX u_h;
+  VectorX margin;
+  Eigen::Matrix<double, 6, Eigen::Dynamic> K;
+  Matrix6 H = Matrix6::Zero();
+  int rank = 0;
+  double sigma_max = 0.0;  ///< largest singular value of M_tt (used to scale the programs)
+  [[nodiscard]] int n() const noexcept { return static_cast<int>(M_tt.cols()); }
+};
+
+/// Validates and derives. @throws InputError for malformed data (sizes, non-finite entries,
+/// u_min ≥ u_max, a given u_h with M_tt u_h ≠ t_h or outside the box — the message names
+/// `hover_input[j]`); @throws InfeasibleError if t^h ∉ range(M_tt) or the default
+/// u_h = M_tt⁺ t^h is on or outside the box (the message says which module and suggests
+/// --hover-input).
+[[nodiscard]] PreparedProblem prepare(const AllocationProblem& problem);
+
+}  // namespace dodeca::allocation

@@ -1,0 +1,69 @@
+#include "dodeca/allocation/problem.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/status.hpp"
+#include "dodeca/tolerances.hpp"
+
+namespace dodeca::allocation {
+
+PreparedProblem prepare(const AllocationProblem& in) {
+  const auto n = in.M_tt.cols();
+  if (n == 0) throw InputError("actuation matrix: has no columns (no modules)");
+  if (!in.M_tt.allFinite()) throw InputError("actuation matrix: contains a non-finite entry");
+  if (!in.t_h.allFinite()) throw InputError("hover wrench: contains a non-finite entry");
+  if (!std::isfinite(in.u_min) || !std::isfinite(in.u_max) || !(in.u_min < in.u_max)) {
+    std::ostringstream m;
+    m << "module.u_min/u_max: need finite u_min < u_max, got u_min = " << in.u_min << ", u_max = " << in.u_max;
+    throw InputError(m.str());
+  }
+  PreparedProblem p;
+  p.M_tt = in.M_tt;
+  p.t_h = in.t_h;
+  p.u_min = in.u_min;
+  p.u_max = in.u_max;
+  p.K = range_basis(in.M_tt);
+  p.rank = static_cast<int>(p.K.cols());
+  p.H = p.K * p.K.transpose();
+  p.sigma_max = Eigen::JacobiSVD<Eigen::MatrixXd>(in.M_tt).singularValues()(0);
+  const double scale = std::max(in.t_h.norm(), p.sigma_max * std::max(std::abs(in.u_min), std::abs(in.u_max)));
+  const double tol_abs = tol::kLpFeasibility * std::max(scale, 1.0);
+  if ((in.t_h - p.H * in.t_h).norm() > tol_abs) {
+    throw InfeasibleError("hover wrench t^h is not in range(M_tt): the configuration cannot hover (DOF " +
+                          std::to_string(p.rank) + ")");
+  }
+  const bool given = in.u_h.has_value();
+  if (given) {
+    if (in.u_h->size() != n) {
+      throw InputError("hover_input: expected " + std::to_string(n) + " entries (one per module), got " +
+                       std::to_string(in.u_h->size()));
+    }
+    if (!in.u_h->allFinite()) throw InputError("hover_input: contains a non-finite entry");
+    const double res = (in.M_tt * *in.u_h - in.t_h).norm();
+    if (res > tol_abs) {
+      std::ostringstream m;
+      m << "hover_input: M_tt u^h must equal t^h, residual ‖M_tt u^h − t^h‖ = " << res << " > " << tol_abs;
+      throw InputError(m.str());
+    }
+    p.u_h = *in.u_h;
+  } else {
+    p.u_h = pseudo_inverse(in.M_tt) * in.t_h;
+  }
+  p.margin.resize(n);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    p.margin(j) = std::min(in.u_max - p.u_h(j), p.u_h(j) - in.u_min);
+    if (!(p.margin(j) > 0.0)) {
+      std::ostringstream m;
+      m << "hover_input[" << j << "] = " << p.u_h(j) << " is on or outside the input box [" << in.u_min << ", "
+        << in.u_max << "]: Programs III.2-III.4 need u^h strictly inside";
+      if (given) throw InputError(m.str());
+      m << " (u^h = M_tt+ t^h by default; the vehicle cannot hover with it — try --hover-input)";
+      throw InfeasibleError(m.str());
+    }
+  }
+  return p;
+}
+
+}  // namespace dodeca::allocation

@@ -1,0 +1,165 @@
+// Programs III.2 and III.3: two back-ends, Fact III.1, closed-form radius, optimality checks.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dodeca/allocation/authority.hpp"
+#include "dodeca/allocation/programs.hpp"
+#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/status.hpp"
+#include "test_helpers.hpp"
+
+namespace dodeca::allocation {
+namespace {
+
+// Fact III.1 residual bound: C = D Kᵀ after a minimum-norm equality correction, so the residuals
+// are round-off of a few products of O(1) matrices.
+constexpr double kFactTol = 1e-9;
+// Agreement between Ipopt (tol 1e-10) and CSDP (default objtol 1e-8), relative.
+constexpr double kSolverAgreement = 1e-6;
+
+ProgramOptions with(Backend b) {
+  ProgramOptions o;
+  o.solver = b;
+  return o;
+}
+
+TEST(ProgramIII2, IpoptAndCsdpAgreeOnSyntheticVehicles) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const PreparedProblem p = prepare(testing::synthetic_problem(10, seed));
+    ASSERT_EQ(p.rank, 6);
+    const ProgramResult a = largest_sphere(p, with(Backend::kIpopt));
+    const ProgramResult b = largest_sphere(p, with(Backend::kCsdp));
+    ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_status;
+    ASSERT_EQ(b.status, SolveStatus::kOptimal) << b.solver_status;
+    EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * a.radius) << "seed " << seed;
+    EXPECT_NEAR(a.s * a.radius, 1.0, kSolverAgreement);
+    EXPECT_NEAR(b.s * b.radius, 1.0, kSolverAgreement);
+    EXPECT_TRUE(a.proper.ok(kFactTol)) << a.proper.allocation_residual << " " << a.proper.proper_residual;
+    EXPECT_TRUE(b.proper.ok(kFactTol)) << b.proper.allocation_residual << " " << b.proper.proper_residual;
+    // The optimum is at least as good as the Moore–Penrose inverse.
+    EXPECT_GE(a.radius, ellipse_radius(p, pseudo_inverse(p.M_tt), Matrix6::Identity()) * (1 - kSolverAgreement));
+  }
+}
+
+// Perturbation check of optimality: every proper matrix is C* + E with M_tt E = 0 and E H = E;
+// random small such E never enlarge the sphere (the program is convex, so local = global).
+TEST(ProgramIII2, NoProperPerturbationImprovesTheRadius) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(9, 7));
+  const ProgramResult a = largest_sphere(p);
+  ASSERT_EQ(a.status, SolveStatus::kOptimal);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(p.M_tt, Eigen::ComputeFullV);
+  const Eigen::MatrixXd N = svd.matrixV().rightCols(p.n() - p.rank);  // null space of M_tt
+  std::mt19937 gen(11);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::MatrixXd Z(N.cols(), 6);
+    for (Eigen::Index i = 0; i < Z.size(); ++i) Z.data()[i] = nd(gen);
+    const double step = 1e-4 * a.C.norm() / (N * Z).norm();
+    const AllocationMatrix C = a.C + step * N * Z * p.H;
+    EXPECT_LE(ellipse_radius(p, C, Matrix6::Identity()), a.radius * (1 + 1e-9));
+  }
+}
+
+TEST(ProgramIII3, EllipseQsAgreesAcrossBackendsAndMatchesClosedForm) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(12, 5));
+  for (double s : {0.1, 1.0, 10.0}) {
+    const Matrix6 Q = ellipse_Qs(s);
+    const ProgramResult a = largest_ellipse(p, Q, with(Backend::kIpopt));
+    const ProgramResult b = largest_ellipse(p, Q, with(Backend::kCsdp));
+    ASSERT_EQ(a.status, SolveStatus::kOptimal);
+    ASSERT_EQ(b.status, SolveStatus::kOptimal);
+    EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * a.radius) << "s = " << s;
+    EXPECT_NEAR(a.s * a.radius, 1.0, kSolverAgreement);
+    EXPECT_TRUE(a.proper.ok(kFactTol));
+  }
+}
+
+// A singular Q (torque projector): only the torque ball counts; it must dominate what any other
+// proper matrix achieves on torques, in particular the sphere-optimal one and M_tt⁺.
+TEST(ProgramIII3, TorqueProjectorMaximisesTorqueAuthority) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(12, 9));
+  const Matrix6 S = subspace_projector(Subspace::kTorque3d);
+  const ProgramResult a = largest_ellipse(p, S, with(Backend::kIpopt));
+  const ProgramResult b = largest_ellipse(p, S, with(Backend::kCsdp));
+  ASSERT_EQ(a.status, SolveStatus::kOptimal);
+  ASSERT_EQ(b.status, SolveStatus::kOptimal);
+  EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * a.radius);
+  EXPECT_NEAR(a.radius, ball_radius(p, a.C, S), 1e-9 * a.radius);
+  const ProgramResult sph = largest_sphere(p);
+  EXPECT_GE(a.radius, ball_radius(p, sph.C, S) * (1 - kSolverAgreement));
+  EXPECT_GE(a.radius, ball_radius(p, pseudo_inverse(p.M_tt), S));
+}
+
+TEST(ProgramIII2, EveryBuiltinBothBackends) {
+  for (const auto& info : builtin_list()) {
+    SCOPED_TRACE(info.name);
+    const Configuration c = builtin(info.name);
+    PreparedProblem p;
+    try {
+      p = prepare(make_problem(c));
+    } catch (const InfeasibleError& e) {
+      GTEST_SKIP() << info.name << ": " << e.what();
+    }
+    for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), ellipse_Qs(1.0)}) {
+      const ProgramResult a = largest_ellipse(p, Q, with(Backend::kIpopt));
+      const ProgramResult b = largest_ellipse(p, Q, with(Backend::kCsdp));
+      ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_status;
+      ASSERT_EQ(b.status, SolveStatus::kOptimal) << b.solver_status;
+      EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * a.radius);
+      EXPECT_TRUE(a.proper.ok(kFactTol));
+      EXPECT_TRUE(b.proper.ok(kFactTol));
+      EXPECT_NEAR(a.radius * a.s, 1.0, kSolverAgreement);
+    }
+  }
+}
+
+TEST(ProgramIII3, BadInputMessages) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(8, 1));
+  try {
+    (void)ellipse_Qs(0.0);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s: must be a finite number > 0, got 0");
+  }
+  Matrix6 Q = Matrix6::Identity();
+  Q(0, 0) = -1.0;
+  try {
+    (void)largest_ellipse(p, Q);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "Q: must be positive semidefinite, smallest eigenvalue -1");
+  }
+  Q = Matrix6::Identity();
+  Q(0, 1) = 0.5;
+  try {
+    (void)largest_ellipse(p, Q);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "Q: must be symmetric, max |Q - Q^T| = 0.5");
+  }
+  EXPECT_THROW((void)backend_from_string("mosek"), InputError);
+}
+
+TEST(Prepare, HoverInputOnTheBoxIsRejected) {
+  AllocationProblem pr = testing::synthetic_problem(8, 1);
+  pr.t_h = pr.M_tt * Eigen::VectorXd::Constant(8, 1.0);  // hover only at full throttle
+  try {
+    (void)prepare(pr);
+    FAIL();
+  } catch (const InfeasibleError& e) {
+    EXPECT_NE(std::string(e.what()).find("is on or outside the input box [0, 1]"), std::string::npos) << e.what();
+  }
+  pr = testing::synthetic_problem(8, 1);
+  pr.u_h = Eigen::VectorXd::Constant(8, 0.2);  // M u_h != t_h
+  try {
+    (void)prepare(pr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("hover_input: M_tt u^h must equal t^h", 0), 0u) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace dodeca::allocation
