@@ -1,0 +1,225 @@
+#include "dodeca/structure/compliance_solver.hpp"
+
+#include <cholmod.h>
+
+#include <Eigen/SparseCholesky>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace dodeca::structure {
+
+const char* to_string(SparseBackend b) noexcept {
+  switch (b) {
+    case SparseBackend::kCholmod: return "cholmod";
+    case SparseBackend::kEigenLdlt: return "eigen-simplicial-ldlt";
+  }
+  return "unknown";
+}
+
+std::string ComplianceOptions::validate() const {
+  if (!std::isfinite(mechanism_rcond) || mechanism_rcond <= 0.0 || mechanism_rcond >= 1.0) {
+    std::ostringstream os;
+    os << "compliance.mechanism_rcond: must be in (0, 1), got " << mechanism_rcond;
+    return os.str();
+  }
+  if (pin_joint < -1) return "compliance.pin_joint: must be -1 (auto) or a joint index, got " + std::to_string(pin_joint);
+  return {};
+}
+
+struct CompliancePseudoInverse::Impl {
+  SparseBackend backend = SparseBackend::kCholmod;
+  cholmod_common common{};
+  cholmod_factor* L = nullptr;
+  bool started = false;
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower> ldlt;
+  SparseMatrix Krr;  ///< lower triangle of the reduced matrix (CHOLMOD reads it in place)
+
+  ~Impl() {
+    if (started) {
+      if (L != nullptr) cholmod_free_factor(&L, &common);
+      cholmod_finish(&common);
+    }
+  }
+};
+
+CompliancePseudoInverse::CompliancePseudoInverse(const SparseMatrix& K, const MatrixX& rigid_modes,
+                                                 const ComplianceOptions& options)
+    : impl_(std::make_unique<Impl>()), B_(rigid_modes) {
+  if (auto why = options.validate(); !why.empty()) throw InputError(why);
+  if (K.rows() != K.cols() || K.rows() % 6 != 0 || K.rows() < 12)
+    throw InputError("stiffness: expected a square 6n x 6n matrix with n >= 2, got " + std::to_string(K.rows()) +
+                     " x " + std::to_string(K.cols()));
+  if (B_.rows() != K.rows() || B_.cols() != 6)
+    throw InputError("rigid_modes: expected " + std::to_string(K.rows()) + " x 6, got " +
+                     std::to_string(B_.rows()) + " x " + std::to_string(B_.cols()));
+  n_ = static_cast<int>(K.rows());
+  const int nj = n_ / 6;
+  if (options.pin_joint >= nj)
+    throw InputError("compliance.pin_joint: " + std::to_string(options.pin_joint) + " out of range [0, " +
+                     std::to_string(nj - 1) + "]");
+  // Auto pin: the joint nearest the centroid. The translational rows of the rotation modes at joint
+  // j are e_k × (j − c) (mixed by the orthonormalisation), so their norm relative to the
+  // rotational rows is proportional to |j − c|.
+  if (options.pin_joint >= 0) {
+    pin_ = options.pin_joint;
+  } else {
+    double best = -1.0;
+    for (int j = 0; j < nj; ++j) {
+      const double lever = B_.block(6 * j, 3, 3, 3).squaredNorm() /
+                           std::max(B_.block(6 * j + 3, 3, 3, 3).squaredNorm(), std::numeric_limits<double>::min());
+      if (best < 0.0 || lever < best) {
+        best = lever;
+        pin_ = j;
+      }
+    }
+  }
+  reduced_of_.assign(static_cast<std::size_t>(n_), -1);
+  global_of_.clear();
+  global_of_.reserve(static_cast<std::size_t>(n_ - 6));
+  for (int d = 0; d < n_; ++d) {
+    if (d / 6 == pin_) continue;
+    reduced_of_[static_cast<std::size_t>(d)] = static_cast<int>(global_of_.size());
+    global_of_.push_back(d);
+  }
+  const int nr = n_ - 6;
+  // Reduced lower triangle.
+  std::vector<Eigen::Triplet<double, int>> trip;
+  trip.reserve(static_cast<std::size_t>(K.nonZeros() / 2 + n_));
+  for (int c = 0; c < K.outerSize(); ++c) {
+    const int rc = reduced_of_[static_cast<std::size_t>(c)];
+    if (rc < 0) continue;
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it) {
+      const int rr = reduced_of_[static_cast<std::size_t>(it.row())];
+      if (rr < 0 || rr < rc) continue;
+      trip.emplace_back(rr, rc, it.value());
+    }
+  }
+  impl_->Krr.resize(nr, nr);
+  impl_->Krr.setFromTriplets(trip.begin(), trip.end());
+  impl_->Krr.makeCompressed();
+  impl_->backend = options.backend;
+
+  double min_pivot = 0.0;
+  double max_pivot = 0.0;
+  bool not_pd = false;
+  int bad_col = -1;
+  if (options.backend == SparseBackend::kCholmod) {
+    cholmod_start(&impl_->common);
+    impl_->started = true;
+    impl_->common.print = 0;  // the library never prints
+    impl_->common.error_handler = nullptr;
+    impl_->common.quick_return_if_not_posdef = 1;
+    cholmod_sparse A{};
+    A.nrow = static_cast<std::size_t>(nr);
+    A.ncol = static_cast<std::size_t>(nr);
+    A.nzmax = static_cast<std::size_t>(impl_->Krr.nonZeros());
+    A.p = impl_->Krr.outerIndexPtr();
+    A.i = impl_->Krr.innerIndexPtr();
+    A.nz = nullptr;
+    A.x = impl_->Krr.valuePtr();
+    A.z = nullptr;
+    A.stype = -1;  // lower triangle stored
+    A.itype = CHOLMOD_INT;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    impl_->L = cholmod_analyze(&A, &impl_->common);
+    if (impl_->L == nullptr) {
+      status_ = SolveStatus::kFailure;
+      message_ = "structure: CHOLMOD analysis failed (status " + std::to_string(impl_->common.status) + ")";
+      return;
+    }
+    cholmod_factorize(&A, impl_->L, &impl_->common);
+    if (impl_->common.status == CHOLMOD_NOT_POSDEF || impl_->L->minor < static_cast<std::size_t>(nr)) {
+      not_pd = true;
+      bad_col = static_cast<int>(impl_->L->minor);
+    } else if (impl_->common.status < CHOLMOD_OK) {
+      status_ = SolveStatus::kFailure;
+      message_ = "structure: CHOLMOD factorisation failed (status " + std::to_string(impl_->common.status) + ")";
+      return;
+    } else {
+      rcond_ = cholmod_rcond(impl_->L, &impl_->common);
+      factor_nnz_ = static_cast<long>(impl_->common.lnz);
+    }
+  } else {
+    impl_->ldlt.compute(impl_->Krr);
+    if (impl_->ldlt.info() != Eigen::Success) {
+      not_pd = true;
+    } else {
+      const VectorX D = impl_->ldlt.vectorD();
+      Eigen::Index imin = 0;
+      min_pivot = D.minCoeff(&imin);
+      max_pivot = D.cwiseAbs().maxCoeff();
+      if (!(min_pivot > 0.0)) {
+        not_pd = true;
+        bad_col = static_cast<int>(imin);
+      } else {
+        rcond_ = min_pivot / max_pivot;
+      }
+      factor_nnz_ = static_cast<long>(impl_->ldlt.matrixL().nestedExpression().nonZeros()) + nr;
+    }
+  }
+  if (not_pd || !(rcond_ >= options.mechanism_rcond)) {
+    std::ostringstream os;
+    os << "structure: the frame is a mechanism: the stiffness matrix with the 6 rigid-body DOFs of joint " << pin_
+       << " pinned is not positive definite";
+    if (not_pd) {
+      if (bad_col >= 0) os << " (zero or negative pivot near DOF " << global_of_[static_cast<std::size_t>(bad_col)]
+                           << ", joint " << global_of_[static_cast<std::size_t>(bad_col)] / 6 << ")";
+    } else {
+      os << " (reciprocal condition " << rcond_ << " < " << options.mechanism_rcond << ")";
+    }
+    os << "; rank(K) < 6 n_jt - 6";
+    message_ = os.str();
+    status_ = SolveStatus::kInfeasible;
+    return;
+  }
+  status_ = SolveStatus::kOptimal;
+}
+
+CompliancePseudoInverse::~CompliancePseudoInverse() = default;
+CompliancePseudoInverse::CompliancePseudoInverse(CompliancePseudoInverse&&) noexcept = default;
+CompliancePseudoInverse& CompliancePseudoInverse::operator=(CompliancePseudoInverse&&) noexcept = default;
+
+MatrixX CompliancePseudoInverse::project(const MatrixX& P) const {
+  if (P.rows() != n_)
+    throw InputError("load: expected " + std::to_string(n_) + " rows, got " + std::to_string(P.rows()));
+  return P - B_ * (B_.transpose() * P);
+}
+
+MatrixX CompliancePseudoInverse::apply(const MatrixX& P) const {
+  if (!ok()) throw std::logic_error("CompliancePseudoInverse::apply: " + message_);
+  const MatrixX Pt = project(P);  // step 1
+  const int nr = n_ - 6;
+  const auto k = static_cast<int>(P.cols());
+  MatrixX br(nr, k);
+  for (int r = 0; r < nr; ++r) br.row(r) = Pt.row(global_of_[static_cast<std::size_t>(r)]);
+  MatrixX ur(nr, k);
+  if (impl_->backend == SparseBackend::kCholmod) {  // step 2
+    cholmod_dense b{};
+    b.nrow = static_cast<std::size_t>(nr);
+    b.ncol = static_cast<std::size_t>(k);
+    b.nzmax = static_cast<std::size_t>(nr) * static_cast<std::size_t>(k);
+    b.d = static_cast<std::size_t>(nr);
+    b.x = br.data();
+    b.z = nullptr;
+    b.xtype = CHOLMOD_REAL;
+    b.dtype = CHOLMOD_DOUBLE;
+    auto& common = impl_->common;  // not thread-safe: one solver per thread
+    cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->L, &b, &common);
+    if (x == nullptr) throw SolverError("structure: CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
+    std::memcpy(ur.data(), x->x, sizeof(double) * static_cast<std::size_t>(nr) * static_cast<std::size_t>(k));
+    cholmod_free_dense(&x, &common);
+  } else {
+    ur = impl_->ldlt.solve(br);
+  }
+  MatrixX u = MatrixX::Zero(n_, k);
+  for (int r = 0; r < nr; ++r) u.row(global_of_[static_cast<std::size_t>(r)]) = ur.row(r);
+  return u - B_ * (B_.transpose() * u);  // step 3
+}
+
+}  // namespace dodeca::structure
