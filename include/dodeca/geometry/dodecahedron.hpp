@@ -19,7 +19,7 @@ inline constexpr int kNumFaces = 12;
 
 /// Golden ratio φ.
 inline constexpr double kPhi = 1.6180339887498948482;
-/// Inradius of the standard dodecahedron with vertices (±1,±1,±1), ...: φ² / √(3 − φ)... = 1.37638.
+/// Inradius of the standard dodecahedron with vertices (±1,±1,±1), ... (edge 2/φ): φ / √(3 − φ).
 inline constexpr double kStandardInradius = 1.3763819204711735382;
 /// Edge length of D (inradius 1).
 inline constexpr double kEdgeLength = 2.0 / (kPhi * kStandardInradius);

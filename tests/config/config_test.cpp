@@ -1,0 +1,148 @@
+// Configurations (Definitions II.9–II.10), the file format (DESIGN §3) and the built-ins (DESIGN §5).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/config/config_io.hpp"
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/status.hpp"
+
+namespace dodeca {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Configuration, CentredWithOffset) {
+  const auto c = builtin("tetra-quad");
+  Vector3 sum = Vector3::Zero();
+  for (int i = 0; i < c.size(); ++i) {
+    sum += c.position(i);
+    // p_i − z is a lattice point (Definition II.9).
+    EXPECT_LT((c.position(i) - c.offset() - geometry::lattice_to_body(c.modules()[i].lattice)).norm(), 1e-12);
+  }
+  EXPECT_LT(sum.norm(), 1e-12);
+}
+
+TEST(Configuration, ValidationMessagesNameTheModule) {
+  const ModuleParams p;
+  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {}, p); }),
+            "modules: the configuration has no modules");
+  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 0, Spin::kCW}, {{1, 0, 0}, 0, Spin::kCW}}, p); }),
+            "modules[1].lattice: [1, 0, 0] has odd parity (i + j + k must be even, Fact II.4)");
+  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 0, Spin::kCW}, {{0, 0, 0}, 0, Spin::kCW}}, p); }),
+            "modules[1].lattice: [0, 0, 0] is already occupied by modules[0] (positions must be distinct, Definition "
+            "II.10)");
+  EXPECT_EQ(error_of([&] {
+              (void)Configuration::create(
+                  "x", {{{0, 0, 0}, 0, Spin::kCW}, {{2, -2, 0}, 0, Spin::kCW}, {{1, -1, 0}, 0, Spin::kCW}, {{6, -6, 0}, 0, Spin::kCW}},
+                  p);
+            }),
+            "modules: the configuration is disconnected (Definition II.10): 2 components: {0, 1, 2}; {3}");
+  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 25, Spin::kCW}}, p); }),
+            "modules[0].rotor: direction index 25 is not in H (0..19)");
+}
+
+TEST(ConfigIo, RoundTripIsExactForEveryBuiltin) {
+  for (const auto& b : builtin_list()) {
+    const Configuration c = builtin(b.name);
+    const nlohmann::json j = config_to_json(c);
+    const Configuration d = config_from_json(nlohmann::json::parse(j.dump()));
+    EXPECT_EQ(config_to_json(d), j) << b.name;
+    ASSERT_EQ(d.size(), c.size());
+    for (int i = 0; i < c.size(); ++i) {
+      EXPECT_EQ(d.modules()[i].lattice, c.modules()[i].lattice);
+      EXPECT_EQ(d.modules()[i].rotor, c.modules()[i].rotor);
+      EXPECT_EQ(d.modules()[i].spin, c.modules()[i].spin);
+    }
+    for (int i = 0; i < c.size(); ++i) EXPECT_EQ(d.position(i), c.position(i)) << b.name;  // bit-exact
+  }
+}
+
+TEST(ConfigIo, RotorFormsOfDesignExample) {
+  // DESIGN §3 example: the three rotor forms.
+  const auto j = nlohmann::json::parse(R"({
+    "format": "dodeca-config", "version": 1, "name": "tetra-quad",
+    "module": { "preset": "prototype" },
+    "modules": [
+      { "lattice": [0, 0, 0], "rotor": "up", "spin": "cw" },
+      { "lattice": [1, 1, 0], "rotor": [0.6606, 0.0900, 0.7454], "spin": "ccw" },
+      { "lattice": [1, 0, 1], "rotor": {"tilt_deg": 41.81, "azimuth_deg": 7.76}, "spin": "cw" }
+    ]})");
+  const Configuration c = config_from_json(j);
+  EXPECT_EQ(c.size(), 3);
+  EXPECT_EQ(c.modules()[1].rotor, c.modules()[2].rotor);
+  EXPECT_NEAR(geometry::rotor_directions()[c.modules()[1].rotor].tilt_deg, 41.8103, 1e-4);
+  EXPECT_EQ(c.num_layers(), 2);
+}
+
+TEST(ConfigIo, ModuleOverridesApply) {
+  const auto j = nlohmann::json::parse(R"({"format": "dodeca-config", "version": 1,
+    "module": {"mass_kg": 2.5, "inradius_m": 0.25, "u_max": 0.9, "tube": {"wall_m": 0.0015},
+               "inertia_kgm2": [0.01, 0.02, 0.03]},
+    "modules": [{"lattice": [0, 0, 0], "rotor": "down", "spin": "ccw"}]})");
+  const Configuration c = config_from_json(j);
+  EXPECT_EQ(c.params().mass_kg, 2.5);
+  EXPECT_EQ(c.params().inradius_m, 0.25);
+  EXPECT_EQ(c.params().u_max, 0.9);
+  EXPECT_EQ(c.params().tube.wall_m, 0.0015);
+  EXPECT_EQ(c.params().tube.outer_diameter_m, 0.010);  // untouched default
+  EXPECT_EQ(c.params().inertia_kgm2(2, 2), 0.03);
+  EXPECT_EQ(c.rotor(0).z(), -1.0);
+}
+
+// The catalogue of bad inputs: tests/data/bad/*.json, expected messages in expected.tsv
+// (file <TAB> exit code <TAB> exact message). Every file must have an entry.
+TEST(ConfigIo, BadInputCatalogue) {
+  const std::filesystem::path dir = std::filesystem::path(DODECA_TEST_DATA) / "bad";
+  std::map<std::string, std::string> expected;
+  std::ifstream tsv(dir / "expected.tsv");
+  ASSERT_TRUE(tsv) << "missing expected.tsv";
+  std::string line;
+  while (std::getline(tsv, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto t1 = line.find('\t'), t2 = line.find('\t', t1 + 1);
+    ASSERT_NE(t2, std::string::npos) << line;
+    EXPECT_EQ(line.substr(t1 + 1, t2 - t1 - 1), "2") << "config errors are bad input (exit 2): " << line;
+    expected[line.substr(0, t1)] = line.substr(t2 + 1);
+  }
+  int files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".json") continue;
+    ++files;
+    const std::string name = e.path().filename().string();
+    ASSERT_TRUE(expected.count(name)) << "no expected message for " << name;
+    const std::string msg = error_of([&] { (void)load_config_file(e.path().string()); });
+    // Messages start with the file path; compare the rest exactly.
+    const std::string prefix = e.path().string() + ": ";
+    ASSERT_EQ(msg.rfind(prefix, 0), 0u) << msg;
+    EXPECT_EQ(msg.substr(prefix.size()), expected[name]) << name;
+  }
+  EXPECT_GE(files, 20);
+  EXPECT_EQ(static_cast<std::size_t>(files), expected.size());
+}
+
+TEST(ConfigIo, LoadConfigNamesTheProblem) {
+  EXPECT_EQ(error_of([] { (void)load_config("no-such-thing"); }),
+            "CONFIG 'no-such-thing': neither a built-in configuration nor an existing file (built-ins: quadrotor, "
+            "hexarotor, hexarotor-6dof, tetra-quad, tetra-deca, tetra-hexadeca, array-4x4, omni-12)");
+  EXPECT_EQ(error_of([] { (void)builtin("octo"); }),
+            "configuration: unknown built-in 'octo' (built-ins: quadrotor, hexarotor, hexarotor-6dof, tetra-quad, "
+            "tetra-deca, tetra-hexadeca, array-4x4, omni-12)");
+}
+
+}  // namespace
+}  // namespace dodeca

@@ -1,0 +1,182 @@
+// Vehicle model (Section II.C, Definition III.1): independent recomputation, closed forms, invariances.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
+
+namespace dodeca {
+namespace {
+
+// An independent route to M_tt and J from the paper's formulas and DESIGN §2, sharing no code
+// with the library: positions from lattice coordinates, rotors from the standard vertices.
+struct Independent {
+  ActuationMatrix M;
+  Matrix3 J;
+};
+
+Independent recompute(const Configuration& c) {
+  const double phi = (1 + std::sqrt(5.0)) / 2;
+  Matrix3 R;
+  R << 1 / std::sqrt(2.0), -1 / std::sqrt(2.0), 0, 1 / std::sqrt(6.0), 1 / std::sqrt(6.0), -2 / std::sqrt(6.0),
+      1 / std::sqrt(3.0), 1 / std::sqrt(3.0), 1 / std::sqrt(3.0);
+  // The 20 standard vertices, in the library's documented index order.
+  std::vector<Vector3> V;
+  for (int sx : {1, -1})
+    for (int sy : {1, -1})
+      for (int sz : {1, -1}) V.emplace_back(sx, sy, sz);
+  for (int a : {1, -1})
+    for (int b : {1, -1}) {
+      V.emplace_back(0, a / phi, b * phi);
+      V.emplace_back(a / phi, b * phi, 0);
+      V.emplace_back(a * phi, 0, b / phi);
+    }
+  const double r0 = phi / std::sqrt(3.0 - phi);  // inradius of the standard dodecahedron (edge 2/φ)
+  const ModuleParams& P = c.params();
+  const int n = c.size();
+  std::vector<Vector3> p(n);
+  Vector3 mean = Vector3::Zero();
+  for (int i = 0; i < n; ++i) {
+    const auto& q = c.modules()[i].lattice;
+    p[i] = (2.0 / r0) * R * Vector3(q[0], q[1], q[2]) * P.inradius_m;
+    mean += p[i] / n;
+  }
+  Independent out{ActuationMatrix(6, n), Matrix3::Zero()};
+  for (int i = 0; i < n; ++i) {
+    p[i] -= mean;
+    const Vector3 eta = (R * V[c.modules()[i].rotor]).normalized();
+    const double eps = c.modules()[i].spin == Spin::kCW ? 1.0 : -1.0;
+    out.M.col(i).head<3>() = P.thrust_coefficient_n * eta;                                            // eq. (5)
+    out.M.col(i).tail<3>() = P.torque_coefficient_nm * eps * eta + P.thrust_coefficient_n * p[i].cross(eta);  // eq. (6)
+    out.J += P.inertia_kgm2 + P.mass_kg * (p[i].dot(p[i]) * Matrix3::Identity() - p[i] * p[i].transpose());  // eq. (4)
+  }
+  return out;
+}
+
+class EveryBuiltin : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(EveryBuiltin, MatchesIndependentComputation) {
+  const Configuration c = builtin(GetParam());
+  const Independent ind = recompute(c);
+  EXPECT_LT((actuation_matrix(c) - ind.M).cwiseAbs().maxCoeff(), 1e-10);
+  EXPECT_LT((vehicle_inertia(c) - ind.J).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_DOUBLE_EQ(vehicle_mass(c), c.size() * 1.7);  // eq. (3)
+}
+
+TEST_P(EveryBuiltin, InertiaByParallelAxisFromAnotherOrigin) {
+  // Second route for eq. (4): point masses about an arbitrary origin, then Steiner to the centre.
+  const Configuration c = builtin(GetParam());
+  const double m = c.params().mass_kg;
+  const Vector3 o(0.37, -1.2, 0.55);
+  Matrix3 Jo = Matrix3::Zero();
+  for (int i = 0; i < c.size(); ++i) {
+    const Vector3 r = c.position_m(i) - o;
+    Jo += c.params().inertia_kgm2 + m * (r.squaredNorm() * Matrix3::Identity() - r * r.transpose());
+  }
+  const double M = vehicle_mass(c);
+  const Vector3 d = -o;  // centre of mass relative to o
+  const Matrix3 Jc = Jo - M * (d.squaredNorm() * Matrix3::Identity() - d * d.transpose());
+  EXPECT_LT((Jc - vehicle_inertia(c)).norm(), 1e-12 * Jc.norm());
+}
+
+TEST_P(EveryBuiltin, LatticeTranslationChangesNothing) {
+  const Configuration c = builtin(GetParam());
+  const Configuration t = c.translated({3, -1, 2});
+  EXPECT_LT((actuation_matrix(c) - actuation_matrix(t)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((vehicle_inertia(c) - vehicle_inertia(t)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_EQ(hover_feasibility(c).feasible, hover_feasibility(t).feasible);
+  EXPECT_EQ(c.num_layers(), t.num_layers());
+}
+
+TEST_P(EveryBuiltin, Rotation120PreservesDofSingularValuesAndHover) {
+  const Configuration c = builtin(GetParam());
+  const Configuration r = c.rotated_120();
+  const auto Mc = actuation_matrix(c), Mr = actuation_matrix(r);
+  EXPECT_EQ(degrees_of_freedom(Mc), degrees_of_freedom(Mr));
+  EXPECT_LT((actuation_singular_values(Mc) - actuation_singular_values(Mr)).norm(), 1e-9);
+  EXPECT_EQ(hover_feasibility(c).feasible, hover_feasibility(r).feasible);
+  EXPECT_NEAR(hover_feasibility(c).thrust_to_weight, hover_feasibility(r).thrust_to_weight, 1e-7);
+  // The inertia rotates: J' = Rz J Rzᵀ; wrenches rotate blockwise.
+  const Matrix3 Rz = Eigen::AngleAxisd(2 * M_PI / 3, Vector3::UnitZ()).toRotationMatrix();
+  EXPECT_LT((vehicle_inertia(r) - Rz * vehicle_inertia(c) * Rz.transpose()).norm(), 1e-12);
+  Matrix6 B = Matrix6::Zero();
+  B.topLeftCorner<3, 3>() = Rz;
+  B.bottomRightCorner<3, 3>() = Rz;
+  EXPECT_LT((Mr - B * Mc).cwiseAbs().maxCoeff(), 1e-10);  // same module order, rotated columns
+}
+
+TEST_P(EveryBuiltin, HoverInputSolvesTheHoverEquation) {
+  const Configuration c = builtin(GetParam());
+  const HoverFeasibility h = hover_feasibility(c);
+  ASSERT_TRUE(h.feasible) << h.message;
+  EXPECT_LT((actuation_matrix(c) * h.u - hover_wrench(c)).norm(), 1e-6);
+  EXPECT_GE(h.u.minCoeff(), c.params().u_min - 1e-9);
+  EXPECT_LE(h.u.maxCoeff(), c.params().u_max + 1e-9);
+  EXPECT_GE(h.thrust_to_weight, 1.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(All, EveryBuiltin,
+                         ::testing::Values("quadrotor", "hexarotor", "hexarotor-6dof", "tetra-quad", "tetra-deca",
+                                           "tetra-hexadeca", "array-4x4", "omni-12"),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           for (auto& ch : s)
+                             if (ch == '-') ch = '_';
+                           return s;
+                         });
+
+TEST(VehicleModel, QuadrotorHoversNearTableTwoInput) {
+  // Table II: the quadrotor hovers near u = 0.30; all rotors vertical so u^h = m g / (n k_th).
+  const Configuration c = builtin("quadrotor");
+  const auto C = allocation::pseudo_inverse(actuation_matrix(c));
+  const Eigen::VectorXd u = C * hover_wrench(c);
+  for (int i = 0; i < 4; ++i) EXPECT_NEAR(u(i), 1.7 * kGravity / 55.6, 1e-12);
+  EXPECT_NEAR(u(0), 0.30, 0.005);
+  // Thrust-to-weight of vertical rotors: n k_th u_max / (n m g).
+  EXPECT_NEAR(hover_feasibility(c).thrust_to_weight, 55.6 / (1.7 * kGravity), 1e-6);
+}
+
+TEST(VehicleModel, SixDofHexarotorNeedsTableTwoInput) {
+  // Table II: the 6DOF hexarotor hovers at 0.58 on average.
+  const Configuration c = builtin("hexarotor-6dof");
+  const Eigen::VectorXd u = allocation::pseudo_inverse(actuation_matrix(c)) * hover_wrench(c);
+  EXPECT_NEAR(u.mean(), 0.58, 0.01);
+}
+
+TEST(VehicleModel, NonHoverableIsReportedNotThrown) {
+  ModuleParams p;
+  p.thrust_coefficient_n = 10.0;  // below the module's weight of 16.7 N
+  const Configuration c = builtin("quadrotor", p);
+  const HoverFeasibility h = hover_feasibility(c);
+  EXPECT_FALSE(h.feasible);
+  EXPECT_EQ(h.status, SolveStatus::kInfeasible);
+  EXPECT_NEAR(h.thrust_to_weight, 10.0 / (1.7 * kGravity), 1e-6);
+}
+
+TEST(VehicleModel, RankThresholdDocumented) {
+  // A single vertical module has rank 2 (thrust along z and its drag torque about z): both
+  // directions are genuine, the other four singular values vanish to round-off.
+  const Configuration c = Configuration::create("one", {{{0, 0, 0}, 0, Spin::kCW}}, ModuleParams{});
+  EXPECT_EQ(degrees_of_freedom(actuation_matrix(c)), 1);  // one column: rank 1
+  const Configuration quad = builtin("quadrotor");
+  const auto s = actuation_singular_values(actuation_matrix(quad));
+  EXPECT_GT(s(3), 1e-3 * s(0));  // the weakest genuine direction (yaw by drag)
+}
+
+TEST(Projector, FactIII1) {
+  for (const char* name : {"quadrotor", "tetra-quad", "omni-12"}) {
+    const auto M = actuation_matrix(builtin(name));
+    const auto C = allocation::pseudo_inverse(M);
+    const Matrix6 H = allocation::range_projector(M);
+    EXPECT_LT((M * C - H).norm(), 1e-9);
+    EXPECT_LT((C * H - C).norm(), 1e-9);
+    EXPECT_LT((H * H - H).norm(), 1e-12);
+    EXPECT_NEAR(H.trace(), degrees_of_freedom(M), 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace dodeca
