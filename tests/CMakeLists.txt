@@ -11,7 +11,7 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli)
   add_executable(${t} ${tsrcs})
   # A module's tests link only that module (and what it depends on), so work in progress in
   # another module cannot break them; the CLI tests link everything.
-  if(TARGET dodeca_${m})
+  if(NOT m STREQUAL "cli" AND TARGET dodeca_${m})
     set(lib dodeca_${m})
   else()
     set(lib dodeca::dodeca)
