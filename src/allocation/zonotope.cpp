@@ -99,7 +99,9 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
     const auto kk = static_cast<std::size_t>(k);
     out.authority.radius[kk] = in_range[kk] && std::isfinite(best[kk]) ? std::max(0.0, best[kk]) : 0.0;
   }
-  if (sphere < 0.0) {
+  // t^h on the boundary (radius 0 up to round-off) is hover-feasible; clearly outside is not.
+  const double scale = G.colwise().norm().sum() + x.norm();
+  if (sphere < -tol::kLpFeasibility * scale) {
     out.status = SolveStatus::kInfeasible;
     out.message = "t^h lies outside the global reachable set T: the vehicle cannot hover";
   }

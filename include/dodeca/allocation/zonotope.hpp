@@ -30,7 +30,7 @@ struct GlobalAuthority {
   double sphere_radius = 0.0; ///< largest ball of range(M_tt) around t^h inside T
   std::uint64_t subsets = 0;  ///< generator subsets examined
   int facets = 0;             ///< distinct facet normals found (each counted once for ±ν)
-  SolveStatus status = SolveStatus::kOptimal;  ///< kLimit if max_subsets was exceeded, kInfeasible if t^h ∉ T
+  SolveStatus status = SolveStatus::kOptimal;  ///< kLimit if max_subsets was exceeded, kInfeasible if t^h ∉ T (beyond tol::kLpFeasibility relative)
   std::string message;
 };
 
