@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench clean
+.PHONY: all deps configure build demo test bench fuzz clean
 
 all: build
 
@@ -30,3 +30,7 @@ bench: build
 
 clean:
 	@rm -rf $(BUILD) out
+
+# Fuzz the configuration parser (libFuzzer); FUZZ_SECONDS=60 by default.
+fuzz: deps
+	@bash scripts/fuzz-config.sh $(or $(FUZZ_SECONDS),60)

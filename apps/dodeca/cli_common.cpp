@@ -1,13 +1,13 @@
 #include "cli_common.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/tolerances.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::cli {
@@ -35,25 +35,12 @@ void add_config_args(CLI::App* cmd, ConfigArgs& args) {
                   "mass_kg=2.1, u_max=0.9, tube.wall_m=0.0015, preset=prototype); repeatable");
   cmd->add_option("--rotor-tolerance", args.rotor_tol_deg,
                   "angle (deg) within which a file's rotor direction is matched to H")
-      ->default_val(0.5)
+      ->default_val(tol::kRotorMatchDeg)
       ->check(CLI::PositiveNumber);
 }
 
 Configuration load_config_args(const ConfigArgs& args) {
-  Configuration c = [&] {
-    if (args.rotor_tol_deg != 0.5 && !is_builtin(args.config)) {
-      std::ifstream in(args.config);
-      if (!in) throw InputError(args.config + ": cannot open configuration file");
-      nlohmann::json j;
-      try {
-        j = nlohmann::json::parse(in);
-      } catch (const nlohmann::json::parse_error& e) {
-        throw InputError(args.config + ": not valid JSON: " + e.what());
-      }
-      return config_from_json(j, args.rotor_tol_deg);
-    }
-    return load_config(args.config);
-  }();
+  Configuration c = load_config(args.config, args.rotor_tol_deg);
   if (args.overrides.empty()) return c;
   nlohmann::json p = module_params_to_json(c.params());
   for (const auto& kv : args.overrides) {

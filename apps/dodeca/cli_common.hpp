@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dodeca/config/configuration.hpp"
+#include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
 
 namespace dodeca::cli {
@@ -19,7 +20,7 @@ nlohmann::json to_json_vector(const Eigen::VectorXd& v);
 struct ConfigArgs {
   std::string config;
   std::vector<std::string> overrides;  ///< --set key=value (module parameter overrides)
-  double rotor_tol_deg = 0.5;
+  double rotor_tol_deg = tol::kRotorMatchDeg;
 };
 
 /// Adds the CONFIG positional and --set to `cmd`.

@@ -262,7 +262,7 @@ json config_to_json(const Configuration& c) {
           {"modules", mods}};
 }
 
-Configuration load_config_file(const std::string& path) {
+Configuration load_config_file(const std::string& path, double rotor_tol_deg) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open configuration file");
   json j;
@@ -272,7 +272,7 @@ Configuration load_config_file(const std::string& path) {
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   try {
-    return config_from_json(j);
+    return config_from_json(j, rotor_tol_deg);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
@@ -285,9 +285,9 @@ void save_config_file(const Configuration& c, const std::string& path) {
   if (!out) throw InputError(path + ": error while writing configuration file");
 }
 
-Configuration load_config(const std::string& name_or_path) {
+Configuration load_config(const std::string& name_or_path, double rotor_tol_deg) {
   if (is_builtin(name_or_path)) return builtin(name_or_path);
-  if (std::filesystem::exists(name_or_path)) return load_config_file(name_or_path);
+  if (std::filesystem::exists(name_or_path)) return load_config_file(name_or_path, rotor_tol_deg);
   std::string known;
   for (const auto& b : builtin_list()) known += (known.empty() ? "" : ", ") + b.name;
   throw InputError("CONFIG '" + name_or_path + "': neither a built-in configuration nor an existing file (built-ins: " +

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dodeca/config/configuration.hpp"
+#include "dodeca/tolerances.hpp"
 
 namespace dodeca {
 
@@ -13,7 +14,7 @@ inline constexpr int kConfigVersion = 1;
 
 /// Parses a configuration object. Every error names the JSON path at fault
 /// ("modules[3].rotor: ..."). @throws InputError.
-[[nodiscard]] Configuration config_from_json(const nlohmann::json& j, double rotor_tol_deg = 0.5);
+[[nodiscard]] Configuration config_from_json(const nlohmann::json& j, double rotor_tol_deg = tol::kRotorMatchDeg);
 
 /// Parses module parameters (`module` object: preset and/or overrides). @throws InputError.
 [[nodiscard]] ModuleParams module_params_from_json(const nlohmann::json& j, const std::string& path = "module");
@@ -24,11 +25,11 @@ inline constexpr int kConfigVersion = 1;
 [[nodiscard]] nlohmann::json module_params_to_json(const ModuleParams& p);
 
 /// Reads a file. @throws InputError naming the file (missing, not JSON with line/column, invalid).
-[[nodiscard]] Configuration load_config_file(const std::string& path);
+[[nodiscard]] Configuration load_config_file(const std::string& path, double rotor_tol_deg = tol::kRotorMatchDeg);
 /// Writes a file (pretty JSON). @throws InputError if it cannot be written.
 void save_config_file(const Configuration& c, const std::string& path);
 
 /// CONFIG argument of the CLI: a built-in name or a file path. @throws InputError.
-[[nodiscard]] Configuration load_config(const std::string& name_or_path);
+[[nodiscard]] Configuration load_config(const std::string& name_or_path, double rotor_tol_deg = tol::kRotorMatchDeg);
 
 }  // namespace dodeca

@@ -1,0 +1,30 @@
+// libFuzzer target for the configuration parser (DESIGN §3): any byte string must either parse to a
+// valid configuration or raise InputError with a message — never crash, hang or raise anything else.
+// Build and run: scripts/fuzz-config.sh [seconds]. Seeds: examples/ and tests/data/bad/.
+
+#include <cstddef>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "dodeca/config/config_io.hpp"
+#include "dodeca/status.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error&) {
+    return 0;
+  }
+  try {
+    const dodeca::Configuration c = dodeca::config_from_json(j);
+    // A parsed configuration must round-trip exactly.
+    const auto out = dodeca::config_to_json(c);
+    if (dodeca::config_to_json(dodeca::config_from_json(out)) != out) __builtin_trap();
+  } catch (const dodeca::InputError& e) {
+    if (std::string(e.what()).empty()) __builtin_trap();
+  }
+  return 0;
+}
