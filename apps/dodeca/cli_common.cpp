@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -43,7 +44,10 @@ Configuration load_config_args(const ConfigArgs& args) {
   Configuration c = load_config(args.config, args.rotor_tol_deg);
   if (args.overrides.empty()) return c;
   nlohmann::json p = module_params_to_json(c.params());
-  for (const auto& kv : args.overrides) {
+  // preset=NAME resets every field, so it is applied before the other overrides.
+  std::vector<std::string> ordered = args.overrides;
+  std::stable_partition(ordered.begin(), ordered.end(), [](const std::string& kv) { return kv.rfind("preset=", 0) == 0; });
+  for (const auto& kv : ordered) {
     const auto eq = kv.find('=');
     if (eq == std::string::npos || eq == 0)
       throw InputError("--set " + kv + ": expected KEY=VALUE (e.g. mass_kg=2.1)");
@@ -64,10 +68,7 @@ Configuration load_config_args(const ConfigArgs& args) {
         throw InputError("--set " + kv + ": unknown module parameter '" + key + "'");
       p[outer][inner] = v;
     }
-    if (key == "preset") {
-      // A preset resets the other fields to that preset's values.
-      p = module_params_to_json(module_preset(v.is_string() ? v.get<std::string>() : value));
-    }
+    if (key == "preset") p = module_params_to_json(module_preset(v.is_string() ? v.get<std::string>() : value));
   }
   return c.with_params(module_params_from_json(p, "--set"));
 }
