@@ -19,10 +19,10 @@ namespace dodeca::sim {
 /// Radius of the prototype's 39.3 cm propeller (Section VI.A.b), metres.
 inline constexpr double kPropellerRadius = 0.393 / 2.0;
 
-/// Thrust loss of a fully overlapped rotor, calibrated so that the three tetrahedron
+/// Thrust loss of a fully overlapped rotor (0.4235 by bisection, rounded), calibrated so that the three tetrahedron
 /// configurations need on average ≈ 14 % more hover input than without wake (Section VI.C); see
 /// docs/flight.md for the calibration (tests/sim/wake_test.cpp recomputes it).
-inline constexpr double kDefaultWakeLoss = 0.30;
+inline constexpr double kDefaultWakeLoss = 0.42;
 
 /// Wake interactions beyond this downstream distance are neglected (m): the paper's data
 /// suggest interactions between non-adjacent layers are small (Section VI.C); 1.5 layer
