@@ -7,6 +7,9 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/allocation/allocate.hpp"
+#include "dodeca/allocation/failures.hpp"
+#include "dodeca/allocation/sweep.hpp"
+#include "dodeca/allocation/zonotope.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::cli {
@@ -21,6 +24,9 @@ struct AllocateCli {
   std::vector<double> sigma;
   int max_iter = 1000;
   bool json = false;
+  bool failures = false;
+  std::string sweep_dir;
+  int sweep_points = 41;
 };
 
 /// A finite number, or null (JSON has no infinity and we never print NaN).
@@ -70,6 +76,47 @@ void run(const AllocateCli& o, ExitCode* code) {
     throw SolverError("allocate --method " + o.method + ": " + r.solver + " status " + r.solver_status +
                       (r.message.empty() ? "" : " (" + r.message + ")"));
   }
+  const allocation::GlobalAuthority ga = allocation::global_authority(p);
+  nlohmann::json global = nullptr, ratio = nullptr;
+  if (ga.status == SolveStatus::kOptimal) {
+    global = authority_json(ga.authority);
+    global["sphere"] = ga.sphere_radius;
+    ratio = nlohmann::json::object();
+    for (int k = 0; k < allocation::kNumSubspaces; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const double g = ga.authority.radius[kk];
+      ratio[allocation::subspace_names()[kk]] = g > 0.0 ? num(s.authority.radius[kk] / g) : nlohmann::json(nullptr);
+    }
+  }
+  std::vector<allocation::FailureCase> fails;
+  if (o.failures) {
+    allocation::FailureOptions fo;
+    fo.program = ao.program;
+    fails = allocation::rotor_failures(p, fo);
+  }
+  nlohmann::json sweep = nullptr;
+  if (!o.sweep_dir.empty()) {
+    allocation::SweepOptions so;
+    so.points = o.sweep_points;
+    so.program = ao.program;
+    so.sigma = s.sigma;
+    if (const std::string why = so.validate(); !why.empty()) throw InputError("--sweep-points: " + why);
+    const allocation::SweepData sd = allocation::allocation_sweep(p, so);
+    allocation::write_sweep(sd, o.sweep_dir, c.name());
+    sweep = {{"dir", o.sweep_dir}, {"points", so.points},
+             {"files", {"fig8_authority.csv", "fig8_authority.svg", "fig8_authority.png", "fig9_power.csv",
+                        "fig9_power.svg", "fig9_power.png", "fig10_sets.json", "fig10_reachable.svg",
+                        "fig10_reachable.png"}}};
+  }
+  auto failures_json = [&] {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& f : fails)
+      a.push_back({{"failed", f.failed}, {"dof", f.dof}, {"hover_feasible", f.hover_feasible},
+                   {"reoptimised", f.reoptimised}, {"sphere_radius", num(f.sphere_radius)},
+                   {"global_sphere_radius", num(f.global_sphere_radius)}, {"authority", authority_json(f.authority)},
+                   {"status", to_string(f.status)}, {"message", f.message}});
+    return a;
+  };
   if (o.json) {
     nlohmann::json j = {
         {"name", c.name()},
@@ -90,6 +137,10 @@ void run(const AllocateCli& o, ExitCode* code) {
                    {"max_avg_power", "E|u|^1.5: average module power / power at u = 1"}}},
     };
     if (ao.method == allocation::Method::kEllipse) j["s"] = o.s;
+    j["global_authority"] = global;
+    j["authority_ratio"] = ratio;
+    if (o.failures) j["failures"] = failures_json();
+    if (!o.sweep_dir.empty()) j["sweep"] = sweep;
     print_json(j);
   } else {
     std::cout << c.name() << ": " << p.rank << "DOF, method " << o.method;
@@ -111,6 +162,27 @@ void run(const AllocateCli& o, ExitCode* code) {
       tc.add_row(rr);
     }
     std::cout << tc.str();
+    if (ga.status == SolveStatus::kOptimal) {
+      std::cout << "\nglobal reachable set T (ideal real-time allocation, exact):\n";
+      Table tg({"thrust_3d", "torque_3d", "fx", "fy", "fz", "tx", "ty", "tz"});
+      std::vector<std::string> g;
+      for (double v : ga.authority.radius) g.push_back(fmt(v, 3));
+      tg.add_row(g);
+      std::cout << tg.str();
+    }
+    if (o.failures) {
+      std::cout << "\nrotor failures (re-optimised by Program III.2):\n";
+      Table tf({"failed", "dof", "hover", "sphere radius", "global radius", "torque_3d", "fz"});
+      for (const auto& f : fails) {
+        std::string who;
+        for (int i : f.failed) who += (who.empty() ? "" : ",") + std::to_string(i);
+        tf.add_row({who, std::to_string(f.dof), f.hover_feasible ? "yes" : "no", fmt(f.sphere_radius, 3),
+                    fmt(f.global_sphere_radius, 3), fmt(f.authority[allocation::Subspace::kTorque3d], 3),
+                    fmt(f.authority[allocation::Subspace::kFz], 3)});
+      }
+      std::cout << tf.str();
+    }
+    if (!o.sweep_dir.empty()) std::cout << "\nfigures 8-10 data and pictures written to " << o.sweep_dir << "\n";
   }
   *code = ExitCode::kOk;
 }
@@ -138,6 +210,13 @@ void setup(CLI::App& app, ExitCode* code) {
                   "(default: std 10% of the hover thrust on forces, times the arm |M_to|/|M_th| on torques)")
       ->delimiter(',');
   cmd->add_option("--max-iter", o->max_iter, "solver iteration limit (default 1000)");
+  cmd->add_flag("--failures", o->failures,
+                "analyse every single rotor failure (and every pair when n >= 8): DOF, hover feasibility, "
+                "authority after re-optimising Program III.2, exact global authority");
+  cmd->add_option("--sweep", o->sweep_dir,
+                  "write the data and pictures of Figs. 8-10 into this folder (s-sweep of C_s, power curve, "
+                  "reachable sets for s = 0.1, 1, 10 and of T)");
+  cmd->add_option("--sweep-points", o->sweep_points, "number of s values of the sweep, log-spaced 0.01..100 (default 41)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, code] { run(*o, code); });
 }
