@@ -1,7 +1,8 @@
 #include "dodeca/structure/dense_reference.hpp"
 
 #include <Eigen/Eigenvalues>
-#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
 
 #include "dodeca/tolerances.hpp"
 
@@ -46,9 +47,14 @@ DenseIndicators dense_indicators(const FrameAnalysis& fa, bool balanced_forces_o
   d.worst_member = static_cast<int>(w);
   if (!companions) return d;
   const MatrixX fr = Mrot * d.pinv * Mtr.transpose() * Q;
-  d.forces_to_rotations = Eigen::BDCSVD<MatrixX>(fr).singularValues()(0);
+  // σ_max(X)² = λ_max(XᵀX) (avoids instantiating an SVD).
+  const auto smax = [](const MatrixX& X) {
+    Eigen::SelfAdjointEigenSolver<MatrixX> g(X.transpose() * X, Eigen::EigenvaluesOnly);
+    return std::sqrt(std::max(g.eigenvalues().maxCoeff(), 0.0));
+  };
+  d.forces_to_rotations = smax(fr);
   const MatrixX mt = Q * Mtr * d.pinv * Mrot.transpose();
-  d.moments_to_translations = Eigen::BDCSVD<MatrixX>(mt).singularValues()(0);
+  d.moments_to_translations = smax(mt);
   const MatrixX mr = Mrot * d.pinv * Mrot.transpose();
   Eigen::SelfAdjointEigenSolver<MatrixX> es2(0.5 * (mr + mr.transpose()), Eigen::EigenvaluesOnly);
   d.moments_to_rotations = es2.eigenvalues().maxCoeff();

@@ -99,6 +99,7 @@ std::string StructureOptions::validate() const {
   else if (sigma2_exact_limit < 0) os << "structure.sigma2_exact_limit: must be >= 0, got " << sigma2_exact_limit;
   else if (sigma2_probes < 8) os << "structure.sigma2_probes: must be >= 8, got " << sigma2_probes;
   else if (!(sigma2_screen_sigmas >= 0.0 && std::isfinite(sigma2_screen_sigmas))) os << "structure.sigma2_screen_sigmas: must be finite and >= 0, got " << sigma2_screen_sigmas;
+  else if (sigma2_max_screened_solves < 1) os << "structure.sigma2_max_screened_solves: must be >= 1, got " << sigma2_max_screened_solves;
   else if (solve_block < 1) os << "structure.solve_block: must be >= 1, got " << solve_block;
   return os.str();
 }
@@ -223,6 +224,7 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
     std::iota(all.begin(), all.end(), 0);
     solve_members(all);
     res.sigma2_method = "exact-all-members";
+    res.sigma2_certified = true;
   } else {
     // Screening: for Gaussian z, (A K⁺ M^trᵀ z)_i = r_i · z, so ‖W_i‖²/k estimates ‖r_i‖² with
     // ‖r_i‖² χ²_k/k statistics. Members are then solved exactly in decreasing order of the estimate
@@ -233,7 +235,11 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
     for (Eigen::Index c = 0; c < Z.cols(); ++c)
       for (Eigen::Index r = 0; r < n3; ++r) Z(r, c) = gauss(rng);
     if (bal) Z = fa.balance_forces(Z);
-    const MatrixX W = fa.axial_loads(fa.displacements(fa.forces_to_load(Z)));
+    MatrixX W(nm, Z.cols());
+    for (Eigen::Index c0 = 0; c0 < Z.cols(); c0 += o.solve_block) {
+      const Eigen::Index nc = std::min<Eigen::Index>(o.solve_block, Z.cols() - c0);
+      W.middleCols(c0, nc) = fa.axial_loads(fa.displacements(fa.forces_to_load(Z.middleCols(c0, nc))));
+    }
     VectorX est = W.rowwise().squaredNorm() / static_cast<double>(o.sigma2_probes);
     std::vector<int> order(static_cast<std::size_t>(nm));
     std::iota(order.begin(), order.end(), 0);
@@ -241,17 +247,22 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
     const double q = chi2_lower_quantile(o.sigma2_probes, o.sigma2_screen_sigmas);
     std::size_t next = 0;
     double best = 0.0;
-    while (next < order.size() && est[order[next]] / q > best) {
-      const std::size_t end = std::min(order.size(), next + static_cast<std::size_t>(o.solve_block));
+    const auto cap = static_cast<std::size_t>(o.sigma2_max_screened_solves);
+    while (next < order.size() && next < cap && est[order[next]] / q > best) {
+      const std::size_t end = std::min({order.size(), next + static_cast<std::size_t>(o.solve_block), cap});
       solve_members(std::vector<int>(order.begin() + static_cast<long>(next), order.begin() + static_cast<long>(end)));
       for (std::size_t k = next; k < end; ++k) best = std::max(best, row_norm2[order[k]]);
       next = end;
     }
+    const double remaining = next < order.size() ? est[order[next]] / q : 0.0;
+    res.sigma2_certified = remaining <= best;
+    res.sigma2_upper_bound = std::sqrt(std::max(best, remaining));
     res.sigma2_method = "screened-exact";
   }
   Eigen::Index worst = 0;
   res.sigma2 = std::sqrt(row_norm2.maxCoeff(&worst));
   res.worst_member = static_cast<int>(worst);
+  if (res.sigma2_method == "exact-all-members") res.sigma2_upper_bound = res.sigma2;
   {
     MatrixX rhs = MatrixX(At.col(worst));
     MatrixX r = fa.translations(fa.displacements(rhs));

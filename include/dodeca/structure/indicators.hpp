@@ -42,6 +42,10 @@ struct StructureOptions {
   /// Screening confidence: a member is skipped only if its estimated row norm² is below the best
   /// exact one times the Wilson–Hilferty lower quantile of χ²_k/k at this many standard deviations.
   double sigma2_screen_sigmas = 6.0;
+  /// Cap on the exact member solves after screening (each costs one solve). When the cap is hit
+  /// before the bound certifies the maximum, σ2 is the exact maximum over the solved members and
+  /// `sigma2_certified` is false (the statistical upper bound is reported).
+  int sigma2_max_screened_solves = 512;
   /// Number of right-hand sides solved together.
   int solve_block = 64;
   /// Seed of the screening probes (reproducible).
@@ -116,6 +120,11 @@ struct StructureResult {
   /// How σ2 was obtained: "exact-all-members" or "screened-exact" (candidates computed exactly).
   std::string sigma2_method;
   int sigma2_members_solved = 0;
+  /// True when σ2 is the maximum over all members: computed for all, or every skipped member's
+  /// screening estimate is below the bound (at `sigma2_screen_sigmas` confidence).
+  bool sigma2_certified = false;
+  /// Upper bound on σ2 from the screening (= σ2 when computed for all members).
+  double sigma2_upper_bound = 0.0;
   /// Work and diagnostics.
   int lanczos_operations = 0;
   long factor_nonzeros = 0;
