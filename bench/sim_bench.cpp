@@ -1,0 +1,59 @@
+// Real-time factor of the flight simulator (target >= 1000x real time, issue "Flight"): simulated
+// seconds per wall-clock second for 16-module vehicles at 1 kHz with the constrained allocator
+// (matrix allocation with a-posteriori scaling into [u_min, u_max]) in the loop.
+
+#include <benchmark/benchmark.h>
+
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/sim/allocation_bridge.hpp"
+#include "dodeca/sim/simulator.hpp"
+
+namespace {
+
+using namespace dodeca;
+
+constexpr double kSimulated = 10.0;  // s per iteration
+
+void run(benchmark::State& state, const char* name, sim::Scenario sc, bool wake, bool noise,
+         allocation::Method method = allocation::Method::kPinv) {
+  const Configuration c = builtin(name);
+  const sim::PlantModel plant = sim::plant_from_configuration(c);
+  sim::SimOptions o;
+  o.scenario = sc;
+  o.duration_s = kSimulated;
+  o.log_rate_hz = 10.0;
+  o.wake.enabled = wake;
+  o.noise.enabled = noise;
+  o.allocator_factory = sim::method_allocator_factory(c, method);
+  for (auto _ : state) {
+    const sim::SimResult r = sim::simulate(plant, o);
+    benchmark::DoNotOptimize(r.metrics.mean_motor_input);
+  }
+  // Simulated seconds per wall-clock second = the real-time factor.
+  state.counters["real_time_factor"] =
+      benchmark::Counter(kSimulated * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["steps_per_s"] = benchmark::Counter(kSimulated * 1000.0 * static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+}
+
+void BM_Hover_Array4x4_1kHz(benchmark::State& s) { run(s, "array-4x4", sim::Scenario::kHover, false, false); }
+void BM_Translate_Array4x4_1kHz(benchmark::State& s) { run(s, "array-4x4", sim::Scenario::kTranslate, false, false); }
+void BM_Hover_TetraHexadeca_WakeNoise_1kHz(benchmark::State& s) {
+  run(s, "tetra-hexadeca", sim::Scenario::kHover, true, true);
+}
+void BM_Failure_TetraHexadeca_1kHz(benchmark::State& s) { run(s, "tetra-hexadeca", sim::Scenario::kFailure, false, false); }
+void BM_Hover_Array4x4_SphereAllocation_1kHz(benchmark::State& s) {
+  run(s, "array-4x4", sim::Scenario::kHover, false, false, allocation::Method::kSphere);
+}
+void BM_Hover_Quadrotor_1kHz(benchmark::State& s) { run(s, "quadrotor", sim::Scenario::kHover, false, false); }
+
+BENCHMARK(BM_Hover_Quadrotor_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hover_Array4x4_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Translate_Array4x4_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hover_Array4x4_SphereAllocation_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hover_TetraHexadeca_WakeNoise_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Failure_TetraHexadeca_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
