@@ -21,7 +21,7 @@ namespace {
 constexpr double kHoverDuration = 30.0;
 constexpr double kQuickHoverDuration = 8.0;
 constexpr double kYawDuration = 15.0;
-constexpr double kQuickYawDuration = 8.0;
+constexpr double kQuickYawDuration = 12.0;
 
 /// Table II of the paper: average control input during hover.
 const std::map<std::string, double>& paper_table2() {
