@@ -1,0 +1,60 @@
+#pragma once
+/// @file Exhaustive enumeration of valid configurations for small n (validation of the MIP and
+/// of the search).
+///
+/// Positions are enumerated as fixed lattice animals of the FCC lattice (connected sets of n
+/// lattice points) up to translation, in the canonical form "sorted, translated so that the
+/// lexicographically smallest point is the origin"; optionally also up to the 120° rotation about
+/// z (the canonical form is the least of the three rotated canonical forms). Rotors range over
+/// the allowed directions (default the 10 upward ones of H) and spins over {CW, CCW}ⁿ.
+/// Symmetry reduction: the 120° rotation about z maps H, the lattice and the input box to
+/// themselves and rotates t-space orthogonally, so every scalar objective is invariant and one
+/// animal per rotation orbit suffices. A global spin flip is NOT a symmetry in general (it changes
+/// the drag-torque term only; no mirror of the lattice and of H could compensate), so spins are
+/// enumerated fully; `fix_first_spin` exists for objectives that do not depend on spin.
+
+#include <optional>
+#include <vector>
+
+#include "dodeca/optimize/scoring.hpp"
+
+namespace dodeca::optimize {
+
+/// Canonical form of a point set under translation (sorted, least point at the origin).
+[[nodiscard]] std::vector<LatticePoint> canonical_translation(std::vector<LatticePoint> pts);
+/// Canonical form under translation and the 120° rotation about z.
+[[nodiscard]] std::vector<LatticePoint> canonical_rotation(const std::vector<LatticePoint>& pts);
+
+/// All lattice animals of size n up to translation (or translation and rotation), in canonical
+/// form, sorted. Sizes (fixed FCC animals): 1, 6, 50, 475, 4881, 52835 for n = 1..6.
+/// @throws InputError if n < 1 or n > 8 (the count explodes).
+[[nodiscard]] std::vector<std::vector<LatticePoint>> lattice_animals(int n, bool modulo_rotation);
+
+struct EnumerationOptions {
+  int modules = 4;
+  Objective objective = Objective::kTorque;
+  Constraints constraints;
+  ScoreOptions score;
+  /// Fixed positions (all occupied) instead of all animals.
+  std::optional<std::vector<LatticePoint>> positions;
+  bool reduce_rotation = true;   ///< one animal per 120°-rotation orbit (ignored with `positions`)
+  bool fix_first_spin = false;   ///< module 0 spins CW (only valid for spin-independent objectives)
+  long long max_candidates = 50'000'000;  ///< refuse larger enumerations
+  [[nodiscard]] std::string validate() const;
+};
+
+struct EnumerationResult {
+  long long animals = 0;
+  long long candidates = 0;      ///< (positions, rotors, spins) triples examined
+  long long feasible = 0;        ///< candidates satisfying every constraint
+  bool found = false;
+  std::vector<ModuleSpec> best;
+  Score score;
+  double seconds = 0.0;
+};
+
+/// Enumerates every candidate and returns the best. @throws InputError for invalid options or
+/// when the enumeration exceeds max_candidates.
+[[nodiscard]] EnumerationResult enumerate(const EnumerationOptions& options, const ModuleParams& params = {});
+
+}  // namespace dodeca::optimize

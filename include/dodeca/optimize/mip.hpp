@@ -1,0 +1,87 @@
+#pragma once
+/// @file The mixed-integer model of Section V (Program V.1 and variants), solved with Cbc.
+///
+/// Model (docs/optimize.md has the full derivation):
+///  - sites V: the graph G_k of Definition V.2 around the root 0 (k = `graph_radius`), or a
+///    given site list; the root is occupied and is the flow sink (translation symmetry broken);
+///  - binaries b_{x,(η,ε)} for site x, rotor η among the allowed ones and spin ε; the placement
+///    χ_x = Σ b (eqs. 32–33 with the products χ^po χ^pd written as one binary), Σ χ_x = n;
+///  - connectivity by the single-commodity flow of eqs. (35)–(37), with γ = the root;
+///  - wake exclusion eq. (38): χ_x + Σ_{η: x in the wake of (y, η)} b_{y,η,·} ≤ 1;
+///  - hover with a uniform input ū (variable): k_th Σ η w = t^h_force, torque balance
+///    Σ (k_to ε η + k_th x × η) w + z × t^h_force = 0 with w_{x,k} = ū b_{x,k} (big-M) and
+///    z = −(1/n) Σ x χ_x (eq. 34 with n fixed), so every constraint is linear;
+///  - M_tt C = H by Fact V.2 with the z-terms moved to the right-hand side:
+///    M_tt(z) C = M_tt(0) C + [0; [z]× M_th C], so the torque columns satisfy M_tt(0) C_τ = E_τ
+///    (z-free) and the force columns M_th C_f = E_f, M_to(0) C_f = −[z]× E_f; products b·C are
+///    linearised by big-M with the exact aggregation Σ_k q_{x,k} = c_x;
+///  - the cones of Program V.1 (Program III.3 with Q = S, u^h = ū 1) in the scaled variables
+///    D_τ = r C_τ: M_tt(0) D_τ = r E_τ, ‖d_x‖ ≤ ū − u_min, ‖d_x‖ ≤ u_max − ū; maximise r.
+///    The cones are outer-approximated: a fixed polyhedron at the start, then tangent cuts from a
+///    CglCutGenerator inside the one branch and bound (also at integer solutions, solver type 4).
+///  - symmetry breaking for the 120° rotation about z: Σ i χ ≥ Σ j χ, Σ i χ ≥ Σ k χ.
+/// Restrictions (stated in docs/optimize.md): authority objectives (torque, thrust, ellipse with a
+/// diagonal Q) only; u^h uniform; DOF 6 (H = I) or 4 (H the projector on f_z and torques, which
+/// forces vertical rotors); force allocation entries bounded by `force_big_m`.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dodeca/optimize/search.hpp"
+
+namespace dodeca::optimize {
+
+struct MipOptions {
+  int modules = 12;
+  Objective objective = Objective::kTorque;
+  Constraints constraints;        ///< hover is forced to HoverMode::kUniform
+  ScoreOptions score;
+  /// Sites: G_k with k = graph_radius (−1: ⌊n/2⌋ as Fact V.1), or the given list (must contain
+  /// the origin). With `fixed_positions` every site is occupied (n = number of sites).
+  int graph_radius = -1;
+  std::optional<std::vector<LatticePoint>> sites;
+  bool fixed_positions = false;
+  /// Refuse models with more sites than this (the model grows as sites × rotors × spins).
+  int max_sites = 200;
+  double time_limit = 60.0;       ///< seconds (Cbc maximumSeconds)
+  int threads = 1;                ///< Cbc threads (1: deterministic)
+  /// Bound on |C_f| entries (force columns), in units of 1/k_th: 6DOF vehicles whose force
+  /// allocation needs larger entries are outside the model.
+  double force_big_m = 10.0;
+  /// Directions of the initial polyhedral outer approximation of each cone (≥ 6).
+  int initial_cone_directions = 26;
+  /// Cut generator: add a tangent cut when a cone is violated by more than this (relative).
+  double cone_violation = 1e-7;
+  /// An incumbent (optional) to warm-start Cbc, e.g. the best of a search.
+  std::optional<std::vector<ModuleSpec>> start;
+  bool symmetry_breaking = true;
+  [[nodiscard]] std::string validate() const;
+};
+
+struct MipResult {
+  SolveStatus status = SolveStatus::kFailure;  ///< kOptimal, kFeasible/kLimit, kInfeasible
+  std::string message;
+  bool found = false;
+  std::vector<ModuleSpec> best;
+  double model_value = 0.0;  ///< the model's r of the incumbent (outer approximation)
+  Score score;               ///< exact score of `best` outside the model (u^h uniform)
+  double bound = 0.0;        ///< proven upper bound on the optimum (objective units)
+  double gap = 0.0;          ///< (bound − score.value) / score.value
+  double seconds = 0.0;
+  long long nodes = 0;
+  int sites = 0;
+  int rows = 0;
+  int columns = 0;
+  int cuts_added = 0;
+};
+
+/// The site set G_k of Definition V.2 (lattice points within k hops of the origin).
+[[nodiscard]] std::vector<LatticePoint> graph_sites(int k);
+
+/// Builds and solves the model. @throws InputError for invalid options (unsupported objective,
+/// dof 5, too many sites).
+[[nodiscard]] MipResult solve_mip(const MipOptions& options, const ModuleParams& params = {},
+                                  const ProgressCallback& progress = {});
+
+}  // namespace dodeca::optimize

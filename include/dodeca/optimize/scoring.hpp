@@ -1,0 +1,175 @@
+#pragma once
+/// @file Candidate scoring for configuration optimisation (Section V), outside any model.
+///
+/// A candidate is a list of ModuleSpec (lattice point, rotor index into H, spin) plus the module
+/// parameters. Scoring validates it (distinct lattice points, connected, allowed rotors), checks
+/// the constraints (DOF, layers, wake exclusion eq. 38, minimum authority per axis, hover
+/// feasibility) and evaluates one objective:
+///  - torque  : Program V.1's value, the radius (N m) of the largest torque-space ball around t^h
+///              (Program III.3 with Q = S the projector on torque coordinates), u^h = M_tt⁺ t^h;
+///  - thrust  : the same with Q the projector on force coordinates (N);
+///  - ellipse : Program III.3 with Q = Q_s = diag(I₃/s, s I₃) (Section III.C);
+///  - sigma1, sigma2 : the structural indicators of eqs. (28) and (31) (minimised);
+///  - power   : hover power Σ_i (u^h_i)^{3/2} in units of one rotor at u = 1 (minimised).
+/// Program III.3 is solved here by a group-minimax Lawson iteration that brackets the optimum
+/// between two certified bounds (see `minimax_ellipse`); when n = rank the allocation is unique
+/// (C = M_tt⁺) and the value is closed form.
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "dodeca/allocation/authority.hpp"
+#include "dodeca/allocation/problem.hpp"
+#include "dodeca/config/configuration.hpp"
+#include "dodeca/config/module_params.hpp"
+#include "dodeca/status.hpp"
+#include "dodeca/types.hpp"
+
+namespace dodeca::optimize {
+
+/// Objectives of `dodeca optimize --objective`.
+enum class Objective { kTorque, kThrust, kEllipse, kSigma1, kSigma2, kPower };
+
+/// "torque", "thrust", "ellipse", "sigma1", "sigma2", "power".
+[[nodiscard]] const char* to_string(Objective o) noexcept;
+/// Parses an objective name. @throws InputError naming `--objective` and listing the valid names.
+[[nodiscard]] Objective objective_from_string(const std::string& name);
+/// True for the authority objectives (larger is better); false for sigma1, sigma2, power.
+[[nodiscard]] bool is_maximised(Objective o) noexcept;
+
+/// Radius of the rotor disc used by the wake model (m): the 39.3 cm propeller of the prototype.
+inline constexpr double kWakeDiscRadius = 0.1965;
+
+/// Which hover input u^h the authority programs use.
+enum class HoverMode {
+  kMinNorm,  ///< u^h = M_tt⁺ t^h (Section III.B.2, the default of DESIGN §6)
+  kUniform,  ///< u^h = ū·1 with M_tt(ū·1) = t^h; candidates without such a ū are infeasible
+};
+
+/// A lower bound on the authority along one axis (or subspace) of Fig. 8.
+struct MinAuthority {
+  allocation::Subspace axis = allocation::Subspace::kTz;
+  double value = 0.0;  ///< N or N m
+};
+
+/// Constraints of a configuration search (Sections V.B–V.E).
+struct Constraints {
+  int dof = 6;                      ///< required rank of M_tt (4, 5 or 6)
+  int max_layers = 0;               ///< at most this many layers (0: no limit)
+  bool wake = true;                 ///< wake exclusion (eq. 38) with the model of `in_wake`
+  double wake_disc_radius_m = kWakeDiscRadius;
+  /// Minimum authority per axis: the closed-form ball radius of Definition III.6 for the
+  /// Moore–Penrose allocation C = M_tt⁺ (the allocation a flight stack uses by default).
+  std::vector<MinAuthority> min_authority;
+  /// Rotor directions allowed (indices into H). Default: the 10 upward ones (tilt < 90°).
+  std::vector<int> allowed_rotors;
+  /// Hover input of the authority objectives (kUniform is the restriction of the MIP model).
+  HoverMode hover = HoverMode::kMinNorm;
+  /// Reason the constraints are invalid, or empty.
+  [[nodiscard]] std::string validate() const;
+};
+
+/// The 10 directions of H with positive vertical component (tilt 0°, 41.8°, 70.5°).
+[[nodiscard]] const std::vector<int>& upward_rotors();
+
+/// Options of the scoring.
+struct ScoreOptions {
+  double ellipse_s = 1.0;              ///< s of Q_s for the ellipse objective
+  /// Lawson iteration for Program III.3: stop when (upper − lower) ≤ tolerance · upper.
+  double minimax_tolerance = 1e-10;
+  int minimax_max_iterations = 20000;
+  /// Reason the options are invalid, or empty.
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Result of the Lawson iteration for Program III.3 at fixed configuration.
+struct MinimaxResult {
+  AllocationMatrix C;      ///< proper allocation matrix achieving `radius`
+  double radius = 0.0;     ///< ellipse radius of C: a certified lower bound on the optimum 1/s*
+  double upper = 0.0;      ///< certified upper bound on the optimum radius
+  int iterations = 0;
+  bool converged = false;  ///< (upper − radius) ≤ tolerance · upper
+};
+
+/// Program III.3 by Lawson's iteratively reweighted least squares for the group minimax
+///   min_D max_j ‖d_j L‖ / margin_j  s.t.  P D = I_r   (C = D Kᵀ, W = L Lᵀ = Kᵀ Q⁺ K).
+/// For weights v ≥ 0, Σ v = 1, the weighted least-squares value √(Σ_j v_j e_j²) at its minimiser
+/// (closed form D = V⁻¹Pᵀ(PV⁻¹Pᵀ)⁻¹, optimal for every PSD W) is a lower bound on s*, and
+/// max_j e_j an upper bound, so every iterate brackets the optimal radius. When n = rank the
+/// allocation is unique and the result is exact after one step.
+/// @throws InputError if Q is not symmetric PSD (naming "Q").
+[[nodiscard]] MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix6& Q,
+                                            const ScoreOptions& options = {});
+
+/// Wake model (Section V.D, eq. 38). The wake of the module at p_y with rotor η is its rotor disc
+/// (radius R, centre p_y, normal η) swept along −η: a half-infinite solid cylinder. The module at
+/// p_x is in that wake when the cylinder meets x's disc for some orientation of x, i.e. when the
+/// distance from p_x to the cylinder is < R (so that eq. 38, which involves only χ^p_x, is exact).
+/// Positions in metres. Deviation: the paper does not define the wake geometry; this model is ours.
+[[nodiscard]] bool in_wake(const Vector3& p_x_m, const Vector3& p_y_m, const Vector3& eta_y, double disc_radius_m);
+
+/// Pairs (x, y) of module indices with x in the wake of y, for a candidate.
+[[nodiscard]] std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& modules,
+                                                              const ModuleParams& params, double disc_radius_m);
+
+/// Actuation matrix of a candidate (Fact II.6, positions centred, metres): the same as
+/// dodeca::actuation_matrix of the Configuration, without building one.
+[[nodiscard]] ActuationMatrix candidate_actuation(const std::vector<ModuleSpec>& modules, const ModuleParams& params);
+
+/// Outcome of scoring one candidate.
+struct Score {
+  bool feasible = false;
+  std::string reason;       ///< why infeasible (first violated constraint), empty if feasible
+  double value = 0.0;       ///< objective value in its unit (N m, N, m/N, N/N, P/P_max)
+  double merit = 0.0;       ///< value if maximised, −value if minimised (larger is better)
+  double upper = 0.0;       ///< certified upper bound of `value` (authority objectives)
+  int dof = 0;
+  bool exact = false;       ///< value certified to ScoreOptions::minimax_tolerance
+  /// Constraint violation of an infeasible candidate (0 if feasible), used by the search to walk
+  /// towards feasibility: wake pairs + 2 |DOF deficit| + 3 (no hover) + excess layers + relative
+  /// authority shortfalls.
+  double violation = 0.0;
+};
+
+/// The violation measure of Score::violation, computed for any candidate (0 if all constraints
+/// hold; 1e6 if it is not a connected set of distinct lattice points).
+[[nodiscard]] double violation_measure(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
+                                       const Constraints& constraints);
+
+/// Scores a candidate exactly (see file comment). Never throws for an invalid candidate: it is
+/// reported infeasible with the reason. @throws InputError for invalid constraints/options.
+[[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                          const Constraints& constraints, const ScoreOptions& options = {});
+
+/// Cheap surrogate of `score` for pre-screening: identical constraints, authority objectives
+/// evaluated with the Moore–Penrose allocation (a lower bound of the Program III.3 value).
+[[nodiscard]] Score surrogate_score(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
+                                    Objective objective, const Constraints& constraints,
+                                    const ScoreOptions& options = {});
+
+/// Independent re-check of a returned configuration, outside any model: validity by
+/// Configuration::create, DOF by the vehicle model's SVD, wake by `wake_violations`, and the
+/// objective recomputed by the allocation library (Program III.3 with Ipopt, `largest_ellipse`)
+/// or the structure library (σ1, σ2) or the vehicle summary (hover power).
+struct Verification {
+  bool valid = false;              ///< Configuration::create accepted it
+  std::string message;             ///< why not valid / not agreeing
+  int dof = 0;
+  int wake_violations = 0;
+  double value = 0.0;              ///< objective recomputed by the allocation / structure code
+  SolveStatus program_status = SolveStatus::kFailure;
+};
+/// Runs the re-check. Never throws for a bad configuration (valid = false with the message).
+[[nodiscard]] Verification verify(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                                  const Constraints& constraints, const ScoreOptions& options = {});
+
+/// A proven reason why no configuration of `n` modules satisfies `constraints`, or empty:
+/// DOF > n (rank M_tt ≤ n), or a minimum authority above the bound Σ_j ‖M_j‖ (u_max − u_min)/2
+/// with ‖M_j‖ ≤ k_th (forces) or k_to + k_th (n − 1) ℓ (torques, ℓ the neighbour distance in m).
+[[nodiscard]] std::string infeasibility_reason(int n, const Constraints& constraints, const ModuleParams& params);
+
+/// The matrix Q of Program III.3 for an authority objective (S_torque, S_thrust or Q_s).
+[[nodiscard]] Matrix6 objective_Q(Objective o, const ScoreOptions& options);
+
+}  // namespace dodeca::optimize

@@ -1,0 +1,89 @@
+#pragma once
+/// @file Heuristic configuration search (beyond the paper): simulated annealing over valid
+/// configurations, multi-threaded, seeded and reproducible.
+///
+/// Moves (each keeps the configuration a connected set of distinct lattice points):
+///  - relocate: a module whose removal keeps the rest connected moves to a free lattice site
+///    adjacent to the rest (with a rotor drawn from the allowed set);
+///  - rotor: one module takes another allowed rotor direction;
+///  - spin: one module's spin is flipped;
+///  - swap: two modules exchange rotor and spin.
+/// Every candidate is scored exactly by `score` (constraints first; Program III.3 by the bracketing
+/// Lawson iteration at `search_tolerance`), the best of each chain is re-scored at the tight
+/// tolerance. Chain t uses the seed `seed + t`; chains run on `threads` std::threads; the result
+/// is the best over chains (ties: lowest chain index). Same seed, threads and iterations ⇒ same
+/// result, provided the time limit is not hit (then `status` is kLimit).
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dodeca/optimize/scoring.hpp"
+
+namespace dodeca::optimize {
+
+/// Progress of a running optimisation (search or MIP), reported from the calling thread or a
+/// worker (the callback must be thread-safe).
+struct Progress {
+  double seconds = 0.0;
+  double incumbent = 0.0;      ///< best objective value found so far (objective units)
+  bool has_incumbent = false;
+  double bound = 0.0;          ///< best proven bound (MIP), or NaN-free 0 with has_bound = false
+  bool has_bound = false;
+  double gap = 0.0;            ///< relative gap |bound − incumbent| / |incumbent| when both exist
+  long long nodes = 0;         ///< MIP nodes, or candidates evaluated by the search
+  std::string phase;           ///< "search", "mip", ...
+};
+using ProgressCallback = std::function<void(const Progress&)>;
+
+/// Options of the simulated-annealing search.
+struct SearchOptions {
+  int modules = 12;
+  Objective objective = Objective::kTorque;
+  Constraints constraints;
+  ScoreOptions score;
+  int threads = 1;
+  unsigned long long seed = 1;
+  /// Annealing iterations per chain (the reproducible budget).
+  long long iterations = 20000;
+  /// Restarts per chain (each restart re-heats from the chain's best; iterations are split).
+  int restarts = 4;
+  /// Initial temperature as a fraction of |merit| of the starting point, and final/initial ratio.
+  double initial_temperature = 0.05;
+  double final_temperature_ratio = 1e-4;
+  /// Relative tolerance of the Lawson scorer inside the chains (the final best is re-scored with
+  /// `score.minimax_tolerance`).
+  double search_tolerance = 1e-6;
+  /// Wall-clock limit in seconds (0: none). Hitting it ends the chains early (status kLimit).
+  double time_limit = 0.0;
+  /// Stop a chain early when the target value is reached (objective units; 0: none).
+  double target = 0.0;
+  /// Starting configuration (optional); otherwise a random valid one is grown.
+  std::optional<std::vector<ModuleSpec>> start;
+  /// Attempts at growing a random valid start before declaring the request infeasible.
+  int start_attempts = 20000;
+  /// Reason the options are invalid, or empty.
+  [[nodiscard]] std::string validate() const;
+};
+
+/// Result of a search.
+struct SearchResult {
+  SolveStatus status = SolveStatus::kInfeasible;  ///< kFeasible (heuristic), kLimit, kInfeasible
+  std::string message;
+  std::vector<ModuleSpec> best;  ///< empty if nothing feasible was found
+  Score score;                   ///< exact score of `best`
+  double seconds = 0.0;
+  long long evaluations = 0;
+  double time_to_best = 0.0;     ///< seconds at which the returned best was first found
+};
+
+/// Runs the search. @throws InputError for invalid options.
+[[nodiscard]] SearchResult search(const SearchOptions& options, const ModuleParams& params = {},
+                                  const ProgressCallback& progress = {});
+
+/// A random connected set of `n` lattice points containing the origin, grown site by site from
+/// the frontier (uniform over frontier sites), restricted to `max_layers` layers if > 0.
+[[nodiscard]] std::vector<LatticePoint> random_animal(int n, unsigned long long seed, int max_layers = 0);
+
+}  // namespace dodeca::optimize

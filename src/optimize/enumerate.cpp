@@ -1,0 +1,117 @@
+#include "dodeca/optimize/enumerate.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <set>
+
+#include "dodeca/geometry/lattice.hpp"
+
+namespace dodeca::optimize {
+
+namespace {
+constexpr int kMaxAnimalSize = 8;
+}
+
+std::vector<LatticePoint> canonical_translation(std::vector<LatticePoint> pts) {
+  if (pts.empty()) return pts;
+  std::sort(pts.begin(), pts.end());
+  const LatticePoint o = pts.front();
+  for (auto& p : pts) p = geometry::operator-(p, o);
+  return pts;
+}
+
+std::vector<LatticePoint> canonical_rotation(const std::vector<LatticePoint>& pts) {
+  std::vector<LatticePoint> best = canonical_translation(pts), cur = pts;
+  for (int r = 1; r < 3; ++r) {
+    for (auto& p : cur) p = geometry::rotate_120_about_z(p);
+    best = std::min(best, canonical_translation(cur));
+  }
+  return best;
+}
+
+std::vector<std::vector<LatticePoint>> lattice_animals(int n, bool modulo_rotation) {
+  if (n < 1 || n > kMaxAnimalSize)
+    throw InputError("lattice_animals: n must be in 1.." + std::to_string(kMaxAnimalSize) + ", got " + std::to_string(n));
+  std::set<std::vector<LatticePoint>> level{{{0, 0, 0}}};
+  for (int k = 1; k < n; ++k) {
+    std::set<std::vector<LatticePoint>> next;
+    for (const auto& a : level) {
+      std::set<LatticePoint> occ(a.begin(), a.end());
+      for (const auto& q : a)
+        for (const auto& d : geometry::neighbour_offsets()) {
+          const LatticePoint s = geometry::operator+(q, d);
+          if (occ.count(s)) continue;
+          std::vector<LatticePoint> b = a;
+          b.push_back(s);
+          next.insert(canonical_translation(std::move(b)));
+        }
+    }
+    level.swap(next);
+  }
+  if (!modulo_rotation) return {level.begin(), level.end()};
+  std::set<std::vector<LatticePoint>> rot;
+  for (const auto& a : level) rot.insert(canonical_rotation(a));
+  return {rot.begin(), rot.end()};
+}
+
+std::string EnumerationOptions::validate() const {
+  if (modules < 1 || modules > kMaxAnimalSize)
+    return "modules: expected 1.." + std::to_string(kMaxAnimalSize) + ", got " + std::to_string(modules);
+  if (positions && static_cast<int>(positions->size()) != modules) return "positions: must list `modules` points";
+  if (max_candidates < 1) return "max_candidates: must be >= 1";
+  if (std::string w = constraints.validate(); !w.empty()) return w;
+  return score.validate();
+}
+
+EnumerationResult enumerate(const EnumerationOptions& o, const ModuleParams& params) {
+  if (std::string why = o.validate(); !why.empty()) throw InputError(why);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::vector<int> allowed = o.constraints.allowed_rotors.empty() ? upward_rotors() : o.constraints.allowed_rotors;
+  std::vector<std::vector<LatticePoint>> animals;
+  if (o.positions) {
+    animals.push_back(*o.positions);
+  } else {
+    animals = lattice_animals(o.modules, o.reduce_rotation);
+  }
+  const int n = o.modules;
+  const double per = std::pow(static_cast<double>(allowed.size()), n) * std::pow(2.0, n - (o.fix_first_spin ? 1 : 0));
+  if (per * static_cast<double>(animals.size()) > static_cast<double>(o.max_candidates))
+    throw InputError("enumerate: " + std::to_string(static_cast<long long>(per * static_cast<double>(animals.size()))) +
+                     " candidates exceed max_candidates = " + std::to_string(o.max_candidates));
+  EnumerationResult res;
+  res.animals = static_cast<long long>(animals.size());
+  Constraints no_wake = o.constraints;
+  no_wake.wake = false;  // checked once per (positions, rotors) below
+  const unsigned spin_count = 1u << n;
+  std::vector<ModuleSpec> m(static_cast<std::size_t>(n));
+  for (const auto& a : animals) {
+    for (int i = 0; i < n; ++i) m[static_cast<std::size_t>(i)].lattice = a[static_cast<std::size_t>(i)];
+    std::vector<std::size_t> digit(static_cast<std::size_t>(n), 0);
+    while (true) {
+      for (int i = 0; i < n; ++i) m[static_cast<std::size_t>(i)].rotor = allowed[digit[static_cast<std::size_t>(i)]];
+      const bool wake_ok = !o.constraints.wake || wake_violations(m, params, o.constraints.wake_disc_radius_m).empty();
+      for (unsigned s = 0; s < spin_count; ++s) {
+        if (o.fix_first_spin && (s & 1u)) continue;
+        ++res.candidates;
+        if (!wake_ok) continue;
+        for (int i = 0; i < n; ++i) m[static_cast<std::size_t>(i)].spin = (s >> i) & 1u ? Spin::kCCW : Spin::kCW;
+        const Score sc = score(m, params, o.objective, no_wake, o.score);
+        if (!sc.feasible) continue;
+        ++res.feasible;
+        if (!res.found || sc.merit > res.score.merit) {
+          res.found = true;
+          res.best = m;
+          res.score = sc;
+        }
+      }
+      int k = 0;
+      while (k < n && ++digit[static_cast<std::size_t>(k)] == allowed.size()) digit[static_cast<std::size_t>(k++)] = 0;
+      if (k == n) break;
+    }
+  }
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace dodeca::optimize

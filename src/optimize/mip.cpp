@@ -1,0 +1,592 @@
+#include "dodeca/optimize/mip.hpp"
+
+#include <CbcModel.hpp>
+#include <CbcCutGenerator.hpp>
+#include <CbcEventHandler.hpp>
+#include <CbcModel.hpp>
+#include <CglCutGenerator.hpp>
+#include <CoinPackedMatrix.hpp>
+#include <CoinPackedVector.hpp>
+#include <OsiAuxInfo.hpp>
+#include <OsiClpSolverInterface.hpp>
+#include <OsiCuts.hpp>
+#include <OsiRowCut.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/tolerances.hpp"
+
+namespace dodeca::optimize {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInf = 1e30;  // Osi's infinity convention (COIN_DBL_MAX is also accepted)
+/// Integrality threshold when decoding a Cbc solution.
+constexpr double kBinaryHalf = 0.5;
+/// Cone violation (relative to u_max − u_min) above which an incumbent is rejected.
+constexpr double kKillViolation = 1e-5;
+/// Seconds between progress reports from the event handler.
+constexpr double kProgressPeriod = 1.0;
+
+/// One rotor/spin option of a site.
+struct Option {
+  int rotor;
+  Spin spin;
+};
+
+/// Column indices of the model.
+struct Layout {
+  int N = 0, K = 0;
+  int n = 0;
+  int fcols = 0;                  ///< number of force columns (3 for 6DOF, 1 for 4DOF)
+  std::vector<int> force_axes;    ///< the force axes in range(H)
+  int b0 = 0, chi0 = 0, w0 = 0, ws0 = 0, d0 = 0, q0 = 0, p0 = 0, flow0 = 0, ubar = 0, r = 0, total = 0;
+  std::vector<std::array<int, 2>> arcs;  ///< directed edges (site, site)
+  int b(int s, int k) const { return b0 + s * K + k; }
+  int chi(int s) const { return chi0 + s; }
+  int w(int s, int k) const { return w0 + s * K + k; }
+  int ws(int s) const { return ws0 + s; }
+  int d(int s, int c) const { return d0 + 3 * s + c; }
+  int q(int s, int k, int c) const { return q0 + (s * K + k) * 3 + c; }
+  int p(int s, int k, int c) const { return p0 + (s * K + k) * fcols + c; }
+  int flow(int a) const { return flow0 + a; }
+};
+
+/// Tangent cuts for the cones ‖d_s‖ ≤ ū − u_min and ‖d_s‖ ≤ u_max − ū (Program V.1).
+class ConeCuts : public CglCutGenerator {
+ public:
+  ConeCuts(const Layout& L, double u_min, double u_max, double tol) : L_(L), u_min_(u_min), u_max_(u_max), tol_(tol) {}
+  void generateCuts(const OsiSolverInterface& si, OsiCuts& cs, const CglTreeInfo = CglTreeInfo()) override {
+    const double* x = si.getColSolution();
+    const double ub = x[L_.ubar];
+    const double scale = u_max_ - u_min_;
+    for (int s = 0; s < L_.N; ++s) {
+      const Vector3 d(x[L_.d(s, 0)], x[L_.d(s, 1)], x[L_.d(s, 2)]);
+      const double nrm = d.norm();
+      if (nrm <= tol_ * scale) continue;
+      const Vector3 g = d / nrm;
+      for (int side = 0; side < 2; ++side) {
+        const double m = side == 0 ? ub - u_min_ : u_max_ - ub;
+        if (nrm <= m + tol_ * scale) continue;
+        // g·d ∓ ū ≤ −u_min | u_max  (tangent plane of the cone at the current point: globally valid)
+        const int idx[4] = {L_.d(s, 0), L_.d(s, 1), L_.d(s, 2), L_.ubar};
+        const double val[4] = {g.x(), g.y(), g.z(), side == 0 ? -1.0 : 1.0};
+        OsiRowCut rc;
+        rc.setRow(4, idx, val);
+        rc.setLb(-kInf);
+        rc.setUb(side == 0 ? -u_min_ : u_max_);
+        rc.setGloballyValid(true);
+        cs.insert(rc);
+        ++added_;
+      }
+    }
+  }
+  CglCutGenerator* clone() const override { return new ConeCuts(*this); }
+  int added() const { return added_; }
+
+ private:
+  Layout L_;
+  double u_min_, u_max_, tol_;
+  int added_ = 0;
+};
+
+/// Largest cone violation of a solution vector (relative to u_max − u_min).
+double cone_violation(const Layout& L, const double* x, double u_min, double u_max) {
+  double worst = 0.0;
+  for (int s = 0; s < L.N; ++s) {
+    const double nrm = Vector3(x[L.d(s, 0)], x[L.d(s, 1)], x[L.d(s, 2)]).norm();
+    const double m = std::min(x[L.ubar] - u_min, u_max - x[L.ubar]);
+    worst = std::max(worst, (nrm - m) / (u_max - u_min));
+  }
+  return worst;
+}
+
+std::vector<ModuleSpec> decode(const Layout& L, const std::vector<LatticePoint>& sites,
+                               const std::vector<Option>& opts, const double* x) {
+  std::vector<ModuleSpec> m;
+  for (int s = 0; s < L.N; ++s) {
+    if (x[L.chi(s)] < kBinaryHalf) continue;
+    int kbest = 0;
+    for (int k = 1; k < L.K; ++k)
+      if (x[L.b(s, k)] > x[L.b(s, kbest)]) kbest = k;
+    m.push_back({sites[static_cast<std::size_t>(s)], opts[static_cast<std::size_t>(kbest)].rotor,
+                 opts[static_cast<std::size_t>(kbest)].spin});
+  }
+  return m;
+}
+
+/// Event handler: rejects incumbents that violate the cones, re-scores accepted ones exactly
+/// outside the model, reports progress.
+class Handler : public CbcEventHandler {
+ public:
+  Handler(const Layout& L, const std::vector<LatticePoint>& sites, const std::vector<Option>& opts,
+          const MipOptions& o, const ModuleParams& params, const ProgressCallback& progress, Clock::time_point t0,
+          MipResult* out)
+      : L_(L), sites_(sites), opts_(opts), o_(o), params_(params), progress_(progress), t0_(t0), out_(out) {}
+  CbcAction event(CbcEvent e) override {
+    const double t = std::chrono::duration<double>(Clock::now() - t0_).count();
+    if (e == beforeSolution1 || e == beforeSolution2) {
+      const double* x = model_->bestSolution();
+      if (x && cone_violation(L_, x, params_.u_min, params_.u_max) > kKillViolation) return killSolution;
+      return noAction;
+    }
+    if (e == solution || e == heuristicSolution) {
+      const double* x = model_->bestSolution();
+      if (x) {
+        const auto m = decode(L_, sites_, opts_, x);
+        Constraints k = o_.constraints;
+        const Score s = score(m, params_, o_.objective, k, o_.score);
+        if (s.feasible && (!out_->found || s.merit > out_->score.merit)) {
+          out_->found = true;
+          out_->best = m;
+          out_->score = s;
+          out_->model_value = x[L_.r];
+        }
+      }
+    }
+    if (progress_ && (t - last_ >= kProgressPeriod || e == solution)) {
+      last_ = t;
+      Progress p;
+      p.seconds = t;
+      p.phase = "mip";
+      p.has_incumbent = out_->found;
+      p.incumbent = out_->score.value;
+      p.bound = -model_->getBestPossibleObjValue();
+      p.has_bound = std::isfinite(p.bound) && std::abs(p.bound) < kInf;
+      if (p.has_incumbent && p.has_bound && p.incumbent > 0.0) p.gap = std::max(0.0, (p.bound - p.incumbent) / p.incumbent);
+      p.nodes = model_->getNodeCount();
+      progress_(p);
+    }
+    return noAction;
+  }
+  CbcEventHandler* clone() const override { return new Handler(*this); }
+
+ private:
+  Layout L_;
+  const std::vector<LatticePoint>& sites_;
+  const std::vector<Option>& opts_;
+  const MipOptions& o_;
+  const ModuleParams& params_;
+  const ProgressCallback& progress_;
+  Clock::time_point t0_;
+  MipResult* out_;
+  double last_ = -1.0;
+};
+
+/// Body-frame rotation matching the lattice map rotate_120_about_z.
+Matrix3 rotation_120() {
+  Matrix3 A, B;
+  const std::array<LatticePoint, 3> q{{{1, 1, 0}, {1, 0, 1}, {0, 1, 1}}};
+  for (int i = 0; i < 3; ++i) {
+    A.col(i) = geometry::lattice_to_body(q[static_cast<std::size_t>(i)]);
+    B.col(i) = geometry::lattice_to_body(geometry::rotate_120_about_z(q[static_cast<std::size_t>(i)]));
+  }
+  return B * A.inverse();
+}
+
+}  // namespace
+
+std::string MipOptions::validate() const {
+  if (objective != Objective::kTorque)
+    return std::string("--method mip: objective '") + to_string(objective) +
+           "' is not in the mixed-integer model (only torque, Program V.1); use --method search";
+  if (constraints.dof != 6 && constraints.dof != 4) return "--method mip: --dof must be 6 or 4 (H fixed), got " + std::to_string(constraints.dof);
+  if (modules < 1) return "--modules: must be >= 1";
+  if (!(time_limit > 0.0)) return "--time-limit: must be > 0";
+  if (threads < 1) return "--threads: must be >= 1";
+  if (!(force_big_m > 0.0)) return "force_big_m: must be > 0";
+  if (initial_cone_directions < 6) return "initial_cone_directions: must be >= 6";
+  if (sites) {
+    if (std::find(sites->begin(), sites->end(), LatticePoint{0, 0, 0}) == sites->end())
+      return "sites: must contain the root (0, 0, 0)";
+    if (fixed_positions && static_cast<int>(sites->size()) != modules)
+      return "sites: with fixed_positions the number of sites must equal --modules";
+  }
+  if (!constraints.min_authority.empty()) return "--method mip: --min-authority is not in the model; use --method search";
+  if (std::string w = constraints.validate(); !w.empty()) return w;
+  return score.validate();
+}
+
+std::vector<LatticePoint> graph_sites(int k) {
+  std::set<LatticePoint> V{{0, 0, 0}};
+  std::vector<LatticePoint> frontier{{0, 0, 0}};
+  for (int i = 0; i < k; ++i) {
+    std::vector<LatticePoint> next;
+    for (const auto& x : frontier)
+      for (const auto& d : geometry::neighbour_offsets()) {
+        const LatticePoint y = geometry::operator+(x, d);
+        if (V.insert(y).second) next.push_back(y);
+      }
+    frontier.swap(next);
+  }
+  return {V.begin(), V.end()};
+}
+
+MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const ProgressCallback& progress) {
+  if (std::string why = o_in.validate(); !why.empty()) throw InputError(why);
+  MipOptions o = o_in;
+  o.constraints.hover = HoverMode::kUniform;
+  const auto t0 = Clock::now();
+  MipResult out;
+  const int n = o.modules;
+  if (n < o.constraints.dof) {
+    out.status = SolveStatus::kInfeasible;
+    out.message = std::to_string(o.constraints.dof) + "DOF needs at least " + std::to_string(o.constraints.dof) +
+                  " modules (rank M_tt <= n), got " + std::to_string(n);
+    return out;
+  }
+  // Sites.
+  std::vector<LatticePoint> sites = o.sites ? *o.sites : graph_sites(o.graph_radius >= 0 ? o.graph_radius : n / 2);
+  // Layers: restrict to layers within ±(L − 1) of the root (the layer-count rows are below).
+  if (o.constraints.max_layers > 0) {
+    std::vector<LatticePoint> kept;
+    for (const auto& s : sites)
+      if (std::abs(geometry::layer_of(s)) < o.constraints.max_layers) kept.push_back(s);
+    sites.swap(kept);
+  }
+  std::sort(sites.begin(), sites.end());
+  if (static_cast<int>(sites.size()) > o.max_sites)
+    throw InputError("--method mip: " + std::to_string(sites.size()) + " sites exceed max_sites = " +
+                     std::to_string(o.max_sites) + " (lower the graph radius)");
+  const int root = static_cast<int>(std::find(sites.begin(), sites.end(), LatticePoint{0, 0, 0}) - sites.begin());
+  // Options (rotor, spin). 4DOF: H = projector on f_z and torques forces vertical rotors.
+  std::vector<int> rotors = o.constraints.allowed_rotors.empty() ? upward_rotors() : o.constraints.allowed_rotors;
+  if (o.constraints.dof == 4) {
+    rotors.erase(std::remove_if(rotors.begin(), rotors.end(), [](int r) { return r != geometry::up_direction(); }),
+                 rotors.end());
+  }
+  if (rotors.empty()) {
+    out.status = SolveStatus::kInfeasible;
+    out.message = "no allowed rotor direction is compatible with the fixed H of " + std::to_string(o.constraints.dof) + "DOF";
+    return out;
+  }
+  std::vector<Option> opts;
+  for (int r : rotors) {
+    opts.push_back({r, Spin::kCW});
+    opts.push_back({r, Spin::kCCW});
+  }
+  Layout L;
+  L.N = static_cast<int>(sites.size());
+  L.K = static_cast<int>(opts.size());
+  L.n = n;
+  L.force_axes = o.constraints.dof == 6 ? std::vector<int>{0, 1, 2} : std::vector<int>{2};
+  L.fcols = static_cast<int>(L.force_axes.size());
+  for (int a = 0; a < L.N; ++a)
+    for (int b = 0; b < L.N; ++b)
+      if (a != b && geometry::are_neighbours(sites[static_cast<std::size_t>(a)], sites[static_cast<std::size_t>(b)]))
+        L.arcs.push_back({a, b});
+  int c = 0;
+  L.b0 = c; c += L.N * L.K;
+  L.chi0 = c; c += L.N;
+  L.w0 = c; c += L.N * L.K;
+  L.ws0 = c; c += L.N;
+  L.d0 = c; c += 3 * L.N;
+  L.q0 = c; c += 3 * L.N * L.K;
+  L.p0 = c; c += L.fcols * L.N * L.K;
+  L.flow0 = c; c += static_cast<int>(L.arcs.size());
+  L.ubar = c++;
+  L.r = c++;
+  L.total = c;
+
+  const double umin = params.u_min, umax = params.u_max;
+  const double Md = (umax - umin) / 2.0;
+  const double Mf = o.force_big_m / params.thrust_coefficient_n;
+  const double kth = params.thrust_coefficient_n, kto = params.torque_coefficient_nm;
+  const double W = n * params.mass_kg * kGravity;
+  const auto& H = geometry::rotor_directions();
+  std::vector<Vector3> xs(static_cast<std::size_t>(L.N));
+  for (int s = 0; s < L.N; ++s) xs[static_cast<std::size_t>(s)] = geometry::lattice_to_body(sites[static_cast<std::size_t>(s)]) * params.inradius_m;
+  // Column a_{s,k} of M_tt(0) (uncentred positions x_s).
+  auto column = [&](int s, int k) {
+    Eigen::Matrix<double, 6, 1> a;
+    const Vector3& eta = H[static_cast<std::size_t>(opts[static_cast<std::size_t>(k)].rotor)].eta;
+    a.head<3>() = kth * eta;
+    a.tail<3>() = kto * spin_sign(opts[static_cast<std::size_t>(k)].spin) * eta + kth * xs[static_cast<std::size_t>(s)].cross(eta);
+    return a;
+  };
+
+  std::vector<double> collb(static_cast<std::size_t>(L.total), 0.0), colub(static_cast<std::size_t>(L.total), kInf),
+      obj(static_cast<std::size_t>(L.total), 0.0);
+  auto bounds = [&](int j, double lo, double hi) {
+    collb[static_cast<std::size_t>(j)] = lo;
+    colub[static_cast<std::size_t>(j)] = hi;
+  };
+  for (int s = 0; s < L.N; ++s) {
+    for (int k = 0; k < L.K; ++k) {
+      bounds(L.b(s, k), 0, 1);
+      bounds(L.w(s, k), 0, umax);
+      for (int cc = 0; cc < 3; ++cc) bounds(L.q(s, k, cc), -Md, Md);
+      for (int cc = 0; cc < L.fcols; ++cc) bounds(L.p(s, k, cc), -Mf, Mf);
+    }
+    bounds(L.chi(s), s == root ? 1 : 0, 1);
+    bounds(L.ws(s), 0, umax);
+    for (int cc = 0; cc < 3; ++cc) bounds(L.d(s, cc), -Md, Md);
+  }
+  if (o.fixed_positions)
+    for (int s = 0; s < L.N; ++s) bounds(L.chi(s), 1, 1);
+  for (std::size_t a = 0; a < L.arcs.size(); ++a) bounds(L.flow(static_cast<int>(a)), 0, n - 1);
+  bounds(L.ubar, umin, umax);
+  bounds(L.r, 0, kInf);
+  obj[static_cast<std::size_t>(L.r)] = -1.0;  // maximise r
+
+  CoinPackedMatrix A(false, 0, 0);
+  std::vector<double> rlb, rub;
+  auto row = [&](const std::vector<std::pair<int, double>>& terms, double lo, double hi) {
+    CoinPackedVector v;
+    std::map<int, double> acc;
+    for (const auto& [j, a] : terms) acc[j] += a;
+    for (const auto& [j, a] : acc)
+      if (a != 0.0) v.insert(j, a);
+    A.appendRow(v);
+    rlb.push_back(lo);
+    rub.push_back(hi);
+  };
+  // Eqs. (32)-(33): one option per placed site; Σ χ = n.
+  for (int s = 0; s < L.N; ++s) {
+    std::vector<std::pair<int, double>> t{{L.chi(s), -1.0}};
+    for (int k = 0; k < L.K; ++k) t.push_back({L.b(s, k), 1.0});
+    row(t, 0, 0);
+  }
+  {
+    std::vector<std::pair<int, double>> t;
+    for (int s = 0; s < L.N; ++s) t.push_back({L.chi(s), 1.0});
+    row(t, n, n);
+  }
+  // Eqs. (35)-(37): flow to the root sink (γ_root = 1).
+  if (!o.fixed_positions || true) {
+    for (int s = 0; s < L.N; ++s) {
+      std::vector<std::pair<int, double>> net{{L.chi(s), -1.0}}, outflow{{L.chi(s), -(n - 1.0)}};
+      for (std::size_t a = 0; a < L.arcs.size(); ++a) {
+        if (L.arcs[a][0] == s) {
+          net.push_back({L.flow(static_cast<int>(a)), 1.0});
+          outflow.push_back({L.flow(static_cast<int>(a)), 1.0});
+        }
+        if (L.arcs[a][1] == s) net.push_back({L.flow(static_cast<int>(a)), -1.0});
+      }
+      row(net, -kInf, s == root ? -static_cast<double>(n) : 0.0);
+      row(outflow, -kInf, 0.0);
+    }
+  }
+  // Eq. (38): wake exclusion.
+  if (o.constraints.wake) {
+    for (int x = 0; x < L.N; ++x)
+      for (int y = 0; y < L.N; ++y) {
+        if (x == y) continue;
+        std::vector<std::pair<int, double>> t{{L.chi(x), 1.0}};
+        for (int k = 0; k < L.K; ++k)
+          if (in_wake(xs[static_cast<std::size_t>(x)], xs[static_cast<std::size_t>(y)],
+                      H[static_cast<std::size_t>(opts[static_cast<std::size_t>(k)].rotor)].eta,
+                      o.constraints.wake_disc_radius_m))
+            t.push_back({L.b(y, k), 1.0});
+        if (t.size() > 1) row(t, -kInf, 1.0);
+      }
+  }
+  // Layer count: ℓ_j ≥ χ_x for x in layer j, Σ ℓ ≤ L (ℓ as extra binaries).
+  std::vector<int> layer_cols;
+  std::vector<std::pair<int, int>> layer_links;
+  if (o.constraints.max_layers > 0) {
+    std::map<int, int> layer_col;
+    for (int s = 0; s < L.N; ++s) {
+      const int l = geometry::layer_of(sites[static_cast<std::size_t>(s)]);
+      if (!layer_col.count(l)) {
+        layer_col[l] = L.total + static_cast<int>(layer_cols.size());
+        layer_cols.push_back(l);
+      }
+    }
+    const int extra = static_cast<int>(layer_cols.size());
+    for (int e = 0; e < extra; ++e) {
+      collb.push_back(0);
+      colub.push_back(1);
+      obj.push_back(0);
+    }
+    A.setDimensions(static_cast<int>(rlb.size()), L.total + extra);
+    for (int s = 0; s < L.N; ++s)
+      row({{L.chi(s), 1.0}, {layer_col[geometry::layer_of(sites[static_cast<std::size_t>(s)])], -1.0}}, -kInf, 0.0);
+    std::vector<std::pair<int, double>> t;
+    for (const auto& [l, col] : layer_col) t.push_back({col, 1.0});
+    row(t, -kInf, o.constraints.max_layers);
+  }
+  const int ncols = static_cast<int>(collb.size());
+  A.setDimensions(static_cast<int>(rlb.size()), ncols);
+  // Hover with a uniform input ū: w_{s,k} = ū b_{s,k} by big-M, aggregated per site.
+  for (int s = 0; s < L.N; ++s) {
+    std::vector<std::pair<int, double>> agg{{L.ws(s), -1.0}};
+    for (int k = 0; k < L.K; ++k) {
+      agg.push_back({L.w(s, k), 1.0});
+      row({{L.w(s, k), 1.0}, {L.b(s, k), -umax}}, -kInf, 0.0);
+    }
+    row(agg, 0, 0);
+    row({{L.ws(s), 1.0}, {L.ubar, -1.0}}, -kInf, 0.0);
+    row({{L.ws(s), 1.0}, {L.ubar, -1.0}, {L.chi(s), -umax}}, -umax, kInf);
+    row({{L.ws(s), 1.0}, {L.chi(s), -umax}}, -kInf, 0.0);
+  }
+  for (int i = 0; i < 6; ++i) {
+    std::vector<std::pair<int, double>> t;
+    for (int s = 0; s < L.N; ++s)
+      for (int k = 0; k < L.K; ++k) t.push_back({L.w(s, k), column(s, k)(i)});
+    // Torque about the centre: + z × (0, 0, W) with z = −(1/n) Σ x_s χ_s: (W z_y, −W z_x, 0).
+    if (i == 3)
+      for (int s = 0; s < L.N; ++s) t.push_back({L.chi(s), -W / n * xs[static_cast<std::size_t>(s)].y()});
+    if (i == 4)
+      for (int s = 0; s < L.N; ++s) t.push_back({L.chi(s), W / n * xs[static_cast<std::size_t>(s)].x()});
+    const double rhs = i == 2 ? W : 0.0;
+    row(t, rhs, rhs);
+  }
+  // Scaled torque columns D = r C_τ (Fact V.2): Σ_k q_{s,k} = d_s, |q_{s,k}| ≤ M_d b_{s,k},
+  // M_tt(0) D = r E_τ.
+  for (int s = 0; s < L.N; ++s)
+    for (int cc = 0; cc < 3; ++cc) {
+      std::vector<std::pair<int, double>> t{{L.d(s, cc), -1.0}};
+      for (int k = 0; k < L.K; ++k) {
+        t.push_back({L.q(s, k, cc), 1.0});
+        row({{L.q(s, k, cc), 1.0}, {L.b(s, k), -Md}}, -kInf, 0.0);
+        row({{L.q(s, k, cc), 1.0}, {L.b(s, k), Md}}, 0.0, kInf);
+      }
+      row(t, 0, 0);
+    }
+  for (int cc = 0; cc < 3; ++cc)
+    for (int i = 0; i < 6; ++i) {
+      if (o.constraints.dof == 4 && (i == 0 || i == 1)) continue;  // rows outside range(H) vanish
+      std::vector<std::pair<int, double>> t;
+      for (int s = 0; s < L.N; ++s)
+        for (int k = 0; k < L.K; ++k) t.push_back({L.q(s, k, cc), column(s, k)(i)});
+      if (i == 3 + cc) t.push_back({L.r, -1.0});
+      row(t, 0, 0);
+    }
+  // Force columns C_f: M_th C_f = E_f, M_to(0) C_f = −[z]× E_f = −(1/n) Σ (e_c × x_s) χ_s · (−1).
+  for (int f = 0; f < L.fcols; ++f) {
+    const int axis = L.force_axes[static_cast<std::size_t>(f)];
+    Vector3 e = Vector3::Zero();
+    e(axis) = 1.0;
+    for (int s = 0; s < L.N; ++s)
+      for (int k = 0; k < L.K; ++k) {
+        row({{L.p(s, k, f), 1.0}, {L.b(s, k), -Mf}}, -kInf, 0.0);
+        row({{L.p(s, k, f), 1.0}, {L.b(s, k), Mf}}, 0.0, kInf);
+      }
+    for (int i = 0; i < 6; ++i) {
+      if (o.constraints.dof == 4 && (i == 0 || i == 1)) continue;
+      std::vector<std::pair<int, double>> t;
+      for (int s = 0; s < L.N; ++s)
+        for (int k = 0; k < L.K; ++k) t.push_back({L.p(s, k, f), column(s, k)(i)});
+      if (i >= 3)
+        for (int s = 0; s < L.N; ++s) t.push_back({L.chi(s), e.cross(xs[static_cast<std::size_t>(s)])(i - 3) / n});
+      const double rhs = i == axis ? 1.0 : 0.0;
+      row(t, rhs, rhs);
+    }
+  }
+  // Initial outer approximation of the cones: g·d_s ≤ ū − u_min and g·d_s ≤ u_max − ū.
+  std::vector<Vector3> dirs;
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b)
+      for (int cz = -1; cz <= 1; ++cz)
+        if (a || b || cz) dirs.push_back(Vector3(a, b, cz).normalized());
+  dirs.resize(std::min<std::size_t>(dirs.size(), static_cast<std::size_t>(std::max(6, o.initial_cone_directions))));
+  for (int s = 0; s < L.N; ++s)
+    for (const auto& g : dirs) {
+      row({{L.d(s, 0), g.x()}, {L.d(s, 1), g.y()}, {L.d(s, 2), g.z()}, {L.ubar, -1.0}}, -kInf, -umin);
+      row({{L.d(s, 0), g.x()}, {L.d(s, 1), g.y()}, {L.d(s, 2), g.z()}, {L.ubar, 1.0}}, -kInf, umax);
+    }
+  // Symmetry breaking for the 120° rotation about z, when the model is invariant under it.
+  if (o.symmetry_breaking) {
+    std::set<LatticePoint> V(sites.begin(), sites.end());
+    bool inv = true;
+    for (const auto& s : sites) inv = inv && V.count(geometry::rotate_120_about_z(s));
+    const Matrix3 R = rotation_120();
+    std::set<int> rs(rotors.begin(), rotors.end());
+    for (int r : rotors) inv = inv && rs.count(geometry::nearest_direction(R * H[static_cast<std::size_t>(r)].eta));
+    if (inv) {
+      std::vector<std::pair<int, double>> t1, t2;
+      for (int s = 0; s < L.N; ++s) {
+        const auto& q = sites[static_cast<std::size_t>(s)];
+        t1.push_back({L.chi(s), static_cast<double>(q[0] - q[1])});
+        t2.push_back({L.chi(s), static_cast<double>(q[0] - q[2])});
+      }
+      row(t1, 0, kInf);
+      row(t2, 0, kInf);
+    }
+  }
+
+  OsiClpSolverInterface solver;
+  solver.loadProblem(A, collb.data(), colub.data(), obj.data(), rlb.data(), rub.data());
+  for (int s = 0; s < L.N; ++s)
+    for (int k = 0; k < L.K; ++k) solver.setInteger(L.b(s, k));
+  for (int j = L.total; j < ncols; ++j) solver.setInteger(j);
+  solver.messageHandler()->setLogLevel(0);
+  out.sites = L.N;
+  out.rows = solver.getNumRows();
+  out.columns = solver.getNumCols();
+
+  CbcModel model(solver);
+  model.setLogLevel(0);
+  model.messageHandler()->setLogLevel(0);
+  model.solver()->messageHandler()->setLogLevel(0);
+  OsiBabSolver characteristics;
+  characteristics.setSolverType(4);  // "normal solver but cuts are needed for integral solution"
+  model.passInSolverCharacteristics(&characteristics);
+  ConeCuts cuts(L, umin, umax, o.cone_violation);
+  model.addCutGenerator(&cuts, 1, "cone tangents", true, true);
+  model.cutGenerator(0)->setMustCallAgain(true);
+  model.setMaximumSeconds(std::max(0.0, o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count()));
+  model.setAllowableFractionGap(1e-7);
+  model.setAllowableGap(1e-9);
+  if (o.threads > 1) model.setNumberThreads(o.threads);
+  Handler handler(L, sites, opts, o, params, progress, t0, &out);
+  model.passInEventHandler(&handler);
+  model.branchAndBound();
+
+  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  out.nodes = model.getNodeCount();
+  const auto* gen = dynamic_cast<const ConeCuts*>(model.cutGenerator(0)->generator());
+  out.cuts_added = gen ? gen->added() : cuts.added();
+  const double* best = model.bestSolution();
+  if (best) {
+    const auto m = decode(L, sites, opts, best);
+    const Score s = score(m, params, o.objective, o.constraints, o.score);
+    if (s.feasible && (!out.found || s.merit > out.score.merit)) {
+      out.found = true;
+      out.best = m;
+      out.score = s;
+      out.model_value = best[L.r];
+    }
+  }
+  const double bound = -model.getBestPossibleObjValue();
+  const bool proven = model.isProvenOptimal();
+  if (model.isProvenInfeasible() || (proven && !best)) {
+    out.status = SolveStatus::kInfeasible;
+    out.message = "the model is infeasible: no configuration satisfies the constraints";
+    out.bound = 0.0;
+    return out;
+  }
+  if (!out.found) {
+    out.status = model.isSecondsLimitReached() ? SolveStatus::kLimit : SolveStatus::kFailure;
+    out.message = model.isSecondsLimitReached() ? "time limit reached before any configuration was found"
+                                                : "Cbc stopped without a configuration";
+    out.bound = std::isfinite(bound) && std::abs(bound) < kInf ? bound : 0.0;
+    return out;
+  }
+  out.bound = proven ? std::max(bound, out.model_value) : bound;
+  if (!(std::isfinite(out.bound) && std::abs(out.bound) < kInf)) out.bound = out.model_value;
+  out.bound = std::max(out.bound, out.score.value);
+  out.gap = out.score.value > 0.0 ? (out.bound - out.score.value) / out.score.value : 0.0;
+  if (proven && out.gap <= o.score.minimax_tolerance + 1e-6) {
+    out.status = SolveStatus::kOptimal;
+    out.message = "optimal (Cbc proved the outer approximation's optimum; the exact value agrees)";
+  } else if (proven) {
+    out.status = SolveStatus::kFeasible;
+    out.message = "Cbc finished; the exact value of its incumbent is below the model bound by the gap";
+  } else {
+    out.status = SolveStatus::kLimit;
+    out.message = "time limit reached: best configuration found, gap to the bound reported";
+  }
+  return out;
+}
+
+}  // namespace dodeca::optimize

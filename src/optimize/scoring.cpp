@@ -1,0 +1,466 @@
+#include "dodeca/optimize/scoring.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#include "dodeca/allocation/programs.hpp"
+#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/structure/indicators.hpp"
+#include "dodeca/tolerances.hpp"
+
+namespace dodeca::optimize {
+
+namespace {
+constexpr std::array<const char*, 6> kObjectiveNames{"torque", "thrust", "ellipse", "sigma1", "sigma2", "power"};
+/// Floor of the Lawson weights relative to the largest (keeps V⁻¹ finite).
+constexpr double kWeightFloor = 1e-14;
+/// Exponent of the hover power model P ∝ u^{3/2} (Section III.B.3).
+constexpr double kPowerExponent = 1.5;
+/// Violation of a candidate that is not a connected set of distinct lattice points.
+constexpr double kInvalidViolation = 1e6;
+
+Score infeasible(std::string why, int dof = 0) {
+  Score s;
+  s.feasible = false;
+  s.reason = std::move(why);
+  s.dof = dof;
+  return s;
+}
+
+/// Structural validity of a candidate: reason or empty.
+std::string check_candidate(const std::vector<ModuleSpec>& m, const Constraints& c) {
+  if (m.empty()) return "no modules";
+  std::set<LatticePoint> seen;
+  std::vector<LatticePoint> pts;
+  pts.reserve(m.size());
+  const auto& allowed = c.allowed_rotors.empty() ? upward_rotors() : c.allowed_rotors;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    if (!geometry::is_lattice_point(m[i].lattice)) return "module " + std::to_string(i) + ": odd lattice parity";
+    if (!seen.insert(m[i].lattice).second) return "module " + std::to_string(i) + ": duplicate position";
+    if (std::find(allowed.begin(), allowed.end(), m[i].rotor) == allowed.end())
+      return "module " + std::to_string(i) + ": rotor " + std::to_string(m[i].rotor) + " not allowed";
+    pts.push_back(m[i].lattice);
+  }
+  if (connected_components(pts).size() != 1) return "disconnected";
+  if (c.max_layers > 0) {
+    std::set<int> layers;
+    for (const auto& p : pts) layers.insert(geometry::layer_of(p));
+    if (static_cast<int>(layers.size()) > c.max_layers)
+      return std::to_string(layers.size()) + " layers > --layers " + std::to_string(c.max_layers);
+  }
+  return {};
+}
+
+bool subspace_in_range(const allocation::PreparedProblem& p, const Matrix6& S) {
+  return ((Matrix6::Identity() - p.H) * S).norm() <= allocation::kSubspaceInRange * S.norm();
+}
+
+/// Shared part of score / surrogate_score up to the prepared problem. Returns false with `out` set
+/// when the candidate fails a constraint.
+bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& params, const Constraints& constraints,
+                   allocation::PreparedProblem& prepared, Score& out) {
+  if (std::string why = check_candidate(modules, constraints); !why.empty()) {
+    out = infeasible(why);
+    return false;
+  }
+  if (constraints.wake) {
+    const auto v = wake_violations(modules, params, constraints.wake_disc_radius_m);
+    if (!v.empty()) {
+      out = infeasible("module " + std::to_string(v.front()[0]) + " is in the wake of module " +
+                       std::to_string(v.front()[1]));
+      return false;
+    }
+  }
+  allocation::AllocationProblem ap;
+  ap.M_tt = candidate_actuation(modules, params);
+  ap.t_h = Wrench::Zero();
+  ap.t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
+  ap.u_min = params.u_min;
+  ap.u_max = params.u_max;
+  if (constraints.hover == HoverMode::kUniform) {
+    const double vertical = ap.M_tt.row(kFz).sum();
+    if (!(vertical > 0.0)) {
+      out = infeasible("cannot hover: no upward thrust");
+      return false;
+    }
+    const VectorX u = VectorX::Constant(ap.M_tt.cols(), ap.t_h(kFz) / vertical);
+    const double res = (ap.M_tt * u - ap.t_h).norm();
+    if (res > tol::kLpFeasibility * std::max(ap.t_h.norm(), 1.0)) {
+      out = infeasible("no uniform hover input: residual of M_tt(u*1) = t^h is " + std::to_string(res) + " N");
+      return false;
+    }
+    ap.u_h = u;
+  }
+  try {
+    prepared = allocation::prepare(ap);
+  } catch (const InfeasibleError& e) {
+    out = infeasible(std::string("cannot hover: ") + e.what());
+    return false;
+  } catch (const InputError& e) {  // a uniform u^h outside the input box
+    out = infeasible(std::string("cannot hover: ") + e.what());
+    return false;
+  }
+  if (prepared.rank != constraints.dof) {
+    out = infeasible("DOF " + std::to_string(prepared.rank) + " != " + std::to_string(constraints.dof), prepared.rank);
+    return false;
+  }
+  if (!constraints.min_authority.empty()) {
+    const AllocationMatrix C = allocation::pseudo_inverse(prepared.M_tt);
+    for (const auto& ma : constraints.min_authority) {
+      const double r = allocation::ball_radius(prepared, C, allocation::subspace_projector(ma.axis));
+      if (r < ma.value) {
+        std::ostringstream s;
+        s << "authority " << allocation::subspace_names()[static_cast<std::size_t>(ma.axis)] << " = " << r << " < "
+          << ma.value;
+        out = infeasible(s.str(), prepared.rank);
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+Score finish(Objective o, double value, double upper, int dof, bool exact) {
+  Score s;
+  s.feasible = true;
+  s.value = value;
+  s.merit = is_maximised(o) ? value : -value;
+  s.upper = upper;
+  s.dof = dof;
+  s.exact = exact;
+  return s;
+}
+
+Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+               const Constraints& constraints, const ScoreOptions& options, bool surrogate) {
+  if (std::string why = constraints.validate(); !why.empty()) throw InputError(why);
+  if (std::string why = options.validate(); !why.empty()) throw InputError(why);
+  allocation::PreparedProblem p;
+  Score out;
+  if (!common_checks(modules, params, constraints, p, out)) return out;
+  switch (objective) {
+    case Objective::kTorque:
+    case Objective::kThrust:
+    case Objective::kEllipse: {
+      const Matrix6 Q = objective_Q(objective, options);
+      if (objective != Objective::kEllipse && !subspace_in_range(p, Q))
+        return infeasible(std::string(to_string(objective)) + " subspace not in range(M_tt)", p.rank);
+      if (surrogate) {
+        const double r = allocation::ellipse_radius(p, allocation::pseudo_inverse(p.M_tt), Q);
+        return finish(objective, r, 0.0, p.rank, false);
+      }
+      const MinimaxResult m = minimax_ellipse(p, Q, options);
+      return finish(objective, m.radius, m.upper, p.rank, m.converged);
+    }
+    case Objective::kPower: {
+      double P = 0.0;
+      for (Eigen::Index j = 0; j < p.u_h.size(); ++j) P += std::pow(std::max(p.u_h(j), 0.0), kPowerExponent);
+      return finish(objective, P, P, p.rank, true);
+    }
+    case Objective::kSigma1:
+    case Objective::kSigma2: {
+      const Configuration c = Configuration::create("candidate", modules, params);
+      structure::StructureOptions so;
+      so.companions = false;
+      const structure::StructureResult r = structure::analyze_structure(c, so);
+      if (r.status != SolveStatus::kOptimal) return infeasible("structure: " + r.message, p.rank);
+      const double v = objective == Objective::kSigma1 ? r.sigma1 : r.sigma2;
+      return finish(objective, v, v, p.rank, true);
+    }
+  }
+  return infeasible("unknown objective");
+}
+
+}  // namespace
+
+const char* to_string(Objective o) noexcept { return kObjectiveNames[static_cast<std::size_t>(o)]; }
+
+Objective objective_from_string(const std::string& name) {
+  for (std::size_t i = 0; i < kObjectiveNames.size(); ++i)
+    if (name == kObjectiveNames[i]) return static_cast<Objective>(i);
+  throw InputError("--objective: unknown objective '" + name +
+                   "' (expected torque, thrust, ellipse, sigma1, sigma2 or power)");
+}
+
+bool is_maximised(Objective o) noexcept {
+  return o == Objective::kTorque || o == Objective::kThrust || o == Objective::kEllipse;
+}
+
+const std::vector<int>& upward_rotors() {
+  static const std::vector<int> up = [] {
+    std::vector<int> v;
+    for (const auto& d : geometry::rotor_directions())
+      if (d.eta.z() > tol::kGeometry) v.push_back(d.index);
+    return v;
+  }();
+  return up;
+}
+
+std::string Constraints::validate() const {
+  if (dof < 4 || dof > 6) return "--dof: expected 4, 5 or 6, got " + std::to_string(dof);
+  if (max_layers < 0) return "--layers: must be >= 1, got " + std::to_string(max_layers);
+  if (!(wake_disc_radius_m > 0.0) || !std::isfinite(wake_disc_radius_m))
+    return "wake_disc_radius_m: must be finite and > 0";
+  for (const auto& a : min_authority)
+    if (!std::isfinite(a.value) || a.value < 0.0)
+      return std::string("--min-authority ") + allocation::subspace_names()[static_cast<std::size_t>(a.axis)] +
+             ": must be finite and >= 0";
+  for (int r : allowed_rotors)
+    if (r < 0 || r >= geometry::kNumDirections) return "allowed_rotors: index " + std::to_string(r) + " not in H";
+  return {};
+}
+
+std::string ScoreOptions::validate() const {
+  if (!(ellipse_s > 0.0) || !std::isfinite(ellipse_s)) return "--s: must be finite and > 0";
+  if (!(minimax_tolerance > 0.0)) return "minimax_tolerance: must be > 0";
+  if (minimax_max_iterations < 1) return "minimax_max_iterations: must be >= 1";
+  return {};
+}
+
+Matrix6 objective_Q(Objective o, const ScoreOptions& options) {
+  switch (o) {
+    case Objective::kTorque: return allocation::subspace_projector(allocation::Subspace::kTorque3d);
+    case Objective::kThrust: return allocation::subspace_projector(allocation::Subspace::kThrust3d);
+    case Objective::kEllipse: return allocation::ellipse_Qs(options.ellipse_s);
+    default: throw InputError(std::string("objective ") + to_string(o) + " has no ellipse matrix Q");
+  }
+}
+
+MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix6& Q, const ScoreOptions& options) {
+  // Program III.3 in the reduced form of programs.hpp: C = D Kᵀ, P D = I_r, cone j:
+  // √(d_j W d_jᵀ) ≤ margin_j s. Lawson weights v_j; e_j = √(d_j W d_jᵀ) / margin_j.
+  const Matrix6 Qp = allocation::psd_pseudo_inverse(Q, "Q");
+  const int n = p.n(), r = p.rank;
+  const MatrixX P = p.K.transpose() * p.M_tt;  // r × n, full row rank
+  const MatrixX W = p.K.transpose() * Qp * p.K;  // r × r PSD
+  VectorX v = VectorX::Constant(n, 1.0 / n);
+  MinimaxResult best;
+  best.radius = 0.0;
+  best.upper = std::numeric_limits<double>::infinity();
+  double lower_s = 0.0;
+  MatrixX D(n, r);
+  VectorX e(n);
+  // Minimum-norm correction onto P D = I_r: D += Pᵀ (P Pᵀ)⁻¹ (I − P D).
+  const MatrixX PPt_inv_P = (P * P.transpose()).ldlt().solve(P);
+  for (int it = 0; it < options.minimax_max_iterations; ++it) {
+    // D = V⁻¹ Pᵀ (P V⁻¹ Pᵀ)⁻¹ with V = diag(v_j / margin_j²), computed stably as
+    // D = V^{-1/2} P̃⁺ with P̃ = P V^{-1/2} (QR of P̃ᵀ), then corrected onto P D = I_r.
+    VectorX sq(n);
+    for (int j = 0; j < n; ++j) sq(j) = p.margin(j) / std::sqrt(v(j));
+    const MatrixX Pt = (P * sq.asDiagonal()).transpose();  // n × r
+    const Eigen::HouseholderQR<MatrixX> qr(Pt);
+    const MatrixX Qthin = qr.householderQ() * MatrixX::Identity(n, r);
+    const MatrixX Rr = qr.matrixQR().topRows(r).triangularView<Eigen::Upper>();
+    // P̃⁺ = Q R⁻ᵀ
+    const MatrixX Dt = Rr.triangularView<Eigen::Upper>().solve(Qthin.transpose()).transpose();
+    D = sq.asDiagonal() * Dt;
+    D += PPt_inv_P.transpose() * (MatrixX::Identity(r, r) - P * D);
+    double sum = 0.0, emax = 0.0;
+    for (int j = 0; j < n; ++j) {
+      const double q = D.row(j) * W * D.row(j).transpose();
+      e(j) = std::sqrt(std::max(q, 0.0)) / p.margin(j);
+      sum += v(j) * e(j) * e(j);
+      emax = std::max(emax, e(j));
+    }
+    lower_s = std::max(lower_s, std::sqrt(sum));  // lower bound on s* (any weights)
+    ++best.iterations;
+    if (emax > 0.0 && 1.0 / emax > best.radius) {
+      best.radius = 1.0 / emax;
+      best.C = D * p.K.transpose();
+    }
+    if (lower_s > 0.0) best.upper = 1.0 / lower_s;
+    if (emax == 0.0) {  // W = 0 on range: unbounded ellipse
+      best.radius = std::numeric_limits<double>::infinity();
+      best.C = D * p.K.transpose();
+      best.converged = true;
+      break;
+    }
+    if (n == r || best.upper - best.radius <= options.minimax_tolerance * best.upper) {
+      best.converged = true;
+      if (n == r) best.upper = best.radius;
+      break;
+    }
+    // Lawson update v_j ← v_j e_j / Σ v_k e_k, floored.
+    double tot = 0.0;
+    for (int j = 0; j < n; ++j) {
+      v(j) *= e(j);
+      tot += v(j);
+    }
+    const double vmax = v.maxCoeff() / tot;
+    for (int j = 0; j < n; ++j) v(j) = std::max(v(j) / tot, kWeightFloor * vmax);
+  }
+  return best;
+}
+
+bool in_wake(const Vector3& p_x_m, const Vector3& p_y_m, const Vector3& eta_y, double R) {
+  const Vector3 d = p_x_m - p_y_m;
+  const double a = -d.dot(eta_y);                       // distance downstream along −η
+  const double rho = (d + a * eta_y).norm();            // distance from the cylinder axis
+  const double lateral = std::max(0.0, rho - R);
+  const double dist = a >= 0.0 ? lateral : std::hypot(a, lateral);
+  return dist < R;
+}
+
+std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
+                                                double R) {
+  std::vector<std::array<int, 2>> out;
+  const auto& H = geometry::rotor_directions();
+  const int n = static_cast<int>(modules.size());
+  std::vector<Vector3> p(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) p[static_cast<std::size_t>(i)] = geometry::lattice_to_body(modules[static_cast<std::size_t>(i)].lattice) * params.inradius_m;
+  for (int x = 0; x < n; ++x)
+    for (int y = 0; y < n; ++y)
+      if (x != y && in_wake(p[static_cast<std::size_t>(x)], p[static_cast<std::size_t>(y)],
+                            H[static_cast<std::size_t>(modules[static_cast<std::size_t>(y)].rotor)].eta, R))
+        out.push_back({x, y});
+  return out;
+}
+
+ActuationMatrix candidate_actuation(const std::vector<ModuleSpec>& modules, const ModuleParams& params) {
+  const int n = static_cast<int>(modules.size());
+  const auto& H = geometry::rotor_directions();
+  Vector3 c = Vector3::Zero();
+  std::vector<Vector3> p(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    p[static_cast<std::size_t>(i)] = geometry::lattice_to_body(modules[static_cast<std::size_t>(i)].lattice);
+    c += p[static_cast<std::size_t>(i)];
+  }
+  c /= std::max(n, 1);
+  ActuationMatrix M(6, n);
+  for (int i = 0; i < n; ++i) {
+    const auto& m = modules[static_cast<std::size_t>(i)];
+    const Vector3& eta = H[static_cast<std::size_t>(m.rotor)].eta;
+    const Vector3 pm = (p[static_cast<std::size_t>(i)] - c) * params.inradius_m;
+    M.col(i).head<3>() = params.thrust_coefficient_n * eta;
+    M.col(i).tail<3>() = params.torque_coefficient_nm * spin_sign(m.spin) * eta + params.thrust_coefficient_n * pm.cross(eta);
+  }
+  return M;
+}
+
+Verification verify(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                    const Constraints& constraints, const ScoreOptions& options) {
+  Verification v;
+  std::optional<Configuration> c;
+  try {
+    c = Configuration::create("verify", modules, params);
+  } catch (const InputError& e) {
+    v.message = e.what();
+    return v;
+  }
+  v.valid = true;
+  const ActuationMatrix M = actuation_matrix(*c);
+  v.dof = degrees_of_freedom(M);
+  v.wake_violations = static_cast<int>(wake_violations(modules, params, constraints.wake_disc_radius_m).size());
+  try {
+    switch (objective) {
+      case Objective::kTorque:
+      case Objective::kThrust:
+      case Objective::kEllipse: {
+        std::optional<VectorX> uh;
+        if (constraints.hover == HoverMode::kUniform) {
+          uh = VectorX::Constant(c->size(), hover_wrench(*c)(kFz) / M.row(kFz).sum());
+        }
+        const auto p = allocation::prepare(allocation::make_problem(*c, uh));
+        const allocation::ProgramResult r = allocation::largest_ellipse(p, objective_Q(objective, options));
+        v.program_status = r.status;
+        v.value = r.radius;
+        if (r.status != SolveStatus::kOptimal) v.message = "Program III.3: " + r.solver_status;
+        break;
+      }
+      case Objective::kPower: {
+        const VehicleSummary s = summarize(*c);
+        v.value = 0.0;
+        for (Eigen::Index j = 0; j < s.hover_input_pinv.size(); ++j)
+          v.value += std::pow(std::max(s.hover_input_pinv(j), 0.0), kPowerExponent);
+        v.program_status = SolveStatus::kOptimal;
+        break;
+      }
+      case Objective::kSigma1:
+      case Objective::kSigma2: {
+        const structure::StructureResult r = structure::analyze_structure(*c);
+        v.program_status = r.status;
+        v.value = objective == Objective::kSigma1 ? r.sigma1 : r.sigma2;
+        if (r.status != SolveStatus::kOptimal) v.message = "structure: " + r.message;
+        break;
+      }
+    }
+  } catch (const std::exception& e) {
+    v.message = e.what();
+    v.program_status = SolveStatus::kInfeasible;
+  }
+  return v;
+}
+
+double violation_measure(const std::vector<ModuleSpec>& modules, const ModuleParams& params, const Constraints& c) {
+  Constraints free = c;
+  free.max_layers = 0;
+  if (!check_candidate(modules, free).empty()) return kInvalidViolation;
+  double v = 0.0;
+  if (c.wake) v += static_cast<double>(wake_violations(modules, params, c.wake_disc_radius_m).size());
+  if (c.max_layers > 0) {
+    std::set<int> layers;
+    for (const auto& m : modules) layers.insert(geometry::layer_of(m.lattice));
+    v += std::max(0, static_cast<int>(layers.size()) - c.max_layers);
+  }
+  allocation::AllocationProblem ap;
+  ap.M_tt = candidate_actuation(modules, params);
+  ap.t_h = Wrench::Zero();
+  ap.t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
+  ap.u_min = params.u_min;
+  ap.u_max = params.u_max;
+  const int rank = degrees_of_freedom(ap.M_tt);
+  v += 2.0 * std::abs(rank - c.dof);
+  try {
+    const auto p = allocation::prepare(ap);
+    if (!c.min_authority.empty()) {
+      const AllocationMatrix C = allocation::pseudo_inverse(p.M_tt);
+      for (const auto& ma : c.min_authority) {
+        const double r = allocation::ball_radius(p, C, allocation::subspace_projector(ma.axis));
+        if (r < ma.value && ma.value > 0.0) v += (ma.value - r) / ma.value;
+      }
+    }
+  } catch (const std::exception&) {
+    v += 3.0;
+  }
+  return v;
+}
+
+std::string infeasibility_reason(int n, const Constraints& c, const ModuleParams& p) {
+  if (n < c.dof)
+    return std::to_string(c.dof) + "DOF needs at least " + std::to_string(c.dof) + " modules (rank M_tt <= n), got " +
+           std::to_string(n);
+  const double half = (p.u_max - p.u_min) / 2.0;
+  const double arm = (n - 1) * geometry::kNeighbourDistance * p.inradius_m;
+  for (const auto& m : c.min_authority) {
+    const int a = static_cast<int>(m.axis);
+    const bool force = m.axis == allocation::Subspace::kThrust3d || (a >= static_cast<int>(allocation::Subspace::kFx) &&
+                                                                      a <= static_cast<int>(allocation::Subspace::kFz));
+    const double col = force ? p.thrust_coefficient_n : p.torque_coefficient_nm + p.thrust_coefficient_n * arm;
+    const double bound = n * col * half;
+    if (m.value > bound) {
+      std::ostringstream s;
+      s << "minimum authority " << allocation::subspace_names()[static_cast<std::size_t>(a)] << " = " << m.value
+        << " exceeds " << bound << ", the largest any " << n << "-module vehicle can reach";
+      return s.str();
+    }
+  }
+  return {};
+}
+
+Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+            const Constraints& constraints, const ScoreOptions& options) {
+  return evaluate(modules, params, objective, constraints, options, false);
+}
+
+Score surrogate_score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                      const Constraints& constraints, const ScoreOptions& options) {
+  return evaluate(modules, params, objective, constraints, options, true);
+}
+
+}  // namespace dodeca::optimize

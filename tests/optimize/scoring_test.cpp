@@ -1,0 +1,152 @@
+// Candidate scoring (Section V objectives) against independent routes: the vehicle model, the
+// allocation library's Program III.3 (Ipopt), closed forms, and invariances.
+
+#include <gtest/gtest.h>
+
+#include "dodeca/allocation/programs.hpp"
+#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/scoring.hpp"
+
+namespace dodeca::optimize {
+namespace {
+
+// Agreement of two solvers of Program III.3 (Ipopt at tol 1e-10 on the scaled NLP; Lawson
+// bracket at 1e-10): relative 1e-6 leaves room for Ipopt's final correction step.
+constexpr double kProgramAgreement = 1e-6;
+
+Constraints any_constraints(int dof) {
+  Constraints c;
+  c.dof = dof;
+  c.wake = false;
+  std::vector<int> all;
+  for (int i = 0; i < geometry::kNumDirections; ++i) all.push_back(i);
+  c.allowed_rotors = all;
+  return c;
+}
+
+TEST(Scoring, CandidateActuationEqualsVehicleModel) {
+  for (const char* name : {"omni-12", "tetra-quad", "hexarotor-6dof", "tetra-deca"}) {
+    const Configuration c = builtin(name);
+    const ActuationMatrix M = candidate_actuation(c.modules(), c.params());
+    EXPECT_LT((M - actuation_matrix(c)).cwiseAbs().maxCoeff(), 1e-12) << name;
+  }
+}
+
+TEST(Scoring, LawsonMatchesIpoptProgramIII3) {
+  for (const char* name : {"omni-12", "tetra-deca", "hexarotor-6dof", "array-4x4"}) {
+    const Configuration c = builtin(name);
+    const auto p = allocation::prepare(allocation::make_problem(c));
+    for (Objective o : {Objective::kTorque, Objective::kEllipse}) {
+      const Matrix6 Q = objective_Q(o, {});
+      const MinimaxResult m = minimax_ellipse(p, Q);
+      const allocation::ProgramResult ip = allocation::largest_ellipse(p, Q);
+      ASSERT_EQ(ip.status, SolveStatus::kOptimal) << name;
+      EXPECT_TRUE(m.converged) << name;
+      EXPECT_NEAR(m.radius, ip.radius, kProgramAgreement * ip.radius) << name << " " << to_string(o);
+      // The bracket is certified: Ipopt's feasible C cannot beat the upper bound.
+      EXPECT_LE(ip.radius, m.upper * (1.0 + kProgramAgreement)) << name;
+      // The returned C is proper (Fact III.1) and achieves the radius.
+      EXPECT_TRUE(allocation::check_proper(p.M_tt, m.C).ok(1e-9)) << name;
+      EXPECT_NEAR(allocation::ellipse_radius(p, m.C, Q), m.radius, 1e-12 * m.radius) << name;
+    }
+  }
+}
+
+TEST(Scoring, UniqueAllocationIsClosedForm) {
+  // n = DOF: C = M_tt⁺ is the only proper allocation (Section III.B), so Program III.3's value is
+  // the closed-form ball radius of the pseudo-inverse.
+  const Configuration c = builtin("hexarotor-6dof");
+  const auto p = allocation::prepare(allocation::make_problem(c));
+  ASSERT_EQ(p.rank, c.size());
+  const Matrix6 S = objective_Q(Objective::kTorque, {});
+  const MinimaxResult m = minimax_ellipse(p, S);
+  EXPECT_EQ(m.iterations, 1);
+  EXPECT_NEAR(m.radius, allocation::ball_radius(p, allocation::pseudo_inverse(p.M_tt), S), 1e-12 * m.radius);
+}
+
+TEST(Scoring, ScoreIsInvariantUnderTranslationAndRotation) {
+  const Configuration c = builtin("omni-12");
+  const Constraints k = any_constraints(6);
+  const Score s0 = score(c.modules(), c.params(), Objective::kTorque, k);
+  ASSERT_TRUE(s0.feasible) << s0.reason;
+  const Configuration t = c.translated({3, -1, 2});
+  const Configuration r = c.rotated_120();
+  for (const Configuration* x : {&t, &r}) {
+    const Score s = score(x->modules(), x->params(), Objective::kTorque, k);
+    ASSERT_TRUE(s.feasible);
+    EXPECT_NEAR(s.value, s0.value, 1e-8 * s0.value);
+  }
+}
+
+TEST(Scoring, SurrogateIsALowerBound) {
+  for (const char* name : {"omni-12", "tetra-deca"}) {
+    const Configuration c = builtin(name);
+    const Constraints k = any_constraints(c.name() == "omni-12" ? 6 : 6);
+    const Score e = score(c.modules(), c.params(), Objective::kTorque, k);
+    const Score g = surrogate_score(c.modules(), c.params(), Objective::kTorque, k);
+    if (!e.feasible) continue;
+    EXPECT_LE(g.value, e.value * (1.0 + 1e-9)) << name;
+  }
+}
+
+TEST(Scoring, WakeModel) {
+  const double R = kWakeDiscRadius, a = 0.193;
+  const Vector3 up = Vector3::UnitZ();
+  // Directly below, one layer down (offset 1.678 inradius): in the wake of an upward rotor.
+  EXPECT_TRUE(in_wake(Vector3(0, 0, -1.678 * a), Vector3::Zero(), up, R));
+  // Directly above (upstream): not in the wake.
+  EXPECT_FALSE(in_wake(Vector3(0, 0, 1.678 * a), Vector3::Zero(), up, R));
+  // Same-layer lattice neighbour (2.055 inradius = 0.397 m apart): clear of the swept disc.
+  EXPECT_FALSE(in_wake(Vector3(2.055 * a, 0, 0), Vector3::Zero(), up, R));
+  // A lattice down-neighbour is laterally 1.186 inradius = 0.229 m < 2R from the axis: in the wake.
+  EXPECT_TRUE(in_wake(Vector3(1.186 * a, 0, -1.678 * a), Vector3::Zero(), up, R));
+  // The tetrahedron quadrotor's top module blows on the three bottom ones.
+  const Configuration tq = builtin("tetra-quad");
+  EXPECT_EQ(wake_violations(tq.modules(), tq.params(), R).size(), 3u);
+  // A flat vertical quadrotor has none.
+  const Configuration q = builtin("quadrotor");
+  EXPECT_TRUE(wake_violations(q.modules(), q.params(), R).empty());
+}
+
+TEST(Scoring, InfeasibleReasons) {
+  const Configuration q = builtin("quadrotor");
+  Constraints k = any_constraints(6);
+  Score s = score(q.modules(), q.params(), Objective::kTorque, k);
+  EXPECT_FALSE(s.feasible);
+  EXPECT_EQ(s.reason, "DOF 4 != 6");
+  k.dof = 4;
+  s = score(q.modules(), q.params(), Objective::kThrust, k);
+  EXPECT_FALSE(s.feasible);
+  EXPECT_EQ(s.reason, "thrust subspace not in range(M_tt)");
+  std::vector<ModuleSpec> apart = {{{0, 0, 0}, 0, Spin::kCW}, {{2, 2, 0}, 0, Spin::kCCW}};
+  s = score(apart, q.params(), Objective::kTorque, k);
+  EXPECT_EQ(s.reason, "disconnected");
+  k.min_authority.push_back({allocation::Subspace::kTz, 1e6});
+  s = score(q.modules(), q.params(), Objective::kTorque, k);
+  EXPECT_FALSE(s.feasible);
+  EXPECT_EQ(s.reason.rfind("authority tz = ", 0), 0u) << s.reason;
+  EXPECT_THROW((void)objective_from_string("yaw"), InputError);
+  try {
+    (void)objective_from_string("yaw");
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "--objective: unknown objective 'yaw' (expected torque, thrust, ellipse, sigma1, sigma2 or power)");
+  }
+}
+
+TEST(Scoring, PowerIsHoverPowerOfPseudoInverse) {
+  const Configuration c = builtin("quadrotor");
+  Constraints k = any_constraints(4);
+  const Score s = score(c.modules(), c.params(), Objective::kPower, k);
+  ASSERT_TRUE(s.feasible);
+  // Quadrotor: u^h = m g / k_th per module (all vertical), P = 4 (u^h)^{3/2}.
+  const double uh = c.params().mass_kg * 4 * kGravity / (4 * c.params().thrust_coefficient_n);
+  EXPECT_NEAR(s.value, 4 * std::pow(uh, 1.5), 1e-12);
+  EXPECT_LT(s.merit, 0.0);
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
