@@ -15,7 +15,8 @@ using namespace dodeca;
 constexpr double kSimulated = 10.0;  // s per iteration
 
 void run(benchmark::State& state, const char* name, sim::Scenario sc, bool wake, bool noise,
-         allocation::Method method = allocation::Method::kPinv) {
+         allocation::Method method = allocation::Method::kPinv,
+         sim::RealtimeAllocator rt = sim::RealtimeAllocator::kMatrix) {
   const Configuration c = builtin(name);
   const sim::PlantModel plant = sim::plant_from_configuration(c);
   sim::SimOptions o;
@@ -24,7 +25,7 @@ void run(benchmark::State& state, const char* name, sim::Scenario sc, bool wake,
   o.log_rate_hz = 10.0;
   o.wake.enabled = wake;
   o.noise.enabled = noise;
-  o.allocator_factory = sim::method_allocator_factory(c, method);
+  o.allocator_factory = sim::realtime_allocator_factory(rt, sim::method_allocator_factory(c, method));
   for (auto _ : state) {
     const sim::SimResult r = sim::simulate(plant, o);
     benchmark::DoNotOptimize(r.metrics.mean_motor_input);
@@ -45,12 +46,21 @@ void BM_Failure_TetraHexadeca_1kHz(benchmark::State& s) { run(s, "tetra-hexadeca
 void BM_Hover_Array4x4_SphereAllocation_1kHz(benchmark::State& s) {
   run(s, "array-4x4", sim::Scenario::kHover, false, false, allocation::Method::kSphere);
 }
+void BM_Translate_Array4x4_Wls_1kHz(benchmark::State& s) {
+  run(s, "array-4x4", sim::Scenario::kTranslate, false, false, allocation::Method::kPinv, sim::RealtimeAllocator::kWls);
+}
+void BM_Translate_Array4x4_Sequential_1kHz(benchmark::State& s) {
+  run(s, "array-4x4", sim::Scenario::kTranslate, false, false, allocation::Method::kPinv,
+      sim::RealtimeAllocator::kSequential);
+}
 void BM_Hover_Quadrotor_1kHz(benchmark::State& s) { run(s, "quadrotor", sim::Scenario::kHover, false, false); }
 
 BENCHMARK(BM_Hover_Quadrotor_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Hover_Array4x4_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Translate_Array4x4_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Hover_Array4x4_SphereAllocation_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Translate_Array4x4_Wls_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Translate_Array4x4_Sequential_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Hover_TetraHexadeca_WakeNoise_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Failure_TetraHexadeca_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -7,6 +7,7 @@
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/module_params.hpp"
+#include "dodeca/sim/allocation_bridge.hpp"
 #include "dodeca/sim/simulator.hpp"
 
 namespace dodeca::sim {
@@ -173,6 +174,29 @@ TEST(Invariance, RotationBy120DegreesPreservesScalarResults) {
   EXPECT_NEAR(a.metrics.mean_motor_input, b.metrics.mean_motor_input, 1e-6);
   EXPECT_NEAR(a.metrics.max_yaw_error_deg, b.metrics.max_yaw_error_deg, 1e-3);
   EXPECT_NEAR(a.metrics.yaw_rms_error_deg, b.metrics.yaw_rms_error_deg, 1e-3);
+}
+
+TEST(Allocators, LibraryRealtimeAllocatorsFlyTheSameManoeuvres) {
+  // The allocation library's real-time allocators (sequential desaturation, box WLS) plugged into
+  // the loop: unsaturated commands are allocated exactly by all of them, so the nominal
+  // translation matches the matrix allocator's. (Short runs: the WLS active set costs ~0.1 ms
+  // per call for 16 rotors, see bench/sim_bench.cpp.)
+  SimOptions o;
+  const SimResult ref = run("array-4x4", Scenario::kTranslate, 4, o);
+  for (RealtimeAllocator k : {RealtimeAllocator::kSequential, RealtimeAllocator::kWls}) {
+    o.allocator_factory = realtime_allocator_factory(k);
+    const SimResult r = run("array-4x4", Scenario::kTranslate, 4, o);
+    ASSERT_TRUE(r.metrics.stable) << to_string(k) << ": " << r.message;
+    EXPECT_NE(r.allocator_name.find(to_string(k)), std::string::npos);
+    EXPECT_NEAR(r.samples.back().x.x(), ref.samples.back().x.x(), 1e-3) << to_string(k);
+    EXPECT_NEAR(r.metrics.mean_motor_input, ref.metrics.mean_motor_input, 1e-3) << to_string(k);
+  }
+  // And the failure scenario with re-allocation through the library's WLS allocator.
+  SimOptions f;
+  f.allocator_factory = realtime_allocator_factory(RealtimeAllocator::kWls);
+  const SimResult r = run("array-4x4", Scenario::kFailure, 4, f);
+  EXPECT_TRUE(r.metrics.stable) << r.message;
+  EXPECT_TRUE(r.reallocated);
 }
 
 TEST(Noise, SeededNoiseIsReproducible) {

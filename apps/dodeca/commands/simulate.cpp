@@ -25,6 +25,7 @@ struct SimulateCli {
   std::string csv, plot;
   bool json = false;
   std::string allocation = "pinv";
+  std::string allocator = "matrix";
   double motor_tau = sim::kDefaultMotorTimeConstant;
   double dt = 0.001;
   int failed_rotor = 0;
@@ -68,7 +69,8 @@ void run(const SimulateCli& o, ExitCode* code) {
   if (so.scenario == sim::Scenario::kFailure && (o.failed_rotor < 0 || o.failed_rotor >= c.size()))
     throw InputError("--failed-rotor: must be in [0, " + std::to_string(c.size() - 1) + "], got " +
                      std::to_string(o.failed_rotor));
-  so.allocator_factory = sim::method_allocator_factory(c, allocation::method_from_string(o.allocation));
+  so.allocator_factory = sim::realtime_allocator_factory(sim::realtime_allocator_from_string(o.allocator),
+                                                         sim::method_allocator_factory(c, allocation::method_from_string(o.allocation)));
   const sim::PlantModel plant = sim::plant_from_configuration(c);
   const sim::SimResult r = sim::simulate(plant, so);
   if (r.samples.empty()) throw InfeasibleError("simulate " + c.name() + ": " + r.message);
@@ -175,6 +177,9 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_flag("--wake", o->wake, "enable the rotor-wake thrust-loss model (off by default; stated in the output)");
   cmd->add_option("--wake-loss", o->wake_loss, "thrust loss of a fully overlapped rotor (default 0.42, calibrated to Section VI.C)");
   cmd->add_option("--allocation", o->allocation, "pinv (default) | sphere | ellipse | power (allocation library)");
+  cmd->add_option("--allocator", o->allocator,
+                  "real-time allocator in the loop: matrix (default: thrust-priority a-posteriori scaling) | "
+                  "sequential (prioritised axis groups) | wls (box-constrained weighted least squares)");
   cmd->add_option("--motor-tau", o->motor_tau, "motor time constant in s (default 0.05)");
   cmd->add_option("--dt", o->dt, "integration step in s (default 0.001 = 1 kHz)");
   cmd->add_option("--failed-rotor", o->failed_rotor, "rotor that fails in the failure scenario (default 0)");

@@ -16,4 +16,18 @@ namespace dodeca::sim {
 [[nodiscard]] AllocatorFactory method_allocator_factory(const Configuration& c, allocation::Method method,
                                                         const allocation::AllocateOptions& options = {});
 
+/// The real-time allocators of the allocation library (include/dodeca/allocation/realtime.hpp).
+enum class RealtimeAllocator {
+  kMatrix,      ///< sim::MatrixAllocator: thrust-priority a-posteriori scaling (this module)
+  kSequential,  ///< allocation::SequentialAllocator: prioritised axis groups
+  kWls,         ///< allocation::WlsAllocator: box-constrained weighted least squares (active set)
+};
+[[nodiscard]] const char* to_string(RealtimeAllocator k) noexcept;
+/// "matrix" | "sequential" | "wls". @throws InputError naming `--allocator` otherwise.
+[[nodiscard]] RealtimeAllocator realtime_allocator_from_string(const std::string& s);
+
+/// Wraps a factory so that its allocation matrix and hover input feed the chosen real-time
+/// allocator (kMatrix returns `base` unchanged; an empty `base` means the pseudo-inverse).
+[[nodiscard]] AllocatorFactory realtime_allocator_factory(RealtimeAllocator kind, AllocatorFactory base = {});
+
 }  // namespace dodeca::sim
