@@ -113,7 +113,7 @@ Painter build_vehicle(const Configuration& c, const RenderOptions& o, const Came
     const Rgba col = c.spin(i) > 0.0 ? pal.cw : pal.ccw;
     std::vector<Vector2> disc = project_all(cam, rotor_disc_rim(c, i, r, kDiscSegments));
     const double dp = cam.depth(p);
-    P.polygon(dp, disc, col.with_alpha(0.28), Stroke{col, 1.5 * s});
+    P.polygon(dp, disc, col.with_alpha(pal.disc_alpha), Stroke{col, 1.5 * s});
     discs.push_back(std::move(disc));
     P.polygon(dp + kDepthNudge, circle(cam.project(p), 0.07, 24), col, Stroke{pal.frame, 0.8 * s});
     // Thrust direction η.
@@ -276,7 +276,7 @@ void draw_decorations(Canvas& cv, const Configuration& c, const RenderOptions& o
   const TextStyle ts_leg{12.0 * s, pal.text, TextAnchor::kLeft, false, std::nullopt};
   double x = margin;
   auto swatch_disc = [&](const Rgba& col, const std::string& label) {
-    cv.polygon(circle({x + 8.0 * s, ly}, 8.0 * s, 32), col.with_alpha(0.28), Stroke{col, 1.5 * s});
+    cv.polygon(circle({x + 8.0 * s, ly}, 8.0 * s, 32), col.with_alpha(pal.disc_alpha), Stroke{col, 1.5 * s});
     x += 22.0 * s;
     cv.text({x, ly}, label, ts_leg);
     x += cv.text_width(label, ts_leg) + 18.0 * s;

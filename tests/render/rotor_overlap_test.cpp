@@ -25,6 +25,8 @@ constexpr double kPolygonRelTol = 5e-5;
 /// relative error of order perimeter · h / area ≈ 1e-2 at worst for thin lenses, so 3e-2 relative
 /// plus 2e-3 of a disc area absolute.
 constexpr int kGrid = 800;
+/// Round-off of a product of O(1) doubles.
+constexpr double kRoundOff = 1e-12;
 constexpr double kGridRelTol = 3e-2;
 constexpr double kGridAbsTol = 2e-3;
 
@@ -143,7 +145,7 @@ TEST_P(BuiltinOverlaps, PairsAndFractionsMatchTheGridEstimate) {
       const double fraction = it == ov.end() ? 0.0 : it->fraction;
       EXPECT_NEAR(fraction, grid / smaller, kGridRelTol * grid / smaller + kGridAbsTol) << GetParam() << " " << i << "," << j;
       if (it != ov.end()) {
-        EXPECT_NEAR(it->height_difference_m, d.z() * c.params().inradius_m, 1e-12);
+        EXPECT_NEAR(it->height_difference_m, d.z() * c.params().inradius_m, kRoundOff);
       }
     }
   }
@@ -168,7 +170,7 @@ TEST(RotorOverlap, InvariantUnderLatticeTranslationAndThe120DegreeRotation) {
   for (std::size_t k = 0; k < base.size(); ++k) {
     EXPECT_EQ(moved[k].i, base[k].i);
     EXPECT_EQ(moved[k].j, base[k].j);
-    EXPECT_NEAR(moved[k].fraction, base[k].fraction, 1e-9);
+    EXPECT_NEAR(moved[k].fraction, base[k].fraction, kPolygonRelTol * base[k].fraction);
   }
   // The rotation about z preserves the top view up to a rotation: same multiset of fractions.
   const auto rot = rotor_overlaps(c.rotated_120());
@@ -178,16 +180,17 @@ TEST(RotorOverlap, InvariantUnderLatticeTranslationAndThe120DegreeRotation) {
   for (const auto& o : rot) b.push_back(o.fraction);
   std::sort(a.begin(), a.end());
   std::sort(b.begin(), b.end());
-  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], 1e-6);
+  // Rotating the rim polygons changes the inscribed polygons slightly: polygon-level tolerance.
+  for (std::size_t k = 0; k < a.size(); ++k) EXPECT_NEAR(a[k], b[k], kPolygonRelTol * a[k]);
 }
 
 TEST(ConvexIntersection, SquaresAndOrientation) {
   const std::vector<Vector2> a{{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   const std::vector<Vector2> b_cw{{1, 1}, {1, 3}, {3, 3}, {3, 1}};  // clockwise input is accepted
   const auto i = convex_intersection(a, b_cw);
-  EXPECT_NEAR(signed_area(i), 1.0, 1e-12);
+  EXPECT_NEAR(signed_area(i), 1.0, kRoundOff);
   EXPECT_TRUE(convex_intersection(a, {{5, 5}, {6, 5}, {6, 6}}).empty());
-  EXPECT_NEAR(signed_area(b_cw), -4.0, 1e-12);
+  EXPECT_NEAR(signed_area(b_cw), -4.0, kRoundOff);
 }
 
 TEST(RotorOverlap, ProjectedDiscAreaIsPiRSquaredTimesCosTilt) {

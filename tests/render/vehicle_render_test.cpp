@@ -100,7 +100,7 @@ TEST(RenderVehicle, PngHasTheRequestedSizeAndTheVehicleWhereTheLayoutPutsIt) {
   // On a ring at 0.75 r around each module centre the pixels are mostly the disc tint of its spin.
   const double rr = 0.75 * rotor_disc_radius(c);
   for (int i = 0; i < c.size(); ++i) {
-    const Vector3 tint = over_white(c.spin(i) > 0 ? o.palette.cw : o.palette.ccw, 0.28);
+    const Vector3 tint = over_white(c.spin(i) > 0 ? o.palette.cw : o.palette.ccw, o.palette.disc_alpha);
     int hits = 0;
     constexpr int kSamples = 72;
     for (int k = 0; k < kSamples; ++k) {

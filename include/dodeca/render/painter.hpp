@@ -55,30 +55,36 @@ struct HatchStyle {
   std::optional<Stroke> outline;  ///< optional outline of the intersection
 };
 
+/// A straight segment.
 struct LinePrim {
   Vector2 a, b;
   Stroke stroke;
 };
+/// A closed polygon, filled and/or outlined.
 struct PolygonPrim {
   std::vector<Vector2> points;  ///< closed implicitly
   std::optional<Rgba> fill;
   std::optional<Stroke> stroke;
 };
+/// Hatching of the intersection of two closed polygons.
 struct HatchPrim {
   std::vector<Vector2> region_a, region_b;  ///< the hatch covers region_a ∩ region_b
   HatchStyle style;
 };
+/// A one-line text.
 struct TextPrim {
   Vector2 at;
   std::string text;
   TextStyle style;
 };
+/// Anything the painter can record.
 using Primitive = std::variant<LinePrim, PolygonPrim, HatchPrim, TextPrim>;
 
 /// Axis-aligned bounds in screen units.
 struct Bounds {
   Vector2 min{0.0, 0.0}, max{0.0, 0.0};
   bool empty = true;
+  /// Grows the bounds to contain `p`.
   void extend(const Vector2& p);
   [[nodiscard]] double width() const { return empty ? 0.0 : max.x() - min.x(); }
   [[nodiscard]] double height() const { return empty ? 0.0 : max.y() - min.y(); }
@@ -97,11 +103,15 @@ struct Viewport {
 class Canvas {
  public:
   virtual ~Canvas() = default;
+  /// Strokes the segment a–b.
   virtual void line(const Vector2& a, const Vector2& b, const Stroke& stroke) = 0;
+  /// Fills (if `fill`) then strokes (if `stroke`) the closed polygon.
   virtual void polygon(const std::vector<Vector2>& points, const std::optional<Rgba>& fill,
                        const std::optional<Stroke>& stroke) = 0;
+  /// Hatches (and optionally fills and outlines) region_a ∩ region_b.
   virtual void hatch(const std::vector<Vector2>& region_a, const std::vector<Vector2>& region_b,
                      const HatchStyle& style) = 0;
+  /// Draws `text` anchored at `at` (vertically centred).
   virtual void text(const Vector2& at, const std::string& text, const TextStyle& style) = 0;
   /// Advance width of `text` in pixels.
   [[nodiscard]] virtual double text_width(const std::string& text, const TextStyle& style) = 0;
@@ -110,6 +120,7 @@ class Canvas {
 /// Records depth-tagged primitives and paints them far-to-near (painter's algorithm).
 class Painter {
  public:
+  /// Records `p` at `depth` (larger = nearer the viewer); the helpers below wrap it.
   void add(double depth, Primitive p);
   void line(double depth, const Vector2& a, const Vector2& b, const Stroke& stroke);
   void polygon(double depth, std::vector<Vector2> points, std::optional<Rgba> fill, std::optional<Stroke> stroke);

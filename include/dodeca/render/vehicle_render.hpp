@@ -29,6 +29,7 @@ struct Palette {
   Rgba text = Rgba::hex(0x1A202C);
   Rgba muted_text = Rgba::hex(0x4A5568);
   Rgba background = Rgba::hex(0xFFFFFF);
+  double disc_alpha = 0.28;               ///< opacity of rotor-disc fills (overlaps look darker)
 };
 
 /// Options of `render_vehicle`.
