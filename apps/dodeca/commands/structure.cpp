@@ -11,6 +11,7 @@
 #include "dodeca/structure/frame_export.hpp"
 #include "dodeca/structure/frame_render.hpp"
 #include "dodeca/structure/load_cases.hpp"
+#include "dodeca/structure/modal.hpp"
 
 namespace dodeca::cli {
 namespace {
@@ -27,6 +28,7 @@ struct StructureCliOptions {
   std::string backend = "cholmod";
   bool balanced = false;
   bool no_relative = false;
+  bool modal = false;
 };
 
 /// null for non-finite numbers (never print NaN).
@@ -55,6 +57,9 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_flag("--balanced-only", opt->balanced,
                 "Deviation from eq. (28)/(31): maximise over balanced force vectors only");
   cmd->add_flag("--no-relative", opt->no_relative, "skip the quadrotor ratios (one analysis less)");
+  cmd->add_flag("--modal", opt->modal,
+                "also the 6 lowest elastic natural frequencies (consistent mass + lumped module mass) and the "
+                "rotor frequency at hover");
   cmd->callback([opt, code] {
     const Configuration c = load_config_args(opt->config);
     StructureOptions so;
@@ -118,6 +123,14 @@ void setup(CLI::App& app, ExitCode* code) {
     if (!opt->frame3dd.empty())
       write_frame3dd(opt->frame3dd, fa->frame(), fa->section(), fa->solver().project(load).col(0),
                      fa->solver().pinned_joint(), c.name() + " " + opt->load_case);
+    nlohmann::json modal;
+    if (opt->modal) {
+      const ModalResult m = modal_analysis(c, *fa);
+      if (m.status != SolveStatus::kOptimal) throw SolverError(m.message);
+      modal = {{"frequencies_hz", to_json_vector(m.frequencies_hz)},
+               {"hover_rotor_hz", m.hover_rotor_hz},
+               {"total_mass_kg", m.total_mass_kg}};
+    }
     const auto& wm = fa->frame().members[static_cast<std::size_t>(r.worst_member)];
     const nlohmann::json worst = {{"index", r.worst_member},
                                   {"module", fa->frame().member_module[static_cast<std::size_t>(r.worst_member)]},
@@ -167,6 +180,7 @@ void setup(CLI::App& app, ExitCode* code) {
             {"lanczos_operations", r.lanczos_operations},
             {"members_solved", r.sigma2_members_solved}}},
       };
+      if (opt->modal) j["modal"] = modal;
       print_json(j);
     } else {
       std::cout << c.name() << ": frame of " << r.joints << " joints, " << r.members << " members (tube "
@@ -189,6 +203,11 @@ void setup(CLI::App& app, ExitCode* code) {
       if (lc.contains("min_buckling_safety"))
         std::cout << ", min buckling safety "
                   << (lc["min_buckling_safety"].is_null() ? std::string("-") : fmt(lc["min_buckling_safety"].get<double>(), 1));
+      if (opt->modal) {
+        std::cout << "\nlowest natural frequencies (Hz):";
+        for (const auto& f : modal["frequencies_hz"]) std::cout << " " << fmt(f.get<double>(), 1);
+        std::cout << "; rotor at hover " << fmt(modal["hover_rotor_hz"].get<double>(), 1) << " Hz (estimate)";
+      }
       std::cout << "\n" << fmt(secs, 3) << " s (" << to_string(so.compliance.backend) << ", " << r.lanczos_operations
                 << " Lanczos products, " << r.sigma2_members_solved << " member solves)\n";
     }

@@ -11,6 +11,7 @@
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/structure/frame_render.hpp"
 #include "dodeca/structure/load_cases.hpp"
+#include "dodeca/structure/modal.hpp"
 
 namespace dodeca::cli {
 namespace {
@@ -114,6 +115,22 @@ void write_structure(const ReportContext& ctx, std::ostream& html) {
   html << "</table>\n<p>Module thrust, drag torque and weight are shared by the module's 20 vertex joints; inertia "
           "relief balances the full-thrust case. Safety factors use pinned&ndash;pinned Euler buckling (conservative "
           "for rigid joints).</p>\n";
+
+  // Beyond the paper: modal analysis.
+  html << "<h3>Lowest natural frequencies (beyond the paper)</h3>\n<table>\n<tr><th>configuration</th>"
+          "<th>elastic modes 1&ndash;6 (Hz)</th><th>rotor at hover (Hz, estimate)</th></tr>\n";
+  for (const char* name : {"quadrotor", "tetra-quad", "hexarotor"}) {
+    const Configuration c = builtin(name);
+    auto fc = make_frame_analysis(c);
+    const ModalResult m = modal_analysis(c, *fc);
+    if (m.status != SolveStatus::kOptimal) throw SolverError(std::string("modal: ") + name + ": " + m.message);
+    html << "<tr><td><code>" << name << "</code></td><td>";
+    for (Eigen::Index k = 0; k < m.frequencies_hz.size(); ++k) html << (k ? ", " : "") << num(m.frequencies_hz[k], 1);
+    html << "</td><td>" << num(m.hover_rotor_hz, 1) << "</td></tr>\n";
+  }
+  html << "</table>\n<p>Consistent beam mass (carbon tube, 1600 kg/m<sup>3</sup>) plus each module's remaining "
+          "mass lumped at its 20 vertices; shift-invert Lanczos (Spectra). The rotor frequency uses an estimated "
+          "138 rev/s at u = 1 (C<sub>T</sub> &asymp; 0.1, docs/structure.md).</p>\n";
 }
 
 DODECA_REGISTER_REPORT_SECTION(40, "Structure (Section IV)", write_structure);
