@@ -31,14 +31,14 @@ FailureCase analyse(const PreparedProblem& p, const std::vector<int>& failed, co
     fc.message = "t^h not in range of the remaining actuation matrix";
     return fc;
   }
-  // Candidate hover inputs: minimum norm, and nearest to the box centre.
-  const AllocationMatrix Mp = pseudo_inverse(q.M_tt);
-  const VectorX u_pinv = Mp * p.t_h;
-  const double mid = 0.5 * (p.u_min + p.u_max);
-  const VectorX centre = VectorX::Constant(q.M_tt.cols(), mid);
-  const VectorX u_cent = centre + Mp * (p.t_h - q.M_tt * centre);
+  // Hover input: M'⁺ t^h if strictly inside the box, else the most centred one (LP).
+  const VectorX u_pinv = pseudo_inverse(q.M_tt) * p.t_h;
   auto min_margin = [&](const VectorX& u) { return std::min((p.u_max - u.array()).minCoeff(), (u.array() - p.u_min).minCoeff()); };
-  q.u_h = min_margin(u_cent) > min_margin(u_pinv) ? u_cent : u_pinv;
+  q.u_h = u_pinv;
+  if (!(min_margin(u_pinv) > 0.0)) {
+    const CentredHover ch = centred_hover_input(q.M_tt, p.t_h, p.u_min, p.u_max);
+    if (ch.u.size() > 0 && ch.margin > min_margin(u_pinv)) q.u_h = ch.u;
+  }
   PreparedProblem pq;
   try {
     // prepare() validates u_h; the global test below decides hover feasibility exactly.

@@ -57,5 +57,27 @@ TEST(RotorFailures, InvariantUnderThe120DegreeRotation) {
   }
 }
 
+// Wherever t^h is strictly inside T' a strictly interior hover input exists, so the re-optimisation
+// must run (the centred-hover LP finds it even when M'⁺ t^h leaves the box).
+TEST(RotorFailures, EveryStrictlyHoverableCaseIsReoptimised) {
+  const PreparedProblem p = prepare(make_problem(builtin("omni-12")));
+  FailureOptions o;
+  o.pairs = false;
+  for (const auto& f : rotor_failures(p, o)) {
+    if (f.global_sphere_radius > 1e-6 * p.t_h.norm()) {
+      EXPECT_TRUE(f.reoptimised) << f.failed[0] << ": " << f.message;
+      EXPECT_GT(f.sphere_radius, 0.0);
+    }
+  }
+}
+
+TEST(CentredHoverInput, IsAHoverInputAtLeastAsCentredAsPinv) {
+  const PreparedProblem p = prepare(make_problem(builtin("tetra-deca")));
+  const CentredHover ch = centred_hover_input(p.M_tt, p.t_h, p.u_min, p.u_max);
+  ASSERT_EQ(ch.status, SolveStatus::kOptimal);
+  EXPECT_LT((p.M_tt * ch.u - p.t_h).norm(), 1e-9 * p.t_h.norm());
+  EXPECT_GE(ch.margin, p.margin.minCoeff() * (1 - 1e-9));
+}
+
 }  // namespace
 }  // namespace dodeca::allocation

@@ -6,7 +6,7 @@
 ///   - DOF = rank of the remaining actuation matrix;
 ///   - hover feasibility, exactly: t^h ∈ T' (zonotope test of zonotope.hpp);
 ///   - the allocation re-optimised by Program III.2 around a hover input strictly inside the box
-///     (u^h = M'⁺ t^h, or the hover input nearest the box centre if that one is better centred),
+///     (u^h = M'⁺ t^h if strictly inside, else the most centred hover input, centred_hover_input),
 ///     with its closed-form authority, and the exact global authority of T'.
 
 #include <vector>

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "dodeca/config/configuration.hpp"
+#include "dodeca/status.hpp"
 #include "dodeca/types.hpp"
 
 namespace dodeca::allocation {
@@ -59,5 +60,20 @@ struct PreparedProblem {
 /// u_h = M_tt⁺ t^h is on or outside the box (the message says which module and suggests
 /// --hover-input).
 [[nodiscard]] PreparedProblem prepare(const AllocationProblem& problem);
+
+/// Result of centred_hover_input.
+struct CentredHover {
+  VectorX u;                  ///< hover input with M_tt u = t^h (empty if the LP failed)
+  double margin = -1.0;       ///< min_j min(u_max − u_j, u_j − u_min); > 0 iff strictly inside the box
+  SolveStatus status = SolveStatus::kFailure;
+};
+/// Ipopt `tol` of the centred-hover LP.
+inline constexpr double kCentredHoverTol = 1e-10;
+
+/// The most centred hover input: maximise δ s.t. M_tt u = t^h, u_min + δ ≤ u ≤ u_max − δ (an LP
+/// solved with Ipopt; the equalities reduced to Kᵀ M_tt u = Kᵀ t^h). A hover input strictly inside
+/// the box exists iff margin > 0; used when M_tt⁺ t^h is not inside (e.g. after rotor failures).
+[[nodiscard]] CentredHover centred_hover_input(const ActuationMatrix& M_tt, const Wrench& t_h, double u_min,
+                                               double u_max);
 
 }  // namespace dodeca::allocation
