@@ -31,10 +31,11 @@ using Clock = std::chrono::steady_clock;
 constexpr double kInf = 1e30;  // Osi's infinity convention (COIN_DBL_MAX is also accepted)
 /// Integrality threshold when decoding a Cbc solution.
 constexpr double kBinaryHalf = 0.5;
-/// Cone violation (relative to u_max − u_min) above which an incumbent is rejected.
-constexpr double kKillViolation = 1e-5;
 /// Seconds between progress reports from the event handler.
 constexpr double kProgressPeriod = 1.0;
+/// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
+constexpr int kRootCutPasses = 200;
+constexpr int kNodeCutPasses = 100;
 
 /// One rotor/spin option of a site.
 struct Option {
@@ -133,9 +134,18 @@ class Handler : public CbcEventHandler {
       : L_(L), sites_(sites), opts_(opts), o_(o), params_(params), progress_(progress), t0_(t0), out_(out) {}
   CbcAction event(CbcEvent e) override {
     const double t = std::chrono::duration<double>(Clock::now() - t0_).count();
+    if (t > o_.time_limit) {
+      timed_out_ = true;
+      return stop;  // Cbc checks maximumSeconds only between nodes; this also stops long cut loops
+    }
     if (e == beforeSolution1 || e == beforeSolution2) {
       const double* x = model_->bestSolution();
-      if (x && cone_violation(L_, x, params_.u_min, params_.u_max) > kKillViolation) return killSolution;
+      // Deviation from a pure outer-approximation B&B: an integral point that still violates a
+      // cone after the cut passes is accepted by Cbc (killing it would prune its node and lose
+      // the configurations below it). Its model value overestimates the exact one, so the
+      // incumbent is re-scored exactly outside the model (solution events below) and the gap
+      // is reported against Cbc's bound, which stays a valid upper bound of the optimum.
+      if (x) worst_violation_ = std::max(worst_violation_, cone_violation(L_, x, params_.u_min, params_.u_max));
       return noAction;
     }
     if (e == solution || e == heuristicSolution) {
@@ -179,6 +189,10 @@ class Handler : public CbcEventHandler {
   Clock::time_point t0_;
   MipResult* out_;
   double last_ = -1.0;
+
+ public:
+  bool timed_out_ = false;
+  double worst_violation_ = 0.0;
 };
 
 /// Body-frame rotation matching the lattice map rotate_120_about_z.
@@ -533,7 +547,10 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   model.passInSolverCharacteristics(&characteristics);
   ConeCuts cuts(L, umin, umax, o.cone_violation);
   model.addCutGenerator(&cuts, 1, "cone tangents", true, true);
-  model.cutGenerator(0)->setMustCallAgain(true);
+  model.setNumberStrong(0);
+  model.setNumberBeforeTrust(0);
+  model.setMaximumCutPassesAtRoot(kRootCutPasses);
+  model.setMaximumCutPasses(kNodeCutPasses);
   model.setMaximumSeconds(std::max(0.0, o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count()));
   model.setAllowableFractionGap(1e-7);
   model.setAllowableGap(1e-9);
@@ -558,7 +575,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     }
   }
   const double bound = -model.getBestPossibleObjValue();
-  const bool proven = model.isProvenOptimal();
+  const bool proven = model.isProvenOptimal() && out.seconds < o.time_limit;
   if (model.isProvenInfeasible() || (proven && !best)) {
     out.status = SolveStatus::kInfeasible;
     out.message = "the model is infeasible: no configuration satisfies the constraints";
@@ -566,8 +583,8 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     return out;
   }
   if (!out.found) {
-    out.status = model.isSecondsLimitReached() ? SolveStatus::kLimit : SolveStatus::kFailure;
-    out.message = model.isSecondsLimitReached() ? "time limit reached before any configuration was found"
+    out.status = (model.isSecondsLimitReached() || out.seconds >= o.time_limit) ? SolveStatus::kLimit : SolveStatus::kFailure;
+    out.message = (model.isSecondsLimitReached() || out.seconds >= o.time_limit) ? "time limit reached before any configuration was found"
                                                 : "Cbc stopped without a configuration";
     out.bound = std::isfinite(bound) && std::abs(bound) < kInf ? bound : 0.0;
     return out;

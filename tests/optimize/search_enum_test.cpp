@@ -1,0 +1,123 @@
+// Exhaustive enumeration (lattice animals, rotors, spins) and the annealing search validated
+// against each other, plus invariances, reproducibility and the outside re-check.
+
+#include <gtest/gtest.h>
+
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/enumerate.hpp"
+#include "dodeca/optimize/search.hpp"
+
+namespace dodeca::optimize {
+namespace {
+
+// Two exact routes to the same optimum: enumeration and search score with the same certified
+// Lawson bracket (1e-10), so their values agree to that order.
+constexpr double kSameOptimum = 1e-8;
+
+/// Up and the first 41.8°-tilted direction: a restricted orientation set that keeps the n = 4
+/// enumeration at 161 × 16 × 16 candidates.
+std::vector<int> two_rotors() {
+  int tilted = -1;
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_group == 1 && tilted < 0) tilted = d.index;
+  return {geometry::up_direction(), tilted};
+}
+
+TEST(Enumeration, FccAnimalCounts) {
+  // Fixed animals of the face-centred cubic lattice (OEIS A007196): 1, 6, 50, 475, 4881.
+  const std::array<std::size_t, 5> expected{1, 6, 50, 475, 4881};
+  for (int n = 1; n <= 5; ++n) {
+    const auto a = lattice_animals(n, false);
+    EXPECT_EQ(a.size(), expected[static_cast<std::size_t>(n - 1)]) << n;
+    // Modulo the 120° rotation: orbits of size 1 or 3.
+    const auto r = lattice_animals(n, true);
+    EXPECT_GE(3 * r.size(), a.size());
+    EXPECT_LE(r.size(), a.size());
+  }
+  EXPECT_THROW((void)lattice_animals(9, false), InputError);
+}
+
+TEST(Enumeration, RotationReductionKeepsTheOptimum) {
+  EnumerationOptions o;
+  o.modules = 4;
+  o.constraints.dof = 4;
+  o.constraints.allowed_rotors = two_rotors();
+  o.reduce_rotation = false;
+  const EnumerationResult full = enumerate(o);
+  o.reduce_rotation = true;
+  const EnumerationResult red = enumerate(o);
+  ASSERT_TRUE(full.found && red.found);
+  EXPECT_LT(red.candidates, full.candidates);
+  EXPECT_NEAR(red.score.value, full.score.value, kSameOptimum * full.score.value);
+}
+
+TEST(Enumeration, GlobalSpinFlipIsNotASymmetry) {
+  // With tilted rotors the drag-torque term ε k_to η has horizontal components that the flip
+  // changes while the lever-arm term stays: the torque authority changes.
+  const Configuration c = builtin("hexarotor-6dof");
+  Constraints k;
+  k.wake = false;
+  std::vector<ModuleSpec> flipped = c.modules();
+  for (auto& m : flipped) m.spin = m.spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+  const Score a = score(c.modules(), c.params(), Objective::kTorque, k);
+  const Score b = score(flipped, c.params(), Objective::kTorque, k);
+  ASSERT_TRUE(a.feasible && b.feasible);
+  EXPECT_GT(std::abs(a.value - b.value), 1e-3 * a.value);
+}
+
+TEST(Search, FindsTheEnumeratedOptimumForFourModules) {
+  EnumerationOptions e;
+  e.modules = 4;
+  e.constraints.dof = 4;
+  e.constraints.allowed_rotors = two_rotors();
+  const EnumerationResult en = enumerate(e);
+  ASSERT_TRUE(en.found);
+  SearchOptions s;
+  s.modules = 4;
+  s.constraints = e.constraints;
+  s.threads = 2;
+  s.iterations = 3000;
+  s.seed = 7;
+  const SearchResult sr = search(s);
+  ASSERT_TRUE(sr.score.feasible);
+  EXPECT_NEAR(sr.score.value, en.score.value, kSameOptimum * en.score.value);
+}
+
+TEST(Search, ReproducibleAndRechecked) {
+  SearchOptions s;
+  s.modules = 8;
+  s.constraints.dof = 6;
+  s.threads = 2;
+  s.iterations = 800;
+  s.seed = 42;
+  const SearchResult a = search(s), b = search(s);
+  ASSERT_EQ(a.status, SolveStatus::kFeasible) << a.message;
+  ASSERT_EQ(a.best.size(), b.best.size());
+  for (std::size_t i = 0; i < a.best.size(); ++i) {
+    EXPECT_EQ(a.best[i].lattice, b.best[i].lattice);
+    EXPECT_EQ(a.best[i].rotor, b.best[i].rotor);
+    EXPECT_EQ(a.best[i].spin, b.best[i].spin);
+  }
+  EXPECT_EQ(a.score.value, b.score.value);
+  // Outside re-check: valid, 6DOF, no wake violation, Program III.3 by Ipopt equals the value.
+  const Verification v = verify(a.best, ModuleParams{}, Objective::kTorque, s.constraints);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.dof, 6);
+  EXPECT_EQ(v.wake_violations, 0);
+  EXPECT_NEAR(v.value, a.score.value, 1e-6 * a.score.value);
+}
+
+TEST(Search, InfeasibleRequests) {
+  Constraints k;
+  k.dof = 6;
+  EXPECT_EQ(infeasibility_reason(3, k, ModuleParams{}), "6DOF needs at least 6 modules (rank M_tt <= n), got 3");
+  k.min_authority.push_back({allocation::Subspace::kTz, 1e4});
+  EXPECT_EQ(infeasibility_reason(12, k, ModuleParams{}).rfind("minimum authority tz = 10000 exceeds ", 0), 0u);
+  SearchOptions s;
+  s.threads = 0;
+  EXPECT_THROW((void)search(s), InputError);
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
