@@ -1,6 +1,7 @@
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <limits>
 #include <string>
 
 #include "dodeca/io/exports.hpp"
@@ -15,10 +16,12 @@ constexpr double kRpyFactorMax = 0.5;
 constexpr double kLinearFactorMax = 1.0;
 /// Columns whose largest entry is below this (relative to C's largest) are structurally zero.
 constexpr double kZeroColumn = 1e-9;
+/// Values printed with 6 decimals: below half the last digit they print as 0 (no "-0.000000").
+constexpr double kPrintZero = 5e-7;
 
 std::string f6(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6f", std::abs(v) < 5e-7 ? 0.0 : v);
+  std::snprintf(buf, sizeof buf, "%.6f", std::abs(v) < kPrintZero ? 0.0 : v);
   return buf;
 }
 
@@ -54,7 +57,7 @@ std::string ardupilot_lua(const Configuration& c, const AllocationMatrix& C, int
   C_frd.col(3) = C.col(kFz);    // throttle (up)
   C_frd.col(4) = C.col(kFx);    // forward
   C_frd.col(5) = -C.col(kFy);   // right
-  const double c_ref = std::max(C.cwiseAbs().maxCoeff(), 1e-300);
+  const double c_ref = std::max(C.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
   const VectorX roll = normalised(C_frd, 0, kRpyFactorMax, c_ref);
   const VectorX pitch = normalised(C_frd, 1, kRpyFactorMax, c_ref);
   const VectorX yaw = normalised(C_frd, 2, kRpyFactorMax, c_ref);

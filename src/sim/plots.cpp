@@ -16,6 +16,13 @@
 namespace dodeca::sim {
 namespace {
 
+/// Relative slack so the last tick of an axis is drawn despite round-off in the loop.
+constexpr double kTickSlack = 1e-9;
+/// Tick labels closer to zero than this print as 0 (no "-0").
+constexpr double kPrintZero = 1e-12;
+/// Shortest time axis drawn (s), for single-sample results.
+constexpr double kMinTimeSpan = 1e-3;
+
 struct Rgb {
   double r, g, b;
 };
@@ -53,7 +60,7 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double align_x 
 std::string num(double v, double step) {
   char buf[32];
   const int digits = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
-  std::snprintf(buf, sizeof buf, "%.*f", digits, std::abs(v) < 1e-12 ? 0.0 : v);
+  std::snprintf(buf, sizeof buf, "%.*f", digits, std::abs(v) < kPrintZero ? 0.0 : v);
   return buf;
 }
 
@@ -64,7 +71,7 @@ void axes(cairo_t* cr, const Panel& p, const std::string& ylabel, bool xlabels) 
   cairo_set_font_size(cr, 12);
   const double ts = nice_step(p.t1 - p.t0, 8), vs = nice_step(p.v1 - p.v0, 5);
   cairo_set_line_width(cr, 0.5);
-  for (double t = std::ceil(p.t0 / ts) * ts; t <= p.t1 + 1e-9 * ts; t += ts) {
+  for (double t = std::ceil(p.t0 / ts) * ts; t <= p.t1 + kTickSlack * ts; t += ts) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, p.px(t), p.y0);
     cairo_line_to(cr, p.px(t), p.y0 + p.h);
@@ -74,7 +81,7 @@ void axes(cairo_t* cr, const Panel& p, const std::string& ylabel, bool xlabels) 
       text(cr, p.px(t), p.y0 + p.h + 6, num(t, ts), 0.5, 0.0);
     }
   }
-  for (double v = std::ceil(p.v0 / vs) * vs; v <= p.v1 + 1e-9 * vs; v += vs) {
+  for (double v = std::ceil(p.v0 / vs) * vs; v <= p.v1 + kTickSlack * vs; v += vs) {
     cairo_set_source_rgb(cr, 0.88, 0.88, 0.88);
     cairo_move_to(cr, p.x0, p.py(v));
     cairo_line_to(cr, p.x0 + p.w, p.py(v));
@@ -117,7 +124,7 @@ void draw(cairo_t* cr, const SimResult& r, const PlotOptions& opt) {
   cairo_paint(cr);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   const auto& s = r.samples;
-  const double t0 = s.front().t, t1 = std::max(s.back().t, t0 + 1e-3);
+  const double t0 = s.front().t, t1 = std::max(s.back().t, t0 + kMinTimeSpan);
   const int n = static_cast<int>(s.front().u.size());
   double umin = std::numeric_limits<double>::infinity(), umax = -umin, amin = umin, amax = -umin;
   for (const SimSample& sm : s) {

@@ -209,7 +209,7 @@ SimResult simulate(const PlantModel& plant, const SimOptions& opt) {
       const ControlMode mode = dof >= 6 ? ControlMode::kFullyActuated : ControlMode::kUnderactuated;
       std::ostringstream msg;
       if (const std::string why = flight_capability(M, mode); !why.empty()) {
-        msg << "after the failure " << why << "; the vehicle cannot keep flying";
+        msg << "after the failure (rank of M_tt now " << dof << ") " << why << "; the vehicle cannot keep flying";
         cannot_fly = true;
       } else if (VectorX uh; !hover_input(M, t_h, plant.u_min, plant.u_max, uh, failed)) {
         msg << "after the failure no input of the remaining rotors produces the hover wrench; the vehicle cannot keep "

@@ -22,6 +22,8 @@ constexpr double kHoverDuration = 30.0;
 constexpr double kQuickHoverDuration = 8.0;
 constexpr double kYawDuration = 15.0;
 constexpr double kQuickYawDuration = 12.0;
+constexpr double kManoeuvreDuration = 20.0;
+constexpr double kQuickManoeuvreDuration = 20.0;  // 4DOF translations settle in ~15 s
 
 /// Table II of the paper: average control input during hover.
 const std::map<std::string, double>& paper_table2() {
@@ -86,6 +88,32 @@ void write_flight(const ReportContext& ctx, std::ostream& html) {
   html << "</table>\n<p>One-layer vehicles have no overlap, so their input is m g / (n k_th) with or without the "
        << "model; the 6DOF hexarotor's tilted rotors cost thrust (0.58 in flight). The tetrahedra need more input "
        << "with the wake model, as measured.</p>\n";
+
+  html << "<h3>Nominal manoeuvres with the automatic gains</h3>\n<table>\n"
+       << "<tr><th>configuration</th><th>mode</th><th>z step 1&nbsp;m: settling (s) / overshoot</th>"
+       << "<th>x translation 1&nbsp;m: settling (s) / max attitude error (&deg;) / max tilt (&deg;)</th>"
+       << "<th>30&deg; yaw step: rise (s)</th><th>saturated fraction (step, translate)</th>"
+       << "<th>rotor 0 failure</th></tr>\n";
+  for (const auto& name : names) {
+    const sim::PlantModel plant = sim::plant_from_configuration(load_config(name));
+    auto run = [&](sim::Scenario sc, double d) {
+      sim::SimOptions o;
+      o.scenario = sc;
+      o.duration_s = d;
+      return sim::simulate(plant, o);
+    };
+    const double d = ctx.quick ? kQuickManoeuvreDuration : kManoeuvreDuration;
+    const sim::SimResult st = run(sim::Scenario::kStep, d), tr = run(sim::Scenario::kTranslate, d),
+                         yw = run(sim::Scenario::kYawStep, d), fl = run(sim::Scenario::kFailure, d);
+    auto settle = [](const sim::SimMetrics& m) { return m.settling_time_s >= 0 ? num(m.settling_time_s, 2) : "&ndash;"; };
+    html << "<tr><td>" << esc(name) << "</td><td>" << sim::to_string(st.mode) << "</td><td>" << settle(st.metrics)
+         << " / " << num(st.metrics.overshoot_percent, 1) << "&nbsp;%</td><td>" << settle(tr.metrics) << " / "
+         << num(tr.metrics.max_attitude_error_deg, 2) << " / " << num(tr.metrics.max_tilt_deg, 2) << "</td><td>"
+         << (yw.metrics.rise_time_s >= 0 ? num(yw.metrics.rise_time_s, 2) : "&ndash;") << "</td><td>"
+         << num(st.metrics.saturated_fraction, 3) << ", " << num(tr.metrics.saturated_fraction, 3) << "</td><td>"
+         << (fl.metrics.stable ? "survives (re-allocated)" : "lost: " + esc(fl.message)) << "</td></tr>\n";
+  }
+  html << "</table>\n";
 
   html << "<h3>Fig. 18 analogue: motor inputs and attitude</h3>\n";
   html << "<table><tr><th>configuration</th><th>yaw torque authority (N m)</th><th>yaw rate-loop bandwidth "
