@@ -5,6 +5,10 @@
 //
 //   build/bench/structure_bench                     (all)
 //   build/bench/structure_bench --benchmark_filter=Sparse
+// The dense baseline is O(n³) (an eigendecomposition of the 6n^jt × 6n^jt stiffness): at 100 modules
+// (9180 DOFs) it needs tens of minutes on one core, so it runs up to DODECA_BENCH_DENSE_MAX modules
+// (default 50) and the table extrapolates larger sizes with the dense growth exponent measured
+// between the two largest dense sizes (marked "extrap.").
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
@@ -12,6 +16,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "dodeca/config/configuration.hpp"
@@ -79,8 +84,19 @@ void BM_Sparse(benchmark::State& state) {
   }
 }
 
+int dense_max() {
+  const char* e = std::getenv("DODECA_BENCH_DENSE_MAX");
+  return e != nullptr ? std::atoi(e) : 50;
+}
+
 void BM_Dense(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  if (n > dense_max()) {
+    state.SkipWithError("dense baseline above DODECA_BENCH_DENSE_MAX");
+    for (auto _ : state) {
+    }
+    return;
+  }
   const Configuration c = block_of(n);
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -107,8 +123,15 @@ int main(int argc, char** argv) {
               "sigma1 rel.err", "sigma2 rel.err", "RSS (MiB)");
   double prev_s = 0.0, prev_d = 0.0;
   int prev_j = 0;
+  double dense_exp = 0.0;
   for (const auto& [n, s] : g_sparse) {
     const auto it = g_dense.find(n);
+    if (it == g_dense.end() && prev_d > 0.0 && dense_exp > 0.0 && n <= 100) {
+      const double d_est = prev_d * std::pow(static_cast<double>(s.joints) / prev_j, dense_exp);
+      std::printf("%8d %8d %12.3f %12.1f %8.1fx %14s %14s   (dense extrap., exponent %.2f)\n", n, s.joints, s.seconds,
+                  d_est, d_est / s.seconds, "-", "-", dense_exp);
+      continue;
+    }
     if (it == g_dense.end()) {
       std::printf("%8d %8d %12.3f %12s %9s %14s %14s %10.0f%s\n", n, s.joints, s.seconds, "-", "-", "-", "-",
                   s.peak_rss_kb / 1024.0, s.certified ? "" : "  (sigma2 screened, not certified)");
@@ -118,10 +141,11 @@ int main(int argc, char** argv) {
     std::printf("%8d %8d %12.3f %12.3f %8.1fx %14.2e %14.2e %10s\n", n, s.joints, s.seconds, d.seconds,
                 d.seconds / s.seconds, std::abs(s.sigma1 - d.sigma1) / d.sigma1, std::abs(s.sigma2 - d.sigma2) / d.sigma2,
                 "");
-    if (prev_j > 0)
+    if (prev_j > 0) {
+      dense_exp = std::log(d.seconds / prev_d) / std::log(static_cast<double>(s.joints) / prev_j);
       std::printf("%8s growth exponent vs joints: sparse %.2f, dense %.2f\n", "",
-                  std::log(s.seconds / prev_s) / std::log(static_cast<double>(s.joints) / prev_j),
-                  std::log(d.seconds / prev_d) / std::log(static_cast<double>(s.joints) / prev_j));
+                  std::log(s.seconds / prev_s) / std::log(static_cast<double>(s.joints) / prev_j), dense_exp);
+    }
     prev_s = s.seconds;
     prev_d = d.seconds;
     prev_j = s.joints;

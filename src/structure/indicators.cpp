@@ -226,6 +226,10 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
     res.sigma2_method = "exact-all-members";
     res.sigma2_certified = true;
   } else {
+    // Deviation: eq. (31) is a max over all members; above sigma2_exact_limit members the maximum
+    // is searched with a randomised screening (exact values for the solved candidates, a
+    // statistical certificate for the rest, see sigma2_certified) because one solve per member
+    // costs too much for ~30k members.
     // Screening: for Gaussian z, (A K⁺ M^trᵀ z)_i = r_i · z, so ‖W_i‖²/k estimates ‖r_i‖² with
     // ‖r_i‖² χ²_k/k statistics. Members are then solved exactly in decreasing order of the estimate
     // until no remaining one can exceed the best exact value (at the chosen confidence).
