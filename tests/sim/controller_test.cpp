@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "dodeca/allocation/problem.hpp"
 #include "dodeca/allocation/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/module_params.hpp"
@@ -82,6 +83,31 @@ TEST(Allocator, FeasibleHoverAfterFailureSatisfiesEquationAndBounds) {
   EXPECT_LE(u.maxCoeff(), p.u_max);
 }
 
+TEST(Allocator, HoverMarginAgreesWithTheAllocationLibrarysLp) {
+  // Independent route: the allocation library's centred-hover LP (Ipopt) maximises the same
+  // common margin that find_feasible_hover brackets by bisection + Dykstra projections.
+  for (const char* name : {"array-4x4", "tetra-deca", "omni-12"}) {
+    const PlantModel p = plant_from_configuration(builtin(name));
+    ActuationMatrix M = p.M_tt;
+    M.col(1).setZero();
+    VectorX u;
+    ASSERT_TRUE(find_feasible_hover(M, hover_wrench_of(p), p.u_min, p.u_max, u)) << name;
+    // The failed rotor's entry is free; compare the margin over the working rotors.
+    double mine = 1e9;
+    for (Eigen::Index i = 0; i < u.size(); ++i)
+      if (i != 1) mine = std::min(mine, std::min(p.u_max - u(i), u(i) - p.u_min));
+    ActuationMatrix M_rest(6, p.rotors() - 1);
+    for (int i = 0, k = 0; i < p.rotors(); ++i)
+      if (i != 1) M_rest.col(k++) = p.M_tt.col(i);
+    const allocation::CentredHover lp = allocation::centred_hover_input(M_rest, hover_wrench_of(p), p.u_min, p.u_max);
+    ASSERT_EQ(lp.status, SolveStatus::kOptimal) << name;
+    // The LP optimum bounds ours from above; ours is within the bisection resolution (0.48/2^12)
+    // plus the trials near the optimum that Dykstra's sweep cap rejects: 1e-3 of the input range.
+    EXPECT_LE(mine, lp.margin + 1e-6) << name;
+    EXPECT_GE(mine, lp.margin - 1e-3) << name;
+  }
+}
+
 TEST(Allocator, StandardHexarotorHasNoInteriorHoverAfterARotorFailure) {
   // Known property of the alternating-spin hexarotor: after losing one rotor the opposite one
   // must stop to balance yaw, so no hover input keeps every rotor strictly inside its range.
@@ -90,6 +116,10 @@ TEST(Allocator, StandardHexarotorHasNoInteriorHoverAfterARotorFailure) {
   M.col(0).setZero();
   VectorX u;
   EXPECT_FALSE(find_feasible_hover(M, hover_wrench_of(p), p.u_min, p.u_max, u));
+  // The allocation library's LP agrees: the best common margin of the 5 working rotors is 0.
+  ActuationMatrix M_rest = p.M_tt.rightCols(p.rotors() - 1);
+  const allocation::CentredHover lp = allocation::centred_hover_input(M_rest, hover_wrench_of(p), p.u_min, p.u_max);
+  EXPECT_LT(lp.margin, 1e-6);
 }
 
 TEST(Gains, AttitudeLoopsAreStableAndWellDampedForEveryBuiltin) {
