@@ -105,7 +105,7 @@ void line_plot(const std::filesystem::path& base, const std::string& title, cons
     }
     text(cr, kMarginL + pw / 2, kH - 12, xlabel, 12, 0.5);
     cairo_save(cr);
-    cairo_move_to(cr, 18, kMarginT + ph / 2);
+    cairo_translate(cr, 18, kMarginT + ph / 2);
     cairo_rotate(cr, -M_PI / 2);
     text(cr, 0, 0, ylabel, 12, 0.5);
     cairo_restore(cr);

@@ -17,6 +17,7 @@
 
 #include <string>
 
+#include "dodeca/allocation/authority.hpp"
 #include "dodeca/allocation/problem.hpp"
 #include "dodeca/allocation/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
