@@ -36,6 +36,10 @@ constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
 constexpr int kRootCutPasses = 200;
 constexpr int kNodeCutPasses = 100;
+/// Re-runs of the branch and bound after adding cuts at a violating incumbent.
+constexpr int kMaxRounds = 20;
+/// Cone violation (relative to u_max − u_min) accepted in a final incumbent.
+constexpr double kResolveViolation = 1e-7;
 
 /// One rotor/spin option of a site.
 struct Option {
@@ -538,32 +542,69 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   out.rows = solver.getNumRows();
   out.columns = solver.getNumCols();
 
-  CbcModel model(solver);
-  model.setLogLevel(0);
-  model.messageHandler()->setLogLevel(0);
-  model.solver()->messageHandler()->setLogLevel(0);
-  OsiBabSolver characteristics;
-  characteristics.setSolverType(4);  // "normal solver but cuts are needed for integral solution"
-  model.passInSolverCharacteristics(&characteristics);
-  ConeCuts cuts(L, umin, umax, o.cone_violation);
-  model.addCutGenerator(&cuts, 1, "cone tangents", true, true);
-  model.setNumberStrong(0);
-  model.setNumberBeforeTrust(0);
-  model.setMaximumCutPassesAtRoot(kRootCutPasses);
-  model.setMaximumCutPasses(kNodeCutPasses);
-  model.setMaximumSeconds(std::max(0.0, o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count()));
-  model.setAllowableFractionGap(1e-7);
-  model.setAllowableGap(1e-9);
-  if (o.threads > 1) model.setNumberThreads(o.threads);
-  Handler handler(L, sites, opts, o, params, progress, t0, &out);
-  model.passInEventHandler(&handler);
-  model.branchAndBound();
-
+  // Deviation: Cbc 2.10 does not always call the cut generator on the LP of an integral node
+  // before accepting it, so its final incumbent may still violate a cone (by ~1 % in r). When the
+  // search completes with such an incumbent, the tangent cuts at that point are added to the
+  // model's rows and the branch and bound is run again with the remaining time (at most
+  // kMaxRounds times); within each run the cuts come from the generator.
+  std::vector<double> best_x;
+  double bound = 0.0;
+  bool proven_run = false, infeasible_run = false, limit_run = false;
+  for (int round = 0; round < kMaxRounds; ++round) {
+    CbcModel model(solver);
+    model.setLogLevel(0);
+    model.messageHandler()->setLogLevel(0);
+    model.solver()->messageHandler()->setLogLevel(0);
+    OsiBabSolver characteristics;
+    characteristics.setSolverType(4);  // "normal solver but cuts are needed for integral solution"
+    model.passInSolverCharacteristics(&characteristics);
+    ConeCuts cuts(L, umin, umax, o.cone_violation);
+    model.addCutGenerator(&cuts, 1, "cone tangents", true, true);
+    model.cutGenerator(0)->setWhetherCallAtEnd(true);
+    model.cutGenerator(0)->setSwitchOffIfLessThan(0);
+    model.setNumberStrong(0);
+    model.setNumberBeforeTrust(0);
+    model.setMaximumCutPassesAtRoot(kRootCutPasses);
+    model.setMaximumCutPasses(kNodeCutPasses);
+    const double left = o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
+    if (left <= 0.0) {
+      limit_run = true;
+      break;
+    }
+    model.setMaximumSeconds(left);
+    model.setAllowableFractionGap(1e-7);
+    model.setAllowableGap(1e-9);
+    if (o.threads > 1) model.setNumberThreads(o.threads);
+    Handler handler(L, sites, opts, o, params, progress, t0, &out);
+    model.passInEventHandler(&handler);
+    model.branchAndBound();
+    out.nodes += model.getNodeCount();
+    const auto* gen = dynamic_cast<const ConeCuts*>(model.cutGenerator(0)->generator());
+    out.cuts_added += gen ? gen->added() : cuts.added();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    proven_run = model.isProvenOptimal() && elapsed < o.time_limit;
+    infeasible_run = model.isProvenInfeasible();
+    limit_run = !proven_run && !infeasible_run;
+    bound = -model.getBestPossibleObjValue();
+    best_x.clear();
+    if (model.bestSolution()) best_x.assign(model.bestSolution(), model.bestSolution() + model.getNumCols());
+    if (!proven_run || best_x.empty()) break;
+    if (cone_violation(L, best_x.data(), umin, umax) <= kResolveViolation) break;
+    // Add the tangent cuts at the incumbent as rows and run again.
+    OsiCuts cs;
+    ConeCuts at(L, umin, umax, kResolveViolation);
+    OsiClpSolverInterface probe(solver);
+    probe.setColSolution(best_x.data());
+    at.generateCuts(probe, cs);
+    std::vector<const OsiRowCut*> rows;
+    for (int i = 0; i < cs.sizeRowCuts(); ++i) rows.push_back(cs.rowCutPtr(i));
+    if (rows.empty()) break;
+    solver.applyRowCuts(static_cast<int>(rows.size()), rows.data());
+    out.cuts_added += static_cast<int>(rows.size());
+    ++out.rounds;
+  }
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-  out.nodes = model.getNodeCount();
-  const auto* gen = dynamic_cast<const ConeCuts*>(model.cutGenerator(0)->generator());
-  out.cuts_added = gen ? gen->added() : cuts.added();
-  const double* best = model.bestSolution();
+  const double* best = best_x.empty() ? nullptr : best_x.data();
   if (best) {
     const auto m = decode(L, sites, opts, best);
     const Score s = score(m, params, o.objective, o.constraints, o.score);
@@ -574,17 +615,17 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       out.model_value = best[L.r];
     }
   }
-  const double bound = -model.getBestPossibleObjValue();
-  const bool proven = model.isProvenOptimal() && out.seconds < o.time_limit;
-  if (model.isProvenInfeasible() || (proven && !best)) {
+  if (best) out.cone_violation = cone_violation(L, best, umin, umax);
+  const bool proven = proven_run;
+  if (infeasible_run || (proven && !best)) {
     out.status = SolveStatus::kInfeasible;
     out.message = "the model is infeasible: no configuration satisfies the constraints";
     out.bound = 0.0;
     return out;
   }
   if (!out.found) {
-    out.status = (model.isSecondsLimitReached() || out.seconds >= o.time_limit) ? SolveStatus::kLimit : SolveStatus::kFailure;
-    out.message = (model.isSecondsLimitReached() || out.seconds >= o.time_limit) ? "time limit reached before any configuration was found"
+    out.status = limit_run ? SolveStatus::kLimit : SolveStatus::kFailure;
+    out.message = limit_run ? "time limit reached before any configuration was found"
                                                 : "Cbc stopped without a configuration";
     out.bound = std::isfinite(bound) && std::abs(bound) < kInf ? bound : 0.0;
     return out;

@@ -1,0 +1,88 @@
+// Report section "Configuration optimisation" (order 50): Program V.1 (12 modules, 6DOF, largest
+// torque ball) by the annealing search, and the current built-in
+// omni-12 (which is meant to be examples/omni-12-optimized.json), each re-checked by the allocation library (Ipopt, Program III.3).
+
+#include <cmath>
+#include <filesystem>
+#include <ostream>
+
+#include "cli_common.hpp"
+#include "command_registry.hpp"
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/config/config_io.hpp"
+#include "dodeca/optimize/search.hpp"
+#include "dodeca/render/vehicle_render.hpp"
+
+namespace dodeca::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kModules = 12;
+constexpr long long kQuickIterations = 300;
+constexpr long long kFullIterations = 6000;
+constexpr int kThreads = 2;
+constexpr double kTimeLimit = 120.0;
+constexpr int kPictureWidthPx = 640;
+
+std::string row(const std::string& what, const optimize::Score& s, const optimize::Verification& v,
+                const std::string& status, double seconds) {
+  std::string r = "<tr><td>" + what + "</td><td>";
+  r += s.feasible ? fmt(s.value, 4) : "infeasible (" + s.reason + ")";
+  r += "</td><td>" + (v.valid ? fmt(v.value, 4) : "-") + "</td><td>" + std::to_string(v.wake_violations) +
+       "</td><td>" + status + "</td><td>" + (seconds > 0 ? fmt(seconds, 1) : "-") + "</td></tr>\n";
+  return r;
+}
+
+void write(const ReportContext& ctx, std::ostream& html) {
+  optimize::SearchOptions o;
+  o.modules = kModules;
+  o.constraints.dof = 6;
+  o.threads = kThreads;
+  o.iterations = ctx.quick ? kQuickIterations : kFullIterations;
+  o.time_limit = kTimeLimit;
+  o.seed = 1;
+  const optimize::SearchResult r = optimize::search(o);
+  const ModuleParams params;
+  html << "<p>Program V.1: 12 modules, 6DOF, maximise the radius of the largest torque ball around hover "
+          "(Program III.3 with Q = S<sub>torque</sub>, u<sup>h</sup> = M<sub>tt</sub><sup>+</sup> t<sup>h</sup>), "
+          "with wake exclusion (eq. 38, docs/optimize.md). Search: simulated annealing, "
+       << o.threads << " threads, " << o.iterations << " iterations per thread, seed " << o.seed
+       << (ctx.quick ? " (quick mode)" : "")
+       << ". Values in N m; the recheck column is the allocation library's Ipopt solution of Program III.3 for "
+          "the same configuration. The heuristic search proves no bound; the MIP "
+          "(<code>dodeca optimize --method mip</code>) gives one, see docs/optimize.md.</p>\n";
+  html << "<table><tr><th>configuration</th><th>torque authority</th><th>recheck</th><th>wake pairs</th>"
+          "<th>status</th><th>seconds</th></tr>\n";
+  if (!r.best.empty()) {
+    const auto v = optimize::verify(r.best, params, optimize::Objective::kTorque, o.constraints);
+    html << row("search result", r.score, v, to_string(r.status), r.seconds);
+  } else {
+    html << "<tr><td>search result</td><td colspan=5>" << r.message << "</td></tr>\n";
+  }
+  {
+    const Configuration c = builtin("omni-12");
+    optimize::Constraints nw = o.constraints;
+    const auto s = optimize::score(c.modules(), c.params(), optimize::Objective::kTorque, o.constraints);
+    const auto v = optimize::verify(c.modules(), c.params(), optimize::Objective::kTorque, o.constraints);
+    html << row("built-in omni-12", s, v, "built-in", 0.0);
+    nw.wake = false;
+    const auto s2 = optimize::score(c.modules(), c.params(), optimize::Objective::kTorque, nw);
+    html << row("built-in omni-12, wake ignored", s2, v, "built-in", 0.0);
+  }
+  html << "</table>\n";
+  if (!r.best.empty()) {
+    const Configuration c = Configuration::create("optimized-12", r.best, params);
+    render::RenderOptions ro;
+    ro.width_px = kPictureWidthPx;
+    ro.title = "Program V.1 search result";
+    const fs::path pic = ctx.out_dir / "optimize_v1_iso.png";
+    render::render_vehicle(c, ro, pic.string());
+    html << "<p><img src=\"" << pic.filename().string() << "\" alt=\"optimised 12-module configuration\"></p>\n";
+  }
+}
+
+DODECA_REGISTER_REPORT_SECTION(50, "Configuration optimisation (Section V)", write);
+
+}  // namespace
+}  // namespace dodeca::cli

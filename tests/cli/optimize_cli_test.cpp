@@ -1,0 +1,62 @@
+// `dodeca optimize` end to end: JSON contract, the output file is a valid configuration whose
+// authority recomputed by the allocation code equals the reported value, exit codes.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "dodeca/allocation/programs.hpp"
+#include "dodeca/config/config_io.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
+
+namespace {
+
+using dodeca::testing::run_cli;
+
+TEST(OptimizeCli, SearchTwelveModulesSixDofTorque) {
+  const auto out = std::filesystem::temp_directory_path() / "dodeca_opt_best.json";
+  const auto r = run_cli("optimize --modules 12 --dof 6 --objective torque --method search --iterations 300 "
+                         "--threads 2 --seed 3 --time-limit 60 --json -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"objective", "value", "status", "bound", "gap", "seconds", "config"}) EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["objective"], "torque");
+  EXPECT_EQ(j["status"], "feasible");
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  EXPECT_NE(r.err.find("[optimize search]"), std::string::npos);  // progress line
+  // Independent recomputation from the written file: Program III.3 (Ipopt) with Q = S_torque.
+  const dodeca::Configuration c = dodeca::load_config_file(out.string());
+  EXPECT_EQ(c.size(), 12);
+  EXPECT_EQ(dodeca::degrees_of_freedom(dodeca::actuation_matrix(c)), 6);
+  const auto p = dodeca::allocation::prepare(dodeca::allocation::make_problem(c));
+  const auto ip = dodeca::allocation::largest_ellipse(
+      p, dodeca::allocation::subspace_projector(dodeca::allocation::Subspace::kTorque3d));
+  EXPECT_NEAR(ip.radius, j["value"].get<double>(), 1e-6 * ip.radius);
+  // The file equals the "config" object.
+  EXPECT_EQ(dodeca::config_to_json(c)["modules"], j["config"]["modules"]);
+  std::filesystem::remove(out);
+}
+
+TEST(OptimizeCli, InfeasibleRequestsExitThree) {
+  auto r = run_cli("optimize --modules 3 --dof 6 --objective torque -o /tmp/never.json");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("6DOF needs at least 6 modules (rank M_tt <= n), got 3"), std::string::npos) << r.err;
+  r = run_cli("optimize --modules 6 --dof 6 --min-authority tz=100000 -o /tmp/never.json");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("minimum authority tz = 100000 exceeds"), std::string::npos) << r.err;
+}
+
+TEST(OptimizeCli, BadInputExitTwo) {
+  auto r = run_cli("optimize --modules 6 --objective yaw");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--objective: unknown objective 'yaw'"), std::string::npos) << r.err;
+  r = run_cli("optimize --modules 6 --min-authority spin=3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--min-authority spin=3: unknown axis 'spin'"), std::string::npos) << r.err;
+  r = run_cli("optimize --modules 6 --method mip --objective power");
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+}  // namespace
