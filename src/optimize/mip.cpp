@@ -34,7 +34,7 @@ constexpr double kBinaryHalf = 0.5;
 /// Seconds between progress reports from the event handler.
 constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
-constexpr int kRootCutPasses = 200;
+constexpr int kRootCutPasses = 50;
 constexpr int kNodeCutPasses = 100;
 /// Re-runs of the branch and bound after adding cuts at a violating incumbent.
 constexpr int kMaxRounds = 20;
@@ -68,8 +68,11 @@ struct Layout {
 /// Tangent cuts for the cones ‖d_s‖ ≤ ū − u_min and ‖d_s‖ ≤ u_max − ū (Program V.1).
 class ConeCuts : public CglCutGenerator {
  public:
-  ConeCuts(const Layout& L, double u_min, double u_max, double tol) : L_(L), u_min_(u_min), u_max_(u_max), tol_(tol) {}
+  ConeCuts(const Layout& L, double u_min, double u_max, double tol,
+           Clock::time_point deadline = Clock::time_point::max())
+      : L_(L), u_min_(u_min), u_max_(u_max), tol_(tol), deadline_(deadline) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs, const CglTreeInfo = CglTreeInfo()) override {
+    if (Clock::now() > deadline_) return;  // no cuts ends Cbc's cut loop; the handler then stops
     const double* x = si.getColSolution();
     const double ub = x[L_.ubar];
     const double scale = u_max_ - u_min_;
@@ -100,6 +103,7 @@ class ConeCuts : public CglCutGenerator {
  private:
   Layout L_;
   double u_min_, u_max_, tol_;
+  Clock::time_point deadline_;
   int added_ = 0;
 };
 
@@ -558,7 +562,8 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     OsiBabSolver characteristics;
     characteristics.setSolverType(4);  // "normal solver but cuts are needed for integral solution"
     model.passInSolverCharacteristics(&characteristics);
-    ConeCuts cuts(L, umin, umax, o.cone_violation);
+    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
+    ConeCuts cuts(L, umin, umax, o.cone_violation, deadline);
     model.addCutGenerator(&cuts, 1, "cone tangents", true, true);
     model.cutGenerator(0)->setWhetherCallAtEnd(true);
     model.cutGenerator(0)->setSwitchOffIfLessThan(0);
