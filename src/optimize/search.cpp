@@ -32,6 +32,8 @@ constexpr long long kCheckEvery = 32;
 constexpr double kProgressPeriod = 0.5;
 /// Temperature (in violation units) of the feasibility-repair walk.
 constexpr double kRepairTemperature = 0.3;
+/// Relative improvement a polish move must bring.
+constexpr double kPolishMinGain = 1e-9;
 
 bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
   std::vector<LatticePoint> pts;
@@ -300,9 +302,61 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     return out;
   }
   const auto& r = results[static_cast<std::size_t>(best)];
-  out.best = normalised(r.best);
+  // Deterministic polish: steepest ascent over every single move (rotor, spin, relocation) of the
+  // best configuration, repeated while it improves (and time remains).
+  std::vector<ModuleSpec> cur = r.best;
+  Score cur_s = r.score;
+  double ttb = r.time_to_best;
+  for (bool improved = true; improved && !time_up();) {
+    improved = false;
+    std::vector<ModuleSpec> best_n;
+    Score best_ns = cur_s;
+    auto consider = [&](const std::vector<ModuleSpec>& m) {
+      ++sh.evaluations;
+      const Score s = score(m, params, options.objective, options.constraints, loose);
+      if (s.feasible && s.merit > best_ns.merit * (1.0 + kPolishMinGain) + (best_ns.merit < 0 ? 0.0 : 0.0)) {
+        best_ns = s;
+        best_n = m;
+      }
+    };
+    const std::size_t n = cur.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      for (int a : allowed) {
+        if (a == cur[i].rotor) continue;
+        auto m = cur;
+        m[i].rotor = a;
+        consider(m);
+      }
+      auto m = cur;
+      m[i].spin = m[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+      consider(m);
+      if (n > 1 && connected_without(cur, i)) {
+        std::set<LatticePoint> occ;
+        for (std::size_t k = 0; k < n; ++k)
+          if (k != i) occ.insert(cur[k].lattice);
+        std::set<LatticePoint> frontier;
+        for (const auto& q : occ)
+          for (const auto& d : geometry::neighbour_offsets()) {
+            const LatticePoint st = geometry::operator+(q, d);
+            if (!occ.count(st) && st != cur[i].lattice) frontier.insert(st);
+          }
+        for (const auto& st : frontier) {
+          auto mm = cur;
+          mm[i].lattice = st;
+          consider(mm);
+        }
+      }
+    }
+    if (!best_n.empty()) {
+      cur = best_n;
+      cur_s = best_ns;
+      ttb = elapsed(sh);
+      improved = true;
+    }
+  }
+  out.best = normalised(cur);
   out.score = score(out.best, params, options.objective, options.constraints, options.score);  // tight re-score
-  out.time_to_best = r.time_to_best;
+  out.time_to_best = ttb;
   out.status = any_limit ? SolveStatus::kLimit : SolveStatus::kFeasible;
   out.message = any_limit ? "time limit reached; best configuration found returned" : "heuristic search finished";
   out.seconds = elapsed(sh);
