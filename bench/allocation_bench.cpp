@@ -21,7 +21,7 @@ using namespace dodeca;
 using namespace dodeca::allocation;
 
 /// A synthetic valid block: the first n lattice points of a cube (i + j + k even) by distance to
-/// the origin, rotors cycling through the directions of H with tilt < 90°, alternating spins,
+/// the origin, rotors cycling through the directions of H with tilt ≤ 41.8° (up and the first tilt group), alternating spins,
 /// prototype constants (k_th 55.6 N, k_to 0.89 N m, inradius 0.193 m, 1.7 kg per module).
 AllocationProblem lattice_block(int n) {
   std::vector<LatticePoint> pts;
@@ -35,7 +35,7 @@ AllocationProblem lattice_block(int n) {
   });
   std::vector<Vector3> dirs;
   for (const auto& d : geometry::rotor_directions())
-    if (d.tilt_deg < 90.0) dirs.push_back(d.eta);
+    if (d.tilt_deg < 45.0) dirs.push_back(d.eta);
   constexpr double kTh = 55.6, kTo = 0.89, kInradius = 0.193, kMass = 1.7;
   std::vector<Vector3> pos;
   Vector3 mean = Vector3::Zero();
@@ -47,7 +47,7 @@ AllocationProblem lattice_block(int n) {
   AllocationProblem p;
   p.M_tt.resize(6, n);
   for (int i = 0; i < n; ++i) {
-    const Vector3 eta = dirs[static_cast<std::size_t>((7 * i) % static_cast<int>(dirs.size()))];
+    const Vector3 eta = dirs[static_cast<std::size_t>((i * 3 + i / 4) % static_cast<int>(dirs.size()))];
     const double eps = (i % 2 == 0) ? 1.0 : -1.0;
     p.M_tt.col(i).head<3>() = kTh * eta;
     p.M_tt.col(i).tail<3>() = kTo * eps * eta + kTh * (pos[static_cast<std::size_t>(i)] - mean).cross(eta);
@@ -89,9 +89,9 @@ void BM_WlsAllocator(benchmark::State& state) {
   t(kTx) += 100;
   for (auto _ : state) benchmark::DoNotOptimize(a.allocate(t, u));
 }
-BENCHMARK(BM_MatrixAllocator)->Arg(4)->Arg(12)->Arg(48)->Arg(100)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SequentialAllocator)->Arg(4)->Arg(12)->Arg(48)->Arg(100)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WlsAllocator)->Arg(4)->Arg(12)->Arg(48)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MatrixAllocator)->Arg(12)->Arg(24)->Arg(48)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SequentialAllocator)->Arg(12)->Arg(24)->Arg(48)->Arg(100)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WlsAllocator)->Arg(12)->Arg(24)->Arg(48)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 /// The same instances through cvxopt (bench/cvxopt_program_iii2.py), ratio printed.
 void compare_with_cvxopt() {
