@@ -98,8 +98,12 @@ TEST(ArduPilot, QuadrotorFactorsMatchTheXFrameSigns) {
     const int i = std::stoi((*it)[1]);
     const double roll = std::stod((*it)[2]), pitch = std::stod((*it)[3]), yaw = std::stod((*it)[4]);
     const Vector3 p = body_to_frd(c.position_m(i));
-    if (std::abs(p.y()) > 1e-6) EXPECT_EQ(roll < 0, p.y() > 0) << "motor " << i;
-    if (std::abs(p.x()) > 1e-6) EXPECT_EQ(pitch > 0, p.x() > 0) << "motor " << i;
+    if (std::abs(p.y()) > 1e-6) {
+      EXPECT_EQ(roll < 0, p.y() > 0) << "motor " << i;
+    }
+    if (std::abs(p.x()) > 1e-6) {
+      EXPECT_EQ(pitch > 0, p.x() > 0) << "motor " << i;
+    }
     EXPECT_EQ(yaw > 0, c.spin(i) < 0) << "motor " << i;
     ++count;
   }

@@ -28,7 +28,9 @@ void expect_same_optimum(const EnumerationOptions& e, const MipOptions& m, bool 
   // The incumbent, re-scored exactly, never beats the enumerated optimum; where the model's
   // branch and bound completes it finds it.
   EXPECT_LE(mr.score.value, en.score.value * (1.0 + kSameOptimum));
-  if (must_find) EXPECT_NEAR(mr.score.value, en.score.value, kSameOptimum * en.score.value);
+  if (must_find) {
+    EXPECT_NEAR(mr.score.value, en.score.value, kSameOptimum * en.score.value);
+  }
   // The bound is a valid upper bound on the enumerated optimum.
   EXPECT_GE(mr.bound, en.score.value * (1.0 - kSameOptimum));
   const Verification v = verify(mr.best, ModuleParams{}, Objective::kTorque, m.constraints);

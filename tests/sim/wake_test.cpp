@@ -49,7 +49,9 @@ TEST(Wake, PlanarConfigurationsHaveNoOverlapTetrahedraDo) {
       bool has_module_above = false;
       for (int j = 0; j < p.rotors(); ++j)
         if (p.layers[static_cast<std::size_t>(j)] > p.layers[static_cast<std::size_t>(i)]) has_module_above = true;
-      if (!has_module_above) EXPECT_EQ(o(i), 0.0) << name << " module " << i;
+      if (!has_module_above) {
+        EXPECT_EQ(o(i), 0.0) << name << " module " << i;
+      }
     }
   }
 }
