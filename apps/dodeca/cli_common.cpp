@@ -96,6 +96,21 @@ std::string Table::str() const {
   return s.str();
 }
 
+std::string html_escape(const std::string& s) {
+  std::string o;
+  o.reserve(s.size());
+  for (char ch : s) {
+    switch (ch) {
+      case '&': o += "&amp;"; break;
+      case '<': o += "&lt;"; break;
+      case '>': o += "&gt;"; break;
+      case '"': o += "&quot;"; break;
+      default: o += ch;
+    }
+  }
+  return o;
+}
+
 std::string fmt(double v, int digits) {
   if (!std::isfinite(v)) return "n/a";
   std::ostringstream s;

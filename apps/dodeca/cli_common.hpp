@@ -44,6 +44,9 @@ class Table {
   std::vector<std::vector<std::string>> rows_;
 };
 
+/// Escapes &, <, > and " for HTML text and attribute values (report sections).
+std::string html_escape(const std::string& s);
+
 /// Fixed-point formatting with `digits` decimals.
 std::string fmt(double v, int digits = 3);
 

@@ -28,20 +28,6 @@ struct ReportArgs {
   bool json = false;
 };
 
-std::string html_escape(const std::string& s) {
-  std::string o;
-  o.reserve(s.size());
-  for (char ch : s) {
-    switch (ch) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += ch;
-    }
-  }
-  return o;
-}
 
 /// "Rotor overlap (fig. 17)" -> "rotor-overlap-fig-17"; unique by suffix if needed.
 std::string slug(const std::string& title, std::vector<std::string>& used) {

@@ -32,16 +32,7 @@ const std::map<std::string, double>& paper_table2() {
   return t;
 }
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    if (ch == '&') o += "&amp;";
-    else if (ch == '<') o += "&lt;";
-    else if (ch == '>') o += "&gt;";
-    else o += ch;
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return html_escape(s); }
 
 std::string num(double v, int digits) { return std::isfinite(v) ? fmt(v, digits) : "&ndash;"; }
 

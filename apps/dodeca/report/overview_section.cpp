@@ -22,17 +22,7 @@ namespace fs = std::filesystem;
 constexpr int kPictureWidthPx = 900;
 constexpr int kQuickPictureWidthPx = 640;
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char ch : s) {
-    if (ch == '&') o += "&amp;";
-    else if (ch == '<') o += "&lt;";
-    else if (ch == '>') o += "&gt;";
-    else if (ch == '"') o += "&quot;";
-    else o += ch;
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return html_escape(s); }
 
 /// A file-name-safe version of a configuration name or path.
 std::string file_stem(const std::string& name) {
