@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "run_command.hpp"
+
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/structure/frame_export.hpp"
 #include "dodeca/structure/frame_render.hpp"
@@ -17,15 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string run(const std::string& cmd) {
-  std::array<char, 4096> buf{};
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return out;
-  while (fgets(buf.data(), buf.size(), p) != nullptr) out += buf.data();
-  pclose(p);
-  return out;
-}
+using testing::run;
 
 struct Worst {
   std::unique_ptr<FrameAnalysis> fa;

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "run_command.hpp"
+
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/structure/frame_export.hpp"
 
@@ -60,15 +62,7 @@ s2 = np.linalg.norm(Ax @ Kp[:, tr], axis=1).max()
 print(repr(s1), repr(s2), np.linalg.matrix_rank(K, tol=1e-9 * np.abs(K).max()))
 )PY";
 
-std::string run(const std::string& cmd) {
-  std::array<char, 4096> buf{};
-  std::string out;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (p == nullptr) return out;
-  while (fgets(buf.data(), buf.size(), p) != nullptr) out += buf.data();
-  pclose(p);
-  return out;
-}
+using testing::run;
 
 Configuration unseen(const std::string& name, const std::vector<LatticePoint>& pts) {
   std::vector<ModuleSpec> m;
