@@ -36,10 +36,15 @@ constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
 constexpr int kRootCutPasses = 50;
 constexpr int kNodeCutPasses = 100;
-/// Re-runs of the branch and bound after adding cuts at a violating incumbent.
-constexpr int kMaxRounds = 20;
-/// Cone violation (relative to u_max − u_min) accepted in a final incumbent.
-constexpr double kResolveViolation = 1e-7;
+/// CbcModel special option bit 2 (4): do not re-solve an integral solution with the integers
+/// fixed (that LP lacks the node's local cone cuts).
+constexpr int kKeepNodeSolution = 4;
+/// Cbc's own stopping gaps (relative, absolute) on the outer approximation's objective r.
+constexpr double kCbcRelativeGap = 1e-7;
+constexpr double kCbcAbsoluteGap = 1e-9;
+/// Relative agreement of the model value and the exact re-score for status `optimal` (on top of
+/// the Lawson bracket `minimax_tolerance`).
+constexpr double kOptimalAgreement = 1e-6;
 
 /// One rotor/spin option of a site.
 struct Option {
@@ -73,7 +78,10 @@ class ConeCuts : public CglCutGenerator {
       : L_(L), u_min_(u_min), u_max_(u_max), tol_(tol), deadline_(deadline) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs, const CglTreeInfo = CglTreeInfo()) override {
     if (Clock::now() > deadline_) return;  // no cuts ends Cbc's cut loop; the handler then stops
-    const double* x = si.getColSolution();
+    generate_at(si.getColSolution(), cs);
+  }
+  /// Tangent cuts of every cone violated at the point x (column values).
+  void generate_at(const double* x, OsiCuts& cs) {
     const double ub = x[L_.ubar];
     const double scale = u_max_ - u_min_;
     for (int s = 0; s < L_.N; ++s) {
@@ -147,14 +155,22 @@ class Handler : public CbcEventHandler {
       return stop;  // Cbc checks maximumSeconds only between nodes; this also stops long cut loops
     }
     if (e == beforeSolution1 || e == beforeSolution2) {
+      // Cbc puts the candidate in bestSolution() for this event. A candidate outside a cone
+      // (e.g. from a heuristic) is rejected, and its tangent cuts go to the global cut pool so
+      // that no node accepts the same point again (outer approximation stays exact at
+      // incumbents).
       const double* x = model_->bestSolution();
-      // Deviation from a pure outer-approximation B&B: an integral point that still violates a
-      // cone after the cut passes is accepted by Cbc (killing it would prune its node and lose
-      // the configurations below it). Its model value overestimates the exact one, so the
-      // incumbent is re-scored exactly outside the model (solution events below) and the gap
-      // is reported against Cbc's bound, which stays a valid upper bound of the optimum.
-      if (x) worst_violation_ = std::max(worst_violation_, cone_violation(L_, x, params_.u_min, params_.u_max));
-      return noAction;
+      if (!x) return noAction;
+      if (cone_violation(L_, x, params_.u_min, params_.u_max) <= o_.cone_violation) return noAction;
+      OsiCuts cs;
+      ConeCuts at(L_, params_.u_min, params_.u_max, o_.cone_violation);
+      at.generate_at(x, cs);
+      for (int i = 0; i < cs.sizeRowCuts(); ++i) {
+        model_->makeGlobalCut(cs.rowCutPtr(i));
+        ++global_cuts_;
+      }
+      ++rejected_;
+      return killSolution;
     }
     if (e == solution || e == heuristicSolution) {
       const double* x = model_->bestSolution();
@@ -200,7 +216,8 @@ class Handler : public CbcEventHandler {
 
  public:
   bool timed_out_ = false;
-  double worst_violation_ = 0.0;
+  int rejected_ = 0;     ///< candidate incumbents killed for a cone violation
+  int global_cuts_ = 0;  ///< tangent cuts added to the global pool at rejected candidates
 };
 
 /// Body-frame rotation matching the lattice map rotate_120_about_z.
@@ -546,81 +563,67 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   out.rows = solver.getNumRows();
   out.columns = solver.getNumCols();
 
-  // Deviation: Cbc 2.10 does not always call the cut generator on the LP of an integral node
-  // before accepting it, so its final incumbent may still violate a cone (by ~1 % in r). When the
-  // search completes with such an incumbent, the tangent cuts at that point are added to the
-  // model's rows and the branch and bound is run again with the remaining time (at most
-  // kMaxRounds times); within each run the cuts come from the generator.
+  // One branch and bound (outer approximation, Section V.F): the cone tangents come from the cut
+  // generator at every node; solver type 4 ("cuts are needed for an integral solution") with
+  // mustCallAgain makes Cbc re-solve an integral node with the new cuts (a dummy branch) instead
+  // of accepting it, and the event handler rejects any candidate incumbent that still violates a
+  // cone (heuristics), after adding its tangent cuts to the global cut pool.
+  CbcModel model(solver);
+  model.setLogLevel(0);
+  model.messageHandler()->setLogLevel(0);
+  model.solver()->messageHandler()->setLogLevel(0);
+  OsiBabSolver characteristics;
+  characteristics.setSolverType(4);
+  model.solver()->setAuxiliaryInfo(&characteristics);
+  model.passInSolverCharacteristics(&characteristics);
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
+  ConeCuts cuts(L, umin, umax, o.cone_violation, deadline);
+  model.addCutGenerator(&cuts, 1, "cone tangents", true, true, true);
+  model.cutGenerator(0)->setMustCallAgain(true);
+  model.cutGenerator(0)->setWhetherCallAtEnd(true);
+  model.cutGenerator(0)->setSwitchOffIfLessThan(0);
+  // Bit 4: keep the node's LP solution as the incumbent (re-solving with the integers fixed
+  // would drop the node's local cuts and return a point outside the cones).
+  model.setSpecialOptions(model.specialOptions() | kKeepNodeSolution);
+  model.setNumberStrong(0);
+  model.setNumberBeforeTrust(0);
+  model.setMaximumCutPassesAtRoot(kRootCutPasses);
+  model.setMaximumCutPasses(kNodeCutPasses);
+  model.setMaximumSeconds(o.time_limit);
+  model.setAllowableFractionGap(kCbcRelativeGap);
+  model.setAllowableGap(kCbcAbsoluteGap);
+  if (o.threads > 1) model.setNumberThreads(o.threads);
+  Handler handler(L, sites, opts, o, params, progress, t0, &out);
+  model.passInEventHandler(&handler);
+  model.branchAndBound();
+  const auto* handler_used = dynamic_cast<const Handler*>(model.getEventHandler());
+  if (handler_used) out.rejected = handler_used->rejected_;
+  out.nodes = model.getNodeCount();
+  const auto* gen = dynamic_cast<const ConeCuts*>(model.cutGenerator(0)->generator());
+  out.cuts_added = (gen ? gen->added() : cuts.added()) + (handler_used ? handler_used->global_cuts_ : 0);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+  const bool timed_out = (handler_used && handler_used->timed_out_) || elapsed >= o.time_limit;
+  const bool proven_run = model.isProvenOptimal() && !timed_out;
+  const bool infeasible_run = model.isProvenInfeasible() && !timed_out;
+  const bool limit_run = !proven_run && !infeasible_run;
+  const double bound = -model.getBestPossibleObjValue();
   std::vector<double> best_x;
-  double bound = 0.0;
-  bool proven_run = false, infeasible_run = false, limit_run = false;
-  for (int round = 0; round < kMaxRounds; ++round) {
-    CbcModel model(solver);
-    model.setLogLevel(0);
-    model.messageHandler()->setLogLevel(0);
-    model.solver()->messageHandler()->setLogLevel(0);
-    OsiBabSolver characteristics;
-    characteristics.setSolverType(4);  // "normal solver but cuts are needed for integral solution"
-    model.passInSolverCharacteristics(&characteristics);
-    const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
-    ConeCuts cuts(L, umin, umax, o.cone_violation, deadline);
-    model.addCutGenerator(&cuts, 1, "cone tangents", true, true);
-    model.cutGenerator(0)->setWhetherCallAtEnd(true);
-    model.cutGenerator(0)->setSwitchOffIfLessThan(0);
-    model.setNumberStrong(0);
-    model.setNumberBeforeTrust(0);
-    model.setMaximumCutPassesAtRoot(kRootCutPasses);
-    model.setMaximumCutPasses(kNodeCutPasses);
-    const double left = o.time_limit - std::chrono::duration<double>(Clock::now() - t0).count();
-    if (left <= 0.0) {
-      limit_run = true;
-      break;
-    }
-    model.setMaximumSeconds(left);
-    model.setAllowableFractionGap(1e-7);
-    model.setAllowableGap(1e-9);
-    if (o.threads > 1) model.setNumberThreads(o.threads);
-    Handler handler(L, sites, opts, o, params, progress, t0, &out);
-    model.passInEventHandler(&handler);
-    model.branchAndBound();
-    out.nodes += model.getNodeCount();
-    const auto* gen = dynamic_cast<const ConeCuts*>(model.cutGenerator(0)->generator());
-    out.cuts_added += gen ? gen->added() : cuts.added();
-    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-    proven_run = model.isProvenOptimal() && elapsed < o.time_limit;
-    infeasible_run = model.isProvenInfeasible();
-    limit_run = !proven_run && !infeasible_run;
-    bound = -model.getBestPossibleObjValue();
-    best_x.clear();
-    if (model.bestSolution()) best_x.assign(model.bestSolution(), model.bestSolution() + model.getNumCols());
-    if (!proven_run || best_x.empty()) break;
-    if (cone_violation(L, best_x.data(), umin, umax) <= kResolveViolation) break;
-    // Add the tangent cuts at the incumbent as rows and run again.
-    OsiCuts cs;
-    ConeCuts at(L, umin, umax, kResolveViolation);
-    OsiClpSolverInterface probe(solver);
-    probe.setColSolution(best_x.data());
-    at.generateCuts(probe, cs);
-    std::vector<const OsiRowCut*> rows;
-    for (int i = 0; i < cs.sizeRowCuts(); ++i) rows.push_back(cs.rowCutPtr(i));
-    if (rows.empty()) break;
-    solver.applyRowCuts(static_cast<int>(rows.size()), rows.data());
-    out.cuts_added += static_cast<int>(rows.size());
-    ++out.rounds;
-  }
+  if (model.bestSolution()) best_x.assign(model.bestSolution(), model.bestSolution() + model.getNumCols());
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   const double* best = best_x.empty() ? nullptr : best_x.data();
   if (best) {
     const auto m = decode(L, sites, opts, best);
     const Score s = score(m, params, o.objective, o.constraints, o.score);
-    if (s.feasible && (!out.found || s.merit > out.score.merit)) {
+    // Cbc's final incumbent is reported (its model value is the one the bound refers to) unless
+    // an earlier incumbent scored better outside the model.
+    if (s.feasible && (!out.found || s.merit >= out.score.merit - kOptimalAgreement * std::abs(out.score.merit))) {
       out.found = true;
       out.best = m;
       out.score = s;
       out.model_value = best[L.r];
     }
+    out.cone_violation = cone_violation(L, best, umin, umax);
   }
-  if (best) out.cone_violation = cone_violation(L, best, umin, umax);
   const bool proven = proven_run;
   if (infeasible_run || (proven && !best)) {
     out.status = SolveStatus::kInfeasible;
@@ -639,7 +642,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   if (!(std::isfinite(out.bound) && std::abs(out.bound) < kInf)) out.bound = out.model_value;
   out.bound = std::max(out.bound, out.score.value);
   out.gap = out.score.value > 0.0 ? (out.bound - out.score.value) / out.score.value : 0.0;
-  if (proven && out.gap <= o.score.minimax_tolerance + 1e-6) {
+  if (proven && out.gap <= o.score.minimax_tolerance + kOptimalAgreement) {
     out.status = SolveStatus::kOptimal;
     out.message = "optimal (Cbc proved the outer approximation's optimum; the exact value agrees)";
   } else if (proven) {

@@ -23,7 +23,7 @@ void expect_same_optimum(const EnumerationOptions& e, const MipOptions& m, bool 
   });
   std::printf("enumeration %g (%lld feasible)  mip %s %g bound %g nodes %lld cuts %d\n", en.score.value, en.feasible,
               to_string(mr.status), mr.score.value, mr.bound, mr.nodes, mr.cuts_added);
-  std::printf("cone violation %g model %g rounds %d msg %s\n", mr.cone_violation, mr.model_value, mr.rounds, mr.message.c_str());
+  std::printf("cone violation %g model %g rejected %d msg %s\n", mr.cone_violation, mr.model_value, mr.rejected, mr.message.c_str());
   ASSERT_TRUE(mr.found) << mr.message;
   // The incumbent, re-scored exactly, never beats the enumerated optimum; where the model's
   // branch and bound completes it finds it.

@@ -76,7 +76,7 @@ struct MipResult {
   int cuts_added = 0;
   /// Largest cone violation of Cbc's final solution, relative to u_max − u_min (outer approximation).
   double cone_violation = 0.0;
-  int rounds = 0;  ///< re-runs after adding cuts at a violating incumbent (see mip.cpp)
+  int rejected = 0;  ///< candidate incumbents Cbc proposed outside a cone (killed, cut off globally)
 };
 
 /// The site set G_k of Definition V.2 (lattice points within k hops of the origin).
