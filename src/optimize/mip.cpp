@@ -13,8 +13,10 @@
 #include <OsiRowCut.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <mutex>
 #include <set>
@@ -31,11 +33,13 @@ using Clock = std::chrono::steady_clock;
 constexpr double kInf = 1e30;  // Osi's infinity convention (COIN_DBL_MAX is also accepted)
 /// Integrality threshold when decoding a Cbc solution.
 constexpr double kBinaryHalf = 0.5;
+/// A binary within this of 0 or 1 counts as integral (Cbc's default integer tolerance).
+constexpr double kIntegralityTolerance = 1e-6;
 /// Seconds between progress reports from the event handler.
 constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
 constexpr int kRootCutPasses = 50;
-constexpr int kNodeCutPasses = 100;
+constexpr int kNodeCutPasses = 5;
 /// CbcModel special option bit 2 (4): do not re-solve an integral solution with the integers
 /// fixed (that LP lacks the node's local cone cuts).
 constexpr int kKeepNodeSolution = 4;
@@ -60,6 +64,7 @@ struct Layout {
   std::vector<int> force_axes;    ///< the force axes in range(H)
   int b0 = 0, chi0 = 0, w0 = 0, ws0 = 0, d0 = 0, q0 = 0, p0 = 0, flow0 = 0, ubar = 0, r = 0, total = 0;
   std::vector<std::array<int, 2>> arcs;  ///< directed edges (site, site)
+  bool perspective = true;               ///< option cones (perspective formulation) present
   int b(int s, int k) const { return b0 + s * K + k; }
   int chi(int s) const { return chi0 + s; }
   int w(int s, int k) const { return w0 + s * K + k; }
@@ -73,35 +78,48 @@ struct Layout {
 /// Tangent cuts for the cones ‖d_s‖ ≤ ū − u_min and ‖d_s‖ ≤ u_max − ū (Program V.1).
 class ConeCuts : public CglCutGenerator {
  public:
-  ConeCuts(const Layout& L, double u_min, double u_max, double tol,
+  using Terms = std::vector<std::pair<int, double>>;
+  /// `tol`: violation (relative to u_max − u_min) cut off at integral points; `fractional_tol`:
+  /// the (looser) one at LP points with a fractional binary, where cuts only tighten the bound.
+  ConeCuts(const Layout& L, double u_min, double u_max, double tol, double fractional_tol = 0.0,
            Clock::time_point deadline = Clock::time_point::max())
-      : L_(L), u_min_(u_min), u_max_(u_max), tol_(tol), deadline_(deadline) {}
+      : L_(L), u_min_(u_min), u_max_(u_max), tol_(tol), fractional_tol_(std::max(tol, fractional_tol)),
+        deadline_(deadline) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs, const CglTreeInfo = CglTreeInfo()) override {
     if (Clock::now() > deadline_) return;  // no cuts ends Cbc's cut loop; the handler then stops
-    generate_at(si.getColSolution(), cs);
+    const double* x = si.getColSolution();
+    bool integral = true;
+    for (int s = 0; s < L_.N && integral; ++s)
+      for (int k = 0; k < L_.K && integral; ++k) {
+        const double b = x[L_.b(s, k)];
+        integral = std::min(b, 1.0 - b) <= kIntegralityTolerance;
+      }
+    const double keep = tol_;
+    tol_ = integral ? keep : fractional_tol_;
+    generate_at(x, cs);
+    tol_ = keep;
   }
-  /// Tangent cuts of every cone violated at the point x (column values).
+  /// Tangent cuts of every cone violated at the point x (column values): the site cones
+  /// ‖d_s‖ ≤ ū − u_min, ‖d_s‖ ≤ u_max − ū and, with `perspective`, the option cones
+  /// ‖q_{s,k}‖ ≤ w_{s,k} − u_min b_{s,k}, ‖q_{s,k}‖ ≤ u_max b_{s,k} − w_{s,k}.
   void generate_at(const double* x, OsiCuts& cs) {
     const double ub = x[L_.ubar];
     const double scale = u_max_ - u_min_;
     for (int s = 0; s < L_.N; ++s) {
       const Vector3 d(x[L_.d(s, 0)], x[L_.d(s, 1)], x[L_.d(s, 2)]);
-      const double nrm = d.norm();
-      if (nrm <= tol_ * scale) continue;
-      const Vector3 g = d / nrm;
-      for (int side = 0; side < 2; ++side) {
-        const double m = side == 0 ? ub - u_min_ : u_max_ - ub;
-        if (nrm <= m + tol_ * scale) continue;
-        // g·d ∓ ū ≤ −u_min | u_max  (tangent plane of the cone at the current point: globally valid)
-        const int idx[4] = {L_.d(s, 0), L_.d(s, 1), L_.d(s, 2), L_.ubar};
-        const double val[4] = {g.x(), g.y(), g.z(), side == 0 ? -1.0 : 1.0};
-        OsiRowCut rc;
-        rc.setRow(4, idx, val);
-        rc.setLb(-kInf);
-        rc.setUb(side == 0 ? -u_min_ : u_max_);
-        rc.setGloballyValid(true);
-        cs.insert(rc);
-        ++added_;
+      // g·d ∓ ū ≤ −u_min | u_max  (tangent plane of the cone at the current point: globally valid)
+      if (!L_.perspective) {
+        tangent(d, {ub - u_min_, u_max_ - ub}, {L_.d(s, 0), L_.d(s, 1), L_.d(s, 2)}, Terms{{L_.ubar, -1.0}},
+                Terms{{L_.ubar, 1.0}}, {-u_min_, u_max_}, scale, cs);
+        continue;
+      }
+      for (int k = 0; k < L_.K; ++k) {
+        const Vector3 q(x[L_.q(s, k, 0)], x[L_.q(s, k, 1)], x[L_.q(s, k, 2)]);
+        const double w = x[L_.w(s, k)], b = x[L_.b(s, k)];
+        // g·q − w + u_min b ≤ 0,  g·q + w − u_max b ≤ 0
+        tangent(q, {w - u_min_ * b, u_max_ * b - w}, {L_.q(s, k, 0), L_.q(s, k, 1), L_.q(s, k, 2)},
+                Terms{{L_.w(s, k), -1.0}, {L_.b(s, k), u_min_}}, Terms{{L_.w(s, k), 1.0}, {L_.b(s, k), -u_max_}}, {0.0, 0.0},
+                scale, cs);
       }
     }
   }
@@ -109,19 +127,49 @@ class ConeCuts : public CglCutGenerator {
   int added() const { return added_; }
 
  private:
+  /// Cuts g·v + terms[side] ≤ rhs[side] for the sides whose cone ‖v‖ ≤ margin[side] is
+  /// violated by more than tol·scale (g = v/‖v‖).
+  void tangent(const Vector3& v, std::array<double, 2> margin, std::array<int, 3> cols, const Terms& lower_side,
+               const Terms& upper_side, std::array<double, 2> rhs, double scale, OsiCuts& cs) {
+    const double nrm = v.norm();
+    if (nrm <= tol_ * scale) return;
+    const Vector3 g = v / nrm;
+    for (std::size_t side = 0; side < 2; ++side) {
+      if (nrm <= margin[side] + tol_ * scale) continue;
+      std::vector<int> idx(cols.begin(), cols.end());
+      std::vector<double> val{g.x(), g.y(), g.z()};
+      for (const auto& [j, a] : side == 0 ? lower_side : upper_side) {
+        idx.push_back(j);
+        val.push_back(a);
+      }
+      OsiRowCut rc;
+      rc.setRow(static_cast<int>(idx.size()), idx.data(), val.data());
+      rc.setLb(-kInf);
+      rc.setUb(rhs[side]);
+      rc.setGloballyValid(true);
+      cs.insert(rc);
+      ++added_;
+    }
+  }
   Layout L_;
-  double u_min_, u_max_, tol_;
+  double u_min_, u_max_, tol_, fractional_tol_;
   Clock::time_point deadline_;
   int added_ = 0;
 };
 
-/// Largest cone violation of a solution vector (relative to u_max − u_min).
+/// Largest cone violation of a solution vector (relative to u_max − u_min), site and option cones.
 double cone_violation(const Layout& L, const double* x, double u_min, double u_max) {
   double worst = 0.0;
   for (int s = 0; s < L.N; ++s) {
     const double nrm = Vector3(x[L.d(s, 0)], x[L.d(s, 1)], x[L.d(s, 2)]).norm();
     const double m = std::min(x[L.ubar] - u_min, u_max - x[L.ubar]);
     worst = std::max(worst, (nrm - m) / (u_max - u_min));
+    if (!L.perspective) continue;
+    for (int k = 0; k < L.K; ++k) {
+      const double nq = Vector3(x[L.q(s, k, 0)], x[L.q(s, k, 1)], x[L.q(s, k, 2)]).norm();
+      const double w = x[L.w(s, k)], b = x[L.b(s, k)];
+      worst = std::max(worst, (nq - std::min(w - u_min * b, u_max * b - w)) / (u_max - u_min));
+    }
   }
   return worst;
 }
@@ -220,6 +268,24 @@ class Handler : public CbcEventHandler {
   int global_cuts_ = 0;  ///< tangent cuts added to the global pool at rejected candidates
 };
 
+/// The first `count` (≥ 6) of the 26 directions of {−1, 0, 1}³ \ 0, normalised: the 6 axes, then
+/// the 12 edge and the 8 corner diagonals.
+std::vector<Vector3> initial_directions(int count) {
+  std::vector<Vector3> axes, edges, corners;
+  for (int a = -1; a <= 1; ++a)
+    for (int b = -1; b <= 1; ++b)
+      for (int c = -1; c <= 1; ++c) {
+        const int nz = (a != 0) + (b != 0) + (c != 0);
+        if (nz == 0) continue;
+        (nz == 1 ? axes : nz == 2 ? edges : corners).push_back(Vector3(a, b, c).normalized());
+      }
+  std::vector<Vector3> all = axes;
+  all.insert(all.end(), edges.begin(), edges.end());
+  all.insert(all.end(), corners.begin(), corners.end());
+  all.resize(std::min<std::size_t>(all.size(), static_cast<std::size_t>(std::max(6, count))));
+  return all;
+}
+
 /// Body-frame rotation matching the lattice map rotate_120_about_z.
 Matrix3 rotation_120() {
   Matrix3 A, B;
@@ -242,7 +308,10 @@ std::string MipOptions::validate() const {
   if (!(time_limit > 0.0)) return "--time-limit: must be > 0";
   if (threads < 1) return "--threads: must be >= 1";
   if (!(force_big_m > 0.0)) return "force_big_m: must be > 0";
-  if (initial_cone_directions < 6) return "initial_cone_directions: must be >= 6";
+  if (!(cone_violation > 0.0)) return "cone_violation: must be > 0";
+  if (!(fractional_cone_violation >= cone_violation)) return "fractional_cone_violation: must be >= cone_violation";
+  if (initial_cone_directions < 6 || initial_cone_directions > 26) return "initial_cone_directions: must be in 6..26";
+  if (initial_option_directions < 6 || initial_option_directions > 26) return "initial_option_directions: must be in 6..26";
   if (sites) {
     if (std::find(sites->begin(), sites->end(), LatticePoint{0, 0, 0}) == sites->end())
       return "sites: must contain the root (0, 0, 0)";
@@ -316,6 +385,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   L.N = static_cast<int>(sites.size());
   L.K = static_cast<int>(opts.size());
   L.n = n;
+  L.perspective = o.perspective;
   L.force_axes = o.constraints.dof == 6 ? std::vector<int>{0, 1, 2} : std::vector<int>{2};
   L.fcols = static_cast<int>(L.force_axes.size());
   for (int a = 0; a < L.N; ++a)
@@ -521,18 +591,28 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       row(t, rhs, rhs);
     }
   }
-  // Initial outer approximation of the cones: g·d_s ≤ ū − u_min and g·d_s ≤ u_max − ū.
-  std::vector<Vector3> dirs;
-  for (int a = -1; a <= 1; ++a)
-    for (int b = -1; b <= 1; ++b)
-      for (int cz = -1; cz <= 1; ++cz)
-        if (a || b || cz) dirs.push_back(Vector3(a, b, cz).normalized());
-  dirs.resize(std::min<std::size_t>(dirs.size(), static_cast<std::size_t>(std::max(6, o.initial_cone_directions))));
-  for (int s = 0; s < L.N; ++s)
+  // Initial outer approximation of the cones: g·d_s ≤ ū − u_min and g·d_s ≤ u_max − ū; for the
+  // option cones g·q_{s,k} ≤ w_{s,k} − u_min b_{s,k}, g·q_{s,k} ≤ u_max b_{s,k} − w_{s,k}.
+  const std::vector<Vector3> dirs = initial_directions(o.initial_cone_directions);
+  const std::vector<Vector3> odirs = initial_directions(o.initial_option_directions);
+  for (int s = 0; s < L.N; ++s) {
     for (const auto& g : dirs) {
+      if (L.perspective) break;  // implied by the option cones at integral points (triangle inequality)
       row({{L.d(s, 0), g.x()}, {L.d(s, 1), g.y()}, {L.d(s, 2), g.z()}, {L.ubar, -1.0}}, -kInf, -umin);
       row({{L.d(s, 0), g.x()}, {L.d(s, 1), g.y()}, {L.d(s, 2), g.z()}, {L.ubar, 1.0}}, -kInf, umax);
     }
+    if (!L.perspective) continue;
+    for (int k = 0; k < L.K; ++k) {
+      // w_{s,k} = ū b_{s,k} with u_min ≤ ū: w ≥ u_min b (implied by the option cones, kept for the LP).
+      row({{L.w(s, k), 1.0}, {L.b(s, k), -umin}}, 0.0, kInf);
+      for (const auto& g : odirs) {
+        row({{L.q(s, k, 0), g.x()}, {L.q(s, k, 1), g.y()}, {L.q(s, k, 2), g.z()}, {L.w(s, k), -1.0}, {L.b(s, k), umin}},
+            -kInf, 0.0);
+        row({{L.q(s, k, 0), g.x()}, {L.q(s, k, 1), g.y()}, {L.q(s, k, 2), g.z()}, {L.w(s, k), 1.0}, {L.b(s, k), -umax}},
+            -kInf, 0.0);
+      }
+    }
+  }
   // Symmetry breaking for the 120° rotation about z, when the model is invariant under it.
   if (o.symmetry_breaking) {
     std::set<LatticePoint> V(sites.begin(), sites.end());
@@ -569,15 +649,15 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // of accepting it, and the event handler rejects any candidate incumbent that still violates a
   // cone (heuristics), after adding its tangent cuts to the global cut pool.
   CbcModel model(solver);
-  model.setLogLevel(0);
-  model.messageHandler()->setLogLevel(0);
+  model.setLogLevel(std::getenv("DODECA_MIP_LOG") ? 3 : 0);
+  model.messageHandler()->setLogLevel(std::getenv("DODECA_MIP_LOG") ? 3 : 0);
   model.solver()->messageHandler()->setLogLevel(0);
   OsiBabSolver characteristics;
   characteristics.setSolverType(4);
   model.solver()->setAuxiliaryInfo(&characteristics);
   model.passInSolverCharacteristics(&characteristics);
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
-  ConeCuts cuts(L, umin, umax, o.cone_violation, deadline);
+  ConeCuts cuts(L, umin, umax, o.cone_violation, o.fractional_cone_violation, deadline);
   model.addCutGenerator(&cuts, 1, "cone tangents", true, true, true);
   model.cutGenerator(0)->setMustCallAgain(true);
   model.cutGenerator(0)->setWhetherCallAtEnd(true);

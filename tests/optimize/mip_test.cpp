@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dodeca/config/builtins.hpp"
+#include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip.hpp"
@@ -14,6 +15,9 @@ namespace {
 // The MIP's incumbent is re-scored exactly outside the model with the same Lawson bracket as
 // the enumeration, so equal optima agree to its tolerance.
 constexpr double kSameOptimum = 1e-8;
+// The model's r at an incumbent inside the cones (to the cut tolerance 1e-7 relative to
+// u_max − u_min) against the exact value: r scales with the margins, so the same relative order.
+constexpr double kModelVsExact = 1e-6;
 
 void expect_same_optimum(const EnumerationOptions& e, const MipOptions& m, bool must_find) {
   const EnumerationResult en = enumerate(e);
@@ -23,13 +27,20 @@ void expect_same_optimum(const EnumerationOptions& e, const MipOptions& m, bool 
   });
   std::printf("enumeration %g (%lld feasible)  mip %s %g bound %g nodes %lld cuts %d\n", en.score.value, en.feasible,
               to_string(mr.status), mr.score.value, mr.bound, mr.nodes, mr.cuts_added);
-  std::printf("cone violation %g model %g rejected %d msg %s\n", mr.cone_violation, mr.model_value, mr.rejected, mr.message.c_str());
+  std::printf("sites %d rows %d cols %d cone violation %g model %g rejected %d %.2f s msg %s\n", mr.sites, mr.rows, mr.columns, mr.cone_violation, mr.model_value, mr.rejected,
+              mr.seconds, mr.message.c_str());
   ASSERT_TRUE(mr.found) << mr.message;
+  // The incumbent lies inside every cone (outer approximation exact at the incumbent), so the
+  // model's r equals the exact Program III.3 value of the same configuration.
+  EXPECT_LE(mr.cone_violation, m.cone_violation);
+  EXPECT_NEAR(mr.model_value, mr.score.value, kModelVsExact * mr.score.value);
   // The incumbent, re-scored exactly, never beats the enumerated optimum; where the model's
   // branch and bound completes it finds it.
   EXPECT_LE(mr.score.value, en.score.value * (1.0 + kSameOptimum));
   if (must_find) {
+    EXPECT_EQ(mr.status, SolveStatus::kOptimal) << mr.message;
     EXPECT_NEAR(mr.score.value, en.score.value, kSameOptimum * en.score.value);
+    EXPECT_NEAR(mr.bound, en.score.value, kModelVsExact * en.score.value);
   }
   // The bound is a valid upper bound on the enumerated optimum.
   EXPECT_GE(mr.bound, en.score.value * (1.0 - kSameOptimum));
@@ -78,10 +89,79 @@ TEST(Mip, RingOfSixTiltedRotors6Dof) {
   m.sites = ring;
   m.fixed_positions = true;
   m.constraints = e.constraints;
-  m.time_limit = 8;
-  // Cbc does not close the big-M relaxation of this case within the limit: the test checks
-  // incumbent <= enumerated optimum <= bound and the outside re-check.
+  m.time_limit = 20;
+  // With the perspective option cones Cbc proves this case optimal in well under a second.
+  expect_same_optimum(e, m, true);
+}
+
+TEST(Mip, RingOfSixBigMOnlyKeepsAValidBound) {
+  // The same case without the perspective cones (big-M |q| <= M_d b only): the relaxation is
+  // weak (bound ~22 % above the optimum at the root), but every incumbent and bound stays valid.
+  const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};
+  std::vector<int> tilted;
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_group == 1) tilted.push_back(d.index);
+  EnumerationOptions e;
+  e.modules = 6;
+  e.positions = ring;
+  e.constraints.dof = 6;
+  e.constraints.wake = false;
+  e.constraints.hover = HoverMode::kUniform;
+  e.constraints.allowed_rotors = tilted;
+  MipOptions m;
+  m.modules = 6;
+  m.sites = ring;
+  m.fixed_positions = true;
+  m.constraints = e.constraints;
+  m.perspective = false;
+  m.time_limit = 3;
   expect_same_optimum(e, m, false);
+}
+
+TEST(Mip, FourModulesChosenAmongSevenSites4Dof) {
+  // Free positions in a small site set: the root and its six neighbours in the same layer (a
+  // hexagon). The MIP chooses 3 of the 6 neighbours, vertical rotors (4DOF) and spins with the
+  // flow, wake and symmetry rows active; the enumeration runs over every 4-subset containing the
+  // root (all connected through it) and every spin assignment.
+  std::vector<LatticePoint> sites{{0, 0, 0}};
+  for (const auto& d : geometry::neighbour_offsets())
+    if (geometry::layer_of(d) == 0) sites.push_back(d);
+  ASSERT_EQ(sites.size(), 7u);
+  Constraints k;
+  k.dof = 4;
+  k.hover = HoverMode::kUniform;
+  k.allowed_rotors = {geometry::up_direction()};
+  double best = 0.0;
+  long long feasible = 0;
+  for (std::size_t i = 1; i < sites.size(); ++i)
+    for (std::size_t j = i + 1; j < sites.size(); ++j)
+      for (std::size_t l = j + 1; l < sites.size(); ++l) {
+        EnumerationOptions e;
+        e.modules = 4;
+        e.positions = std::vector<LatticePoint>{sites[0], sites[i], sites[j], sites[l]};
+        e.constraints = k;
+        const EnumerationResult en = enumerate(e);
+        feasible += en.feasible;
+        if (en.found) best = std::max(best, en.score.value);
+      }
+  ASSERT_GT(best, 0.0);
+  MipOptions m;
+  m.modules = 4;
+  m.sites = sites;
+  m.constraints = k;
+  m.time_limit = 20;
+  const MipResult mr = solve_mip(m);
+  std::printf("enumeration %g (%lld feasible)  mip %s %g bound %g nodes %lld %.2f s\n", best, feasible,
+              to_string(mr.status), mr.score.value, mr.bound, mr.nodes, mr.seconds);
+  ASSERT_TRUE(mr.found) << mr.message;
+  EXPECT_EQ(mr.status, SolveStatus::kOptimal) << mr.message;
+  EXPECT_NEAR(mr.score.value, best, kSameOptimum * best);
+  EXPECT_LE(mr.cone_violation, m.cone_violation);
+  EXPECT_NEAR(mr.model_value, mr.score.value, kModelVsExact * mr.score.value);
+  const Verification v = verify(mr.best, ModuleParams{}, Objective::kTorque, k);
+  EXPECT_TRUE(v.valid);
+  EXPECT_EQ(v.dof, 4);
+  EXPECT_NEAR(v.value, mr.score.value, 1e-6 * mr.score.value);
 }
 
 TEST(Mip, InfeasibleAndBadOptions) {

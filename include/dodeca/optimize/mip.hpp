@@ -49,10 +49,20 @@ struct MipOptions {
   /// Bound on |C_f| entries (force columns), in units of 1/k_th: 6DOF vehicles whose force
   /// allocation needs larger entries are outside the model.
   double force_big_m = 10.0;
-  /// Directions of the initial polyhedral outer approximation of each cone (≥ 6).
+  /// Directions (6..26) of the initial polyhedral outer approximation of each site cone.
   int initial_cone_directions = 26;
+  /// Perspective formulation: the cones also per option, ‖q_{s,k}‖ ≤ w_{s,k} − u_min b_{s,k} and
+  /// ‖q_{s,k}‖ ≤ u_max b_{s,k} − w_{s,k} (the convex hull of each site's disjunction; a much
+  /// tighter relaxation than the big-M rows |q| ≤ M_d b alone).
+  bool perspective = true;
+  /// Directions (6..26) of the initial outer approximation of each option cone.
+  int initial_option_directions = 6;
   /// Cut generator: add a tangent cut when a cone is violated by more than this (relative).
   double cone_violation = 1e-7;
+  /// At LP points with a fractional binary only violations above this are cut (the cuts there
+  /// only tighten the bound; exactness is needed at integral points, where `cone_violation`
+  /// applies). Avoids thousands of shallow cut passes at the root.
+  double fractional_cone_violation = 1e-3;
   /// An incumbent (optional) to warm-start Cbc, e.g. the best of a search.
   std::optional<std::vector<ModuleSpec>> start;
   bool symmetry_breaking = true;
