@@ -40,6 +40,8 @@ constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
 constexpr int kRootCutPasses = 50;
 constexpr int kNodeCutPasses = 5;
+/// Cut-and-resolve rounds for the LP of a warm start (binaries fixed) to reach the cones.
+constexpr int kStartCutRounds = 500;
 /// CbcModel special option bit 2 (4): do not re-solve an integral solution with the integers
 /// fixed (that LP lacks the node's local cone cuts).
 constexpr int kKeepNodeSolution = 4;
@@ -286,7 +288,78 @@ std::vector<Vector3> initial_directions(int count) {
   return all;
 }
 
+/// Where a start configuration sits in the model.
+struct StartPlacement {
+  std::vector<int> option;  ///< option index per site, −1 for an empty site
+  int root_module = 0;      ///< the module placed at the root
+  int rotation = 0;         ///< number of 120° rotations about z applied
+};
+
 /// Body-frame rotation matching the lattice map rotate_120_about_z.
+Matrix3 rotation_120();
+
+/// Places `start` in the site set: every module as the root in turn, each of the 3 rotations
+/// about z (only the identity without symmetry rows); returns "" and fills `placement`, or why
+/// no placement fits.
+std::string place_start(const std::vector<ModuleSpec>& start, const std::vector<LatticePoint>& sites,
+                        const std::vector<Option>& opts, bool symmetry_rows, StartPlacement& placement) {
+  std::map<LatticePoint, int> site_index;
+  for (std::size_t s = 0; s < sites.size(); ++s) site_index[sites[s]] = static_cast<int>(s);
+  const auto& H = geometry::rotor_directions();
+  const Matrix3 R = rotation_120();
+  std::string why = "start: no module can be the root with all modules inside the " + std::to_string(sites.size()) +
+                    " sites";
+  for (int rot = 0; rot < (symmetry_rows ? 3 : 1); ++rot) {
+    std::vector<ModuleSpec> m = start;
+    Matrix3 Rk = Matrix3::Identity();
+    for (int t = 0; t < rot; ++t) Rk = R * Rk;
+    for (auto& x : m) {
+      for (int t = 0; t < rot; ++t) x.lattice = geometry::rotate_120_about_z(x.lattice);
+      x.rotor = geometry::nearest_direction(Rk * H[static_cast<std::size_t>(x.rotor)].eta);
+    }
+    for (std::size_t root = 0; root < m.size(); ++root) {
+      std::vector<int> option(sites.size(), -1);
+      bool fits = true;
+      for (const auto& x : m) {
+        LatticePoint p{x.lattice[0] - m[root].lattice[0], x.lattice[1] - m[root].lattice[1],
+                       x.lattice[2] - m[root].lattice[2]};
+        const auto it = site_index.find(p);
+        if (it == site_index.end() || option[static_cast<std::size_t>(it->second)] >= 0) {
+          fits = false;
+          break;
+        }
+        int k_on = -1;
+        for (std::size_t k = 0; k < opts.size(); ++k)
+          if (opts[k].rotor == x.rotor && opts[k].spin == x.spin) k_on = static_cast<int>(k);
+        if (k_on < 0) {
+          why = "start: rotor " + std::to_string(x.rotor) + " is not among the model's rotor options";
+          fits = false;
+          break;
+        }
+        option[static_cast<std::size_t>(it->second)] = k_on;
+      }
+      if (!fits) continue;
+      if (symmetry_rows) {
+        long long t1 = 0, t2 = 0;
+        for (std::size_t s = 0; s < sites.size(); ++s)
+          if (option[s] >= 0) {
+            t1 += sites[s][0] - sites[s][1];
+            t2 += sites[s][0] - sites[s][2];
+          }
+        if (t1 < 0 || t2 < 0) {
+          why = "start: no placement satisfies the symmetry-breaking rows";
+          continue;
+        }
+      }
+      placement.option = option;
+      placement.root_module = static_cast<int>(root);
+      placement.rotation = rot;
+      return {};
+    }
+  }
+  return why;
+}
+
 Matrix3 rotation_120() {
   Matrix3 A, B;
   const std::array<LatticePoint, 3> q{{{1, 1, 0}, {1, 0, 1}, {0, 1, 1}}};
@@ -501,8 +574,8 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // Layer count: ℓ_j ≥ χ_x for x in layer j, Σ ℓ ≤ L (ℓ as extra binaries).
   std::vector<int> layer_cols;
   std::vector<std::pair<int, int>> layer_links;
+  std::map<int, int> layer_col;  // layer -> column of its binary ℓ_j
   if (o.constraints.max_layers > 0) {
-    std::map<int, int> layer_col;
     for (int s = 0; s < L.N; ++s) {
       const int l = geometry::layer_of(sites[static_cast<std::size_t>(s)]);
       if (!layer_col.count(l)) {
@@ -614,6 +687,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     }
   }
   // Symmetry breaking for the 120° rotation about z, when the model is invariant under it.
+  bool symmetry_rows = false;
   if (o.symmetry_breaking) {
     std::set<LatticePoint> V(sites.begin(), sites.end());
     bool inv = true;
@@ -630,6 +704,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       }
       row(t1, 0, kInf);
       row(t2, 0, kInf);
+      symmetry_rows = true;
     }
   }
 
@@ -639,6 +714,64 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     for (int k = 0; k < L.K; ++k) solver.setInteger(L.b(s, k));
   for (int j = L.total; j < ncols; ++j) solver.setInteger(j);
   solver.messageHandler()->setLogLevel(0);
+
+  // Warm start: place the given configuration in the model (a module at the root, rotated so the
+  // symmetry rows hold), fix its binaries, and solve the LP for the continuous variables with
+  // tangent cuts until the point lies in the cones; the cuts (globally valid) stay in the model.
+  std::vector<double> start_x;
+  if (o.start) {
+    StartPlacement placement;
+    out.start_message = place_start(*o.start, sites, opts, symmetry_rows, placement);
+    if (out.start_message.empty()) {
+      OsiClpSolverInterface lp(solver);
+      lp.messageHandler()->setLogLevel(0);
+      for (int s = 0; s < L.N; ++s) {
+        const int k_on = placement.option[static_cast<std::size_t>(s)];
+        lp.setColBounds(L.chi(s), k_on >= 0 ? 1.0 : 0.0, k_on >= 0 ? 1.0 : 0.0);
+        for (int k = 0; k < L.K; ++k) lp.setColBounds(L.b(s, k), k == k_on ? 1.0 : 0.0, k == k_on ? 1.0 : 0.0);
+      }
+      for (const auto& [layer, col] : layer_col) {
+        bool used = false;
+        for (int s = 0; s < L.N; ++s)
+          used = used || (placement.option[static_cast<std::size_t>(s)] >= 0 &&
+                          geometry::layer_of(sites[static_cast<std::size_t>(s)]) == layer);
+        lp.setColBounds(col, used ? 1.0 : 0.0, used ? 1.0 : 0.0);
+      }
+      lp.initialSolve();
+      ConeCuts at(L, umin, umax, o.cone_violation);
+      std::vector<OsiRowCut> kept;
+      for (int round = 0; round < kStartCutRounds && lp.isProvenOptimal(); ++round) {
+        if (cone_violation(L, lp.getColSolution(), umin, umax) <= o.cone_violation) break;
+        OsiCuts cs;
+        at.generate_at(lp.getColSolution(), cs);
+        if (cs.sizeRowCuts() == 0) break;
+        std::vector<const OsiRowCut*> rows;
+        for (int i = 0; i < cs.sizeRowCuts(); ++i) {
+          kept.push_back(cs.rowCut(i));
+          rows.push_back(cs.rowCutPtr(i));
+        }
+        lp.applyRowCuts(static_cast<int>(rows.size()), rows.data());
+        lp.resolve();
+      }
+      if (!lp.isProvenOptimal()) {
+        out.start_message = "start: the model has no point with the start's binaries (" +
+                            std::string(lp.isProvenPrimalInfeasible() ? "infeasible" : "LP failed") +
+                            "; e.g. a wake row, or force-allocation entries beyond force_big_m)";
+      } else if (cone_violation(L, lp.getColSolution(), umin, umax) > o.cone_violation) {
+        out.start_message = "start: the cone cuts did not converge at the start";
+      } else {
+        start_x.assign(lp.getColSolution(), lp.getColSolution() + lp.getNumCols());
+        std::vector<const OsiRowCut*> rows;
+        for (const auto& c : kept) rows.push_back(&c);
+        solver.applyRowCuts(static_cast<int>(rows.size()), rows.data());
+        out.start_used = true;
+        out.start_model_value = start_x[static_cast<std::size_t>(L.r)];
+        out.start_message = "start placed with module " + std::to_string(placement.root_module) + " at the root" +
+                            (placement.rotation ? ", rotated " + std::to_string(120 * placement.rotation) + " deg" : "") +
+                            ": model value " + std::to_string(out.start_model_value);
+      }
+    }
+  }
   out.sites = L.N;
   out.rows = solver.getNumRows();
   out.columns = solver.getNumCols();
@@ -675,6 +808,17 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   if (o.threads > 1) model.setNumberThreads(o.threads);
   Handler handler(L, sites, opts, o, params, progress, t0, &out);
   model.passInEventHandler(&handler);
+  if (!start_x.empty()) {
+    model.setBestSolution(start_x.data(), static_cast<int>(start_x.size()), -start_x[static_cast<std::size_t>(L.r)]);
+    const auto m = decode(L, sites, opts, start_x.data());
+    const Score s = score(m, params, o.objective, o.constraints, o.score);
+    if (s.feasible) {
+      out.found = true;
+      out.best = m;
+      out.score = s;
+      out.model_value = start_x[static_cast<std::size_t>(L.r)];
+    }
+  }
   model.branchAndBound();
   const auto* handler_used = dynamic_cast<const Handler*>(model.getEventHandler());
   if (handler_used) out.rejected = handler_used->rejected_;

@@ -86,6 +86,9 @@ struct MipResult {
   int cuts_added = 0;
   /// Largest cone violation of Cbc's final solution, relative to u_max − u_min (outer approximation).
   double cone_violation = 0.0;
+  bool start_used = false;          ///< the warm start was placed and passed to Cbc
+  double start_model_value = 0.0;   ///< its model value r
+  std::string start_message;        ///< how the start was placed, or why it was skipped
   int rejected = 0;  ///< candidate incumbents Cbc proposed outside a cone (killed, cut off globally)
 };
 
