@@ -24,10 +24,11 @@ PreparedProblem prepare(const AllocationProblem& in) {
   p.t_h = in.t_h;
   p.u_min = in.u_min;
   p.u_max = in.u_max;
-  p.K = range_basis(in.M_tt);
-  p.rank = static_cast<int>(p.K.cols());
+  RangeDecomposition svd = range_decomposition(in.M_tt);  // one SVD for K, σ_max and M_tt⁺
+  p.K = std::move(svd.K);
+  p.rank = svd.rank;
   p.H = p.K * p.K.transpose();
-  p.sigma_max = Eigen::JacobiSVD<Eigen::MatrixXd>(in.M_tt).singularValues()(0);
+  p.sigma_max = svd.singular_values(0);
   const double scale = std::max(in.t_h.norm(), p.sigma_max * std::max(std::abs(in.u_min), std::abs(in.u_max)));
   const double tol_abs = tol::kLpFeasibility * std::max(scale, 1.0);
   if ((in.t_h - p.H * in.t_h).norm() > tol_abs) {
@@ -49,7 +50,7 @@ PreparedProblem prepare(const AllocationProblem& in) {
     }
     p.u_h = *in.u_h;
   } else {
-    p.u_h = pseudo_inverse(in.M_tt) * in.t_h;
+    p.u_h = svd.pinv * in.t_h;
   }
   p.margin.resize(n);
   for (Eigen::Index j = 0; j < n; ++j) {

@@ -39,6 +39,19 @@ AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt) {
   return C;
 }
 
+RangeDecomposition range_decomposition(const ActuationMatrix& M_tt) {
+  const RangeSvd r = decompose(M_tt);
+  const auto& U = r.svd.matrixU();
+  const auto& V = r.svd.matrixV();
+  RangeDecomposition d;
+  d.singular_values = r.svd.singularValues();
+  d.rank = r.rank;
+  d.K = U.leftCols(r.rank);
+  d.pinv = AllocationMatrix::Zero(M_tt.cols(), 6);
+  for (int i = 0; i < r.rank; ++i) d.pinv += (V.col(i) / d.singular_values(i)) * U.col(i).transpose();
+  return d;
+}
+
 Eigen::Matrix<double, 6, Eigen::Dynamic> range_basis(const ActuationMatrix& M_tt) {
   const RangeSvd r = decompose(M_tt);
   return r.svd.matrixU().leftCols(r.rank);

@@ -178,5 +178,21 @@ TEST(Projector, FactIII1) {
   }
 }
 
+TEST(Projector, OneDecompositionEqualsTheSeparateOnes) {
+  // range_decomposition (one SVD) against pseudo_inverse, range_basis and the singular values
+  // of the vehicle model, on a 4DOF, a 5DOF-free 6DOF and an over-actuated vehicle.
+  for (const char* name : {"quadrotor", "hexarotor-6dof", "omni-12"}) {
+    const auto M = actuation_matrix(builtin(name));
+    const auto d = allocation::range_decomposition(M);
+    EXPECT_EQ(d.rank, degrees_of_freedom(M)) << name;
+    EXPECT_LT((d.pinv - allocation::pseudo_inverse(M)).norm(), 1e-12) << name;
+    const auto K = allocation::range_basis(M);
+    ASSERT_EQ(d.K.cols(), K.cols());
+    EXPECT_LT((d.K * d.K.transpose() - K * K.transpose()).norm(), 1e-12) << name;
+    EXPECT_LT((d.singular_values - actuation_singular_values(M)).norm(), 1e-9 * d.singular_values(0)) << name;
+  }
+  EXPECT_THROW((void)allocation::range_decomposition(ActuationMatrix(6, 0)), InputError);
+}
+
 }  // namespace
 }  // namespace dodeca

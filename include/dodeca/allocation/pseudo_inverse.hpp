@@ -17,6 +17,18 @@ namespace dodeca::allocation {
 /// Orthonormal basis K (6 × rank) of range(M_tt); H = K Kᵀ.
 [[nodiscard]] Eigen::Matrix<double, 6, Eigen::Dynamic> range_basis(const ActuationMatrix& M_tt);
 
+/// Everything the allocation programs derive from the SVD of M_tt, from one decomposition
+/// (same threshold as above): callers needing several of them pay for one SVD, not three.
+struct RangeDecomposition {
+  Eigen::Matrix<double, 6, Eigen::Dynamic> K;  ///< orthonormal basis of range(M_tt), as range_basis
+  VectorX singular_values;                     ///< all of them, descending
+  int rank = 0;
+  AllocationMatrix pinv;                       ///< M_tt⁺, as pseudo_inverse
+};
+
+/// The decomposition above. @throws InputError for an empty or non-finite M_tt.
+[[nodiscard]] RangeDecomposition range_decomposition(const ActuationMatrix& M_tt);
+
 /// Residuals of the two conditions of Fact III.1 for a candidate allocation matrix C.
 struct ProperCheck {
   double allocation_residual = 0.0;  ///< ‖M_tt C − H‖_max (Definition III.4 ⇔ M_tt C = H)
