@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <optional>
 #include <cmath>
+#include <cstdint>
 #include <set>
 #include <sstream>
 
@@ -20,6 +21,9 @@ namespace {
 constexpr std::array<const char*, 6> kObjectiveNames{"torque", "thrust", "ellipse", "sigma1", "sigma2", "power"};
 /// Floor of the Lawson weights relative to the largest (keeps V⁻¹ finite).
 constexpr double kWeightFloor = 1e-14;
+/// Floor of warm-start weights relative to the largest: a module inactive in the neighbour may
+/// be active here, and Lawson's multiplicative update can only grow a weight it has not zeroed.
+constexpr double kWarmStartFloor = 1e-3;
 /// Exponent of the hover power model P ∝ u^{3/2} (Section III.B.3).
 constexpr double kPowerExponent = 1.5;
 /// Violation of a candidate that is not a connected set of distinct lattice points.
@@ -47,7 +51,7 @@ std::string check_candidate(const std::vector<ModuleSpec>& m, const Constraints&
       return "module " + std::to_string(i) + ": rotor " + std::to_string(m[i].rotor) + " not allowed";
     pts.push_back(m[i].lattice);
   }
-  if (connected_components(pts).size() != 1) return "disconnected";
+  if (!is_connected(pts)) return "disconnected";
   if (c.max_layers > 0) {
     std::set<int> layers;
     for (const auto& p : pts) layers.insert(geometry::layer_of(p));
@@ -138,7 +142,7 @@ Score finish(Objective o, double value, double upper, int dof, bool exact) {
 }
 
 Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
-               const Constraints& constraints, const ScoreOptions& options, bool surrogate) {
+               const Constraints& constraints, const ScoreOptions& options, bool surrogate, LawsonHint* hint) {
   if (std::string why = constraints.validate(); !why.empty()) throw InputError(why);
   if (std::string why = options.validate(); !why.empty()) throw InputError(why);
   allocation::PreparedProblem p;
@@ -155,8 +159,11 @@ Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& param
         const double r = allocation::ellipse_radius(p, allocation::pseudo_inverse(p.M_tt), Q);
         return finish(objective, r, 0.0, p.rank, false);
       }
-      const MinimaxResult m = minimax_ellipse(p, Q, options);
-      return finish(objective, m.radius, m.upper, p.rank, m.converged);
+      const MinimaxResult m = minimax_ellipse(p, Q, options, hint);
+      if (hint) hint->weights = m.weights;
+      Score s = finish(objective, m.radius, m.upper, p.rank, m.converged);
+      s.cut_off = m.cut_off;
+      return s;
     }
     case Objective::kPower: {
       double P = 0.0;
@@ -178,6 +185,34 @@ Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& param
 }
 
 }  // namespace
+
+bool is_connected(const std::vector<LatticePoint>& points, int skip) {
+  const int n = static_cast<int>(points.size());
+  constexpr int kMaskBits = 64;
+  if (n > kMaskBits) {
+    std::vector<LatticePoint> rest;
+    for (int i = 0; i < n; ++i)
+      if (i != skip) rest.push_back(points[static_cast<std::size_t>(i)]);
+    return rest.empty() || connected_components(rest).size() == 1;
+  }
+  std::uint64_t todo = n == kMaskBits ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
+  if (skip >= 0 && skip < n) todo &= ~(std::uint64_t{1} << skip);
+  if (todo == 0) return true;
+  std::uint64_t frontier = todo & (~todo + 1);  // lowest remaining point
+  todo &= ~frontier;
+  while (frontier != 0) {
+    const int i = __builtin_ctzll(frontier);
+    frontier &= frontier - 1;
+    for (std::uint64_t rest = todo; rest != 0; rest &= rest - 1) {
+      const int j = __builtin_ctzll(rest);
+      if (geometry::are_neighbours(points[static_cast<std::size_t>(i)], points[static_cast<std::size_t>(j)])) {
+        todo &= ~(std::uint64_t{1} << j);
+        frontier |= std::uint64_t{1} << j;
+      }
+    }
+  }
+  return todo == 0;
+}
 
 const char* to_string(Objective o) noexcept { return kObjectiveNames[static_cast<std::size_t>(o)]; }
 
@@ -232,7 +267,8 @@ Matrix6 objective_Q(Objective o, const ScoreOptions& options) {
   }
 }
 
-MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix6& Q, const ScoreOptions& options) {
+MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix6& Q, const ScoreOptions& options,
+                              const LawsonHint* hint) {
   // Program III.3 in the reduced form of programs.hpp: C = D Kᵀ, P D = I_r, cone j:
   // √(d_j W d_jᵀ) ≤ margin_j s. Lawson weights v_j; e_j = √(d_j W d_jᵀ) / margin_j.
   const Matrix6 Qp = allocation::psd_pseudo_inverse(Q, "Q");
@@ -240,6 +276,14 @@ MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix
   const MatrixX P = p.K.transpose() * p.M_tt;  // r × n, full row rank
   const MatrixX W = p.K.transpose() * Qp * p.K;  // r × r PSD
   VectorX v = VectorX::Constant(n, 1.0 / n);
+  if (hint && hint->weights.size() == n && hint->weights.allFinite() && hint->weights.minCoeff() >= 0.0 &&
+      hint->weights.sum() > 0.0) {
+    // Warm start, floored like the Lawson update so that every module keeps a positive weight.
+    v = hint->weights / hint->weights.sum();
+    const double vmax = v.maxCoeff();
+    for (int j = 0; j < n; ++j) v(j) = std::max(v(j), kWarmStartFloor * vmax);
+    v /= v.sum();
+  }
   MinimaxResult best;
   best.radius = 0.0;
   best.upper = std::numeric_limits<double>::infinity();
@@ -286,6 +330,10 @@ MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix
       if (n == r) best.upper = best.radius;
       break;
     }
+    if (hint && hint->stop_below > 0.0 && best.upper < hint->stop_below) {
+      best.cut_off = true;
+      break;
+    }
     // Lawson update v_j ← v_j e_j / Σ v_k e_k, floored.
     double tot = 0.0;
     for (int j = 0; j < n; ++j) {
@@ -295,16 +343,21 @@ MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix
     const double vmax = v.maxCoeff() / tot;
     for (int j = 0; j < n; ++j) v(j) = std::max(v(j) / tot, kWeightFloor * vmax);
   }
+  best.weights = v;
   return best;
 }
 
 bool in_wake(const Vector3& p_x_m, const Vector3& p_y_m, const Vector3& eta_y, double R) {
   const Vector3 d = p_x_m - p_y_m;
-  const double a = -d.dot(eta_y);                       // distance downstream along −η
-  const double rho = (d + a * eta_y).norm();            // distance from the cylinder axis
-  const double lateral = std::max(0.0, rho - R);
-  const double dist = a >= 0.0 ? lateral : std::hypot(a, lateral);
-  return dist < R;
+  const double a = -d.dot(eta_y);  // distance downstream along −η
+  // Distance from p_x to the half-infinite cylinder of radius R: lateral excess over R beside
+  // it (a ≥ 0), or the distance to its rim disc upstream (a < 0); in the wake when < R.
+  if (a < -R) return false;
+  const double rho2 = std::max(d.squaredNorm() - a * a, 0.0);  // squared distance from the axis
+  if (rho2 >= 4.0 * R * R) return false;                         // lateral excess ≥ R
+  if (a >= 0.0) return true;
+  const double lateral = std::max(0.0, std::sqrt(rho2) - R);
+  return a * a + lateral * lateral < R * R;
 }
 
 std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
@@ -455,12 +508,17 @@ std::string infeasibility_reason(int n, const Constraints& c, const ModuleParams
 
 Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
             const Constraints& constraints, const ScoreOptions& options) {
-  return evaluate(modules, params, objective, constraints, options, false);
+  return evaluate(modules, params, objective, constraints, options, false, nullptr);
+}
+
+Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+            const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint) {
+  return evaluate(modules, params, objective, constraints, options, false, hint);
 }
 
 Score surrogate_score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
                       const Constraints& constraints, const ScoreOptions& options) {
-  return evaluate(modules, params, objective, constraints, options, true);
+  return evaluate(modules, params, objective, constraints, options, true, nullptr);
 }
 
 }  // namespace dodeca::optimize

@@ -34,20 +34,30 @@ constexpr double kProgressPeriod = 0.5;
 constexpr double kRepairTemperature = 0.3;
 /// Relative improvement a polish move must bring.
 constexpr double kPolishMinGain = 1e-9;
+/// Smallest uniform draw of the Metropolis test (keeps log finite).
+constexpr double kMinUniform = 1e-300;
+/// Floor of |merit| in the temperature scale (a zero-merit start still gets a temperature).
+constexpr double kMinTemperatureScale = 1e-12;
 
 bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
   std::vector<LatticePoint> pts;
   pts.reserve(m.size());
-  for (std::size_t i = 0; i < m.size(); ++i)
-    if (i != skip) pts.push_back(m[i].lattice);
-  return pts.empty() || connected_components(pts).size() == 1;
+  for (const auto& s : m) pts.push_back(s.lattice);
+  return is_connected(pts, static_cast<int>(skip));
 }
 
-std::optional<std::vector<ModuleSpec>> propose(const std::vector<ModuleSpec>& cur, const std::vector<int>& allowed,
-                                               Rng& rng) {
-  std::vector<ModuleSpec> c = cur;
+/// A proposed move: the candidate state, and the element whose rotor and spin are to be refitted
+/// (chosen as the best of every allowed rotor and spin at its new site), or −1.
+struct Move {
+  std::vector<ModuleSpec> candidate;
+  int refit = -1;
+};
+
+std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vector<int>& allowed, Rng& rng) {
+  Move mv{cur, -1};
+  std::vector<ModuleSpec>& c = mv.candidate;
   const std::size_t n = c.size();
-  const std::size_t kind = rng.below(8);  // 3/8 relocate, 3/8 rotor, 1/8 spin, 1/8 swap
+  const std::size_t kind = rng.below(8);  // 3/8 relocate (+refit), 3/8 rotor, 1/8 spin, 1/8 swap
   if (kind < 3 && n > 1) {
     const std::size_t i = rng.below(n);
     if (!connected_without(c, i)) return std::nullopt;
@@ -64,27 +74,28 @@ std::optional<std::vector<ModuleSpec>> propose(const std::vector<ModuleSpec>& cu
     auto it = frontier.begin();
     std::advance(it, static_cast<long>(rng.below(frontier.size())));
     c[i].lattice = *it;
-    if (rng.below(2) == 0) c[i].rotor = allowed[rng.below(allowed.size())];
-    return c;
+    // A module moved with its old rotor rarely fits its new site (wake, arm): refit it.
+    mv.refit = static_cast<int>(i);
+    return mv;
   }
   if (kind < 6) {
     const std::size_t i = rng.below(n);
     const int r = allowed[rng.below(allowed.size())];
     if (r == c[i].rotor) return std::nullopt;
     c[i].rotor = r;
-    return c;
+    return mv;
   }
   if (kind == 6) {
     const std::size_t i = rng.below(n);
     c[i].spin = c[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
-    return c;
+    return mv;
   }
   if (n < 2) return std::nullopt;
   const std::size_t i = rng.below(n), j = rng.below(n);
   if (i == j || (c[i].rotor == c[j].rotor && c[i].spin == c[j].spin)) return std::nullopt;
   std::swap(c[i].rotor, c[j].rotor);
   std::swap(c[i].spin, c[j].spin);
-  return c;
+  return mv;
 }
 
 std::vector<ModuleSpec> normalised(std::vector<ModuleSpec> m) {
@@ -187,96 +198,152 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     return sh.out_of_time.load();
   };
 
+  const bool maximise = is_maximised(options.objective);
+
   auto chain = [&](int t) {
     Rng rng(options.seed + static_cast<unsigned long long>(t) * 0x9E3779B97F4A7C15ULL);
     ChainResult& res = results[static_cast<std::size_t>(t)];
-    auto eval = [&](const std::vector<ModuleSpec>& m) {
+    auto eval = [&](const std::vector<ModuleSpec>& m, LawsonHint* hint) {
       ++sh.evaluations;
-      return score(m, params, options.objective, options.constraints, loose);
+      return score(m, params, options.objective, options.constraints, loose, hint);
     };
-    // Start: given, or grown at random; constraint violations are then walked down by the
-    // annealing moves (infeasible candidates ranked by violation_measure) until feasible.
-    std::vector<ModuleSpec> cur;
-    Score cur_s;
-    auto fresh = [&]() {
-      const auto pts = random_animal(options.modules, rng.g(), options.constraints.max_layers);
-      cur.clear();
-      for (std::size_t i = 0; i < pts.size(); ++i)
-        cur.push_back({pts[i], allowed[rng.below(allowed.size())], i % 2 == 0 ? Spin::kCW : Spin::kCCW});
-      cur_s = eval(cur);
-    };
-    if (options.start) {
-      cur = *options.start;
-      cur_s = eval(cur);
-    } else {
-      fresh();
-    }
-    if (!cur_s.feasible) cur_s.violation = violation_measure(cur, params, options.constraints);
-    for (long long a = 0; !cur_s.feasible && a < options.start_attempts; ++a) {
-      if (a % kCheckEvery == 0 && time_up()) break;
-      auto cand = propose(cur, allowed, rng);
-      if (!cand) continue;
-      Score s = eval(*cand);
-      if (!s.feasible) s.violation = violation_measure(*cand, params, options.constraints);
-      const double dv = s.feasible ? -1e300 : s.violation - cur_s.violation;
-      if (dv <= 0.0 || rng.unit() < std::exp(-dv / kRepairTemperature)) {
-        cur = std::move(*cand);
-        cur_s = s;
-      }
-    }
-    if (!cur_s.feasible) {
-      res.hit_limit = sh.out_of_time.load();
-      return;
-    }
-    auto improve_best = [&](const std::vector<ModuleSpec>& m, const Score& s) {
-      if (res.found && s.merit <= res.score.merit) return;
+    auto improve_best = [&](const std::vector<ModuleSpec>& state, const Score& sc) {
+      if (res.found && sc.merit <= res.score.merit) return;
       res.found = true;
-      res.best = m;
-      res.score = s;
+      res.best = state;
+      res.score = sc;
       res.time_to_best = elapsed(sh);
       std::lock_guard<std::mutex> lock(sh.mutex);
-      if (s.merit > sh.best_merit) {
-        sh.best_merit = s.merit;
-        sh.best_value = s.value;
+      if (sc.merit > sh.best_merit) {
+        sh.best_merit = sc.merit;
+        sh.best_value = sc.value;
         sh.has_best = true;
       }
     };
-    improve_best(cur, cur_s);
-    const long long per = std::max<long long>(1, options.iterations / options.restarts);
-    bool stop = false;
-    for (int r = 0; r < options.restarts && !stop; ++r) {
-      if (r > 0) {
-        cur = res.best;
-        cur_s = res.score;
+    // Constraint violations of a start are walked down by the annealing moves (infeasible
+    // candidates ranked by violation_measure) until it is feasible; false if that fails.
+    auto repair = [&](std::vector<ModuleSpec>& cur, Score& cur_s) {
+      if (!cur_s.feasible) cur_s.violation = violation_measure(cur, params, options.constraints);
+      for (long long a = 0; !cur_s.feasible && a < options.start_attempts; ++a) {
+        if (a % kCheckEvery == 0 && time_up()) break;
+        auto mv = propose(cur, allowed, rng);
+        if (!mv) continue;
+        auto& cand = mv->candidate;
+        if (mv->refit >= 0 && rng.below(2) == 0)
+          cand[static_cast<std::size_t>(mv->refit)].rotor = allowed[rng.below(allowed.size())];
+        Score sc = eval(cand, nullptr);
+        if (!sc.feasible) sc.violation = violation_measure(cand, params, options.constraints);
+        const double dv = sc.feasible ? -1e300 : sc.violation - cur_s.violation;
+        if (dv <= 0.0 || rng.unit() < std::exp(-dv / kRepairTemperature)) {
+          cur = std::move(cand);
+          cur_s = sc;
+        }
       }
-      const double T0 = options.initial_temperature * std::max(std::abs(cur_s.merit), 1e-12);
-      for (long long it = 0; it < per; ++it) {
-        if (it % kCheckEvery == 0) {
-          if (time_up()) {
-            res.hit_limit = true;
-            stop = true;
-            break;
+      return cur_s.feasible;
+    };
+    auto random_rotors = [&](const std::vector<LatticePoint>& pts) {
+      std::vector<ModuleSpec> m;
+      for (std::size_t i = 0; i < pts.size(); ++i)
+        m.push_back({pts[i], allowed[rng.below(allowed.size())], i % 2 == 0 ? Spin::kCW : Spin::kCCW});
+      return m;
+    };
+    // A Markov chain state; its Lawson weights warm-start the scoring of its neighbours.
+    struct Replica {
+      std::vector<ModuleSpec> cur;
+      Score score;
+      VectorX weights;
+    };
+    auto make_replica = [&](const std::vector<ModuleSpec>& m) {
+      Replica rp;
+      rp.cur = m;
+      LawsonHint h;
+      rp.score = eval(m, &h);
+      rp.weights = h.weights;
+      return rp;
+    };
+    // One Metropolis step at temperature `temp`. The uniform is drawn first, so a candidate is
+    // accepted iff merit ≥ threshold, and one whose certified upper bound falls below the
+    // threshold is cut off early (the same decision, fewer Lawson iterations).
+    auto step = [&](Replica& rp, double temp) {
+      auto mv = propose(rp.cur, allowed, rng);
+      if (!mv) return;
+      const double threshold = rp.score.merit + temp * std::log(std::max(rng.unit(), kMinUniform));
+      LawsonHint hint;
+      std::vector<ModuleSpec> chosen;
+      Score chosen_s;
+      VectorX chosen_w;
+      auto try_candidate = [&](std::vector<ModuleSpec>& cand, double floor) {
+        hint.weights = rp.weights;
+        hint.stop_below = maximise ? std::max(floor, 0.0) : 0.0;
+        const Score sc = eval(cand, &hint);
+        if (!sc.feasible || sc.cut_off || sc.merit < floor) return;
+        chosen = cand;
+        chosen_s = sc;
+        chosen_w = hint.weights;
+      };
+      if (mv->refit < 0) {
+        try_candidate(mv->candidate, threshold);
+      } else {
+        // Relocation: the best rotor and spin for the module at its new site.
+        auto& cand = mv->candidate;
+        ModuleSpec& m = cand[static_cast<std::size_t>(mv->refit)];
+        for (int a : allowed)
+          for (Spin sp : {Spin::kCW, Spin::kCCW}) {
+            m.rotor = a;
+            m.spin = sp;
+            try_candidate(cand, chosen.empty() ? threshold : std::max(threshold, chosen_s.merit));
           }
-          if (t == 0) report(false);
-        }
-        if (options.target > 0.0 && res.found &&
-            (is_maximised(options.objective) ? res.score.value >= options.target : res.score.value <= options.target)) {
-          stop = true;
-          break;
-        }
-        const double temp = T0 * std::pow(options.final_temperature_ratio, static_cast<double>(it) / per);
-        auto cand = propose(cur, allowed, rng);
-        if (!cand) continue;
-        const Score s = eval(*cand);
-        if (!s.feasible) continue;
-        const double delta = s.merit - cur_s.merit;
-        if (delta >= 0.0 || rng.unit() < std::exp(delta / temp)) {
-          cur = std::move(*cand);
-          cur_s = s;
-          improve_best(cur, cur_s);
+      }
+      if (chosen.empty()) return;
+      rp.cur = std::move(chosen);
+      rp.score = chosen_s;
+      rp.weights = std::move(chosen_w);
+      improve_best(rp.cur, rp.score);
+    };
+    // Simulated annealing: geometric cooling from initial_temperature·|merit| by
+    // final_temperature_ratio, `restarts` times, each restart re-heated from the best state.
+    // Returns false when the time limit or target stops the chain.
+    auto anneal = [&](std::vector<ModuleSpec> start, long long iterations, std::vector<ModuleSpec>& best_state) {
+      best_state = start;
+      Replica rp = make_replica(start);
+      Score best_s = rp.score;
+      const long long per = std::max<long long>(1, iterations / options.restarts);
+      for (int r = 0; r < options.restarts; ++r) {
+        if (r > 0) rp = make_replica(best_state);
+        const double T0 = options.initial_temperature * std::max(std::abs(rp.score.merit), kMinTemperatureScale);
+        for (long long it = 0; it < per; ++it) {
+          if (it % kCheckEvery == 0) {
+            if (time_up()) {
+              res.hit_limit = true;
+              return false;
+            }
+            if (t == 0) report(false);
+          }
+          if (options.target > 0.0 && res.found &&
+              (maximise ? res.score.value >= options.target : res.score.value <= options.target))
+            return false;
+          step(rp, T0 * std::pow(options.final_temperature_ratio, static_cast<double>(it) / per));
+          if (rp.score.merit > best_s.merit) {
+            best_s = rp.score;
+            best_state = rp.cur;
+          }
         }
       }
+      return true;
+    };
+
+    // Start: given, or grown at random, then repaired; then annealed.
+    std::vector<ModuleSpec> cur =
+        options.start ? *options.start
+                      : random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
+    Score cur_s = eval(cur, nullptr);
+    if (!repair(cur, cur_s)) {
+      res.hit_limit = sh.out_of_time.load();
+      return;
     }
+    improve_best(cur, cur_s);
+    std::vector<ModuleSpec> best_state;
+    anneal(cur, options.iterations, best_state);
   };
 
   std::vector<std::thread> pool;

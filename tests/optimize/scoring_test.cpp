@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <set>
+
 #include "dodeca/allocation/programs.hpp"
 #include "dodeca/allocation/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
@@ -146,6 +149,105 @@ TEST(Scoring, PowerIsHoverPowerOfPseudoInverse) {
   const double uh = c.params().mass_kg * 4 * kGravity / (4 * c.params().thrust_coefficient_n);
   EXPECT_NEAR(s.value, 4 * std::pow(uh, 1.5), 1e-12);
   EXPECT_LT(s.merit, 0.0);
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
+
+namespace dodeca::optimize {
+namespace {
+
+// The distance definition of the wake model written out directly (point-to-cylinder distance
+// with hypot), against the squared-distance implementation the search calls.
+bool in_wake_reference(const Vector3& px, const Vector3& py, const Vector3& eta, double R) {
+  const Vector3 d = px - py;
+  const double a = -d.dot(eta);
+  const double rho = (d + a * eta).norm();
+  const double lateral = std::max(0.0, rho - R);
+  const double dist = a >= 0.0 ? lateral : std::hypot(a, lateral);
+  return dist < R;
+}
+
+TEST(Scoring, WakeTestEqualsPointToCylinderDistance) {
+  const auto& H = geometry::rotor_directions();
+  const double a = 0.193;
+  int in = 0, total = 0;
+  // Every lattice offset within 3 hops and every direction of H: both definitions agree.
+  for (int i = -3; i <= 3; ++i)
+    for (int j = -3; j <= 3; ++j)
+      for (int k = -3; k <= 3; ++k) {
+        const LatticePoint q{i, j, k};
+        if (!geometry::is_lattice_point(q) || (i == 0 && j == 0 && k == 0)) continue;
+        const Vector3 px = geometry::lattice_to_body(q) * a;
+        for (const auto& d : H) {
+          const bool fast = in_wake(px, Vector3::Zero(), d.eta, kWakeDiscRadius);
+          EXPECT_EQ(fast, in_wake_reference(px, Vector3::Zero(), d.eta, kWakeDiscRadius)) << i << j << k << d.index;
+          in += fast;
+          ++total;
+        }
+      }
+  EXPECT_GT(in, 0);
+  EXPECT_LT(in, total);
+}
+
+TEST(Scoring, IsConnectedMatchesConnectedComponents) {
+  // Random point sets near the origin (connected or not), with and without a skipped point.
+  std::mt19937_64 g(5);
+  int connected = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + static_cast<int>(g() % 9);
+    std::set<LatticePoint> s;
+    while (static_cast<int>(s.size()) < n) {
+      LatticePoint q{static_cast<int>(g() % 5) - 2, static_cast<int>(g() % 5) - 2, 0};
+      q[2] = static_cast<int>(g() % 3) - 1;
+      if (geometry::is_lattice_point(q)) s.insert(q);
+    }
+    const std::vector<LatticePoint> pts(s.begin(), s.end());
+    const bool ref = connected_components(pts).size() == 1;
+    EXPECT_EQ(is_connected(pts), ref);
+    connected += ref;
+    const int skip = static_cast<int>(g() % static_cast<unsigned>(n));
+    std::vector<LatticePoint> rest;
+    for (int i = 0; i < n; ++i)
+      if (i != skip) rest.push_back(pts[static_cast<std::size_t>(i)]);
+    EXPECT_EQ(is_connected(pts, skip), rest.empty() || connected_components(rest).size() == 1);
+  }
+  EXPECT_GT(connected, 20);
+  EXPECT_LT(connected, 380);
+}
+
+TEST(Scoring, LawsonWarmStartAndCutOffKeepTheCertifiedValue) {
+  // 12 modules > rank 6: the allocation is not unique, Lawson iterates.
+  const Configuration c = builtin("omni-12");
+  Constraints k;
+  k.wake = false;
+  const Score cold = score(c.modules(), c.params(), Objective::kTorque, k);
+  ASSERT_TRUE(cold.feasible);
+  // A neighbour (one rotor changed) scored cold, then warm-started from the first one's weights.
+  LawsonHint h;
+  const Score first = score(c.modules(), c.params(), Objective::kTorque, k, ScoreOptions{}, &h);
+  EXPECT_NEAR(first.value, cold.value, 1e-9 * cold.value);
+  ASSERT_EQ(h.weights.size(), c.size());
+  std::vector<ModuleSpec> nb = c.modules();
+  nb[2].spin = nb[2].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+  const Score nb_cold = score(nb, c.params(), Objective::kTorque, k);
+  LawsonHint warm{h.weights, 0.0};
+  const Score nb_warm = score(nb, c.params(), Objective::kTorque, k, ScoreOptions{}, &warm);
+  ASSERT_TRUE(nb_cold.feasible && nb_warm.feasible);
+  EXPECT_NEAR(nb_warm.value, nb_cold.value, 1e-9 * nb_cold.value);
+  EXPECT_FALSE(nb_warm.cut_off);
+  // A threshold above the optimum cuts the iteration off with a certified bound below it; one
+  // below the optimum never does.
+  LawsonHint above{h.weights, 1.01 * nb_cold.value};
+  const Score cut = score(nb, c.params(), Objective::kTorque, k, ScoreOptions{}, &above);
+  EXPECT_TRUE(cut.cut_off);
+  EXPECT_LT(cut.upper, 1.01 * nb_cold.value);
+  EXPECT_GE(cut.upper, nb_cold.value * (1.0 - 1e-9));
+  EXPECT_LE(cut.value, nb_cold.value * (1.0 + 1e-9));
+  LawsonHint below{h.weights, 0.99 * nb_cold.value};
+  const Score kept = score(nb, c.params(), Objective::kTorque, k, ScoreOptions{}, &below);
+  EXPECT_FALSE(kept.cut_off);
+  EXPECT_NEAR(kept.value, nb_cold.value, 1e-9 * nb_cold.value);
 }
 
 }  // namespace

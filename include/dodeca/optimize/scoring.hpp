@@ -70,6 +70,11 @@ struct Constraints {
   [[nodiscard]] std::string validate() const;
 };
 
+/// True if the lattice points (all but index `skip`, if ≥ 0) form one connected set
+/// (Definition II.10). O(n²) neighbour tests with a bitmask search for n ≤ 64, the general
+/// `connected_components` above: the search calls it for every candidate.
+[[nodiscard]] bool is_connected(const std::vector<LatticePoint>& points, int skip = -1);
+
 /// The 10 directions of H with positive vertical component (tilt 0°, 41.8°, 70.5°).
 [[nodiscard]] const std::vector<int>& upward_rotors();
 
@@ -90,6 +95,16 @@ struct MinimaxResult {
   double upper = 0.0;      ///< certified upper bound on the optimum radius
   int iterations = 0;
   bool converged = false;  ///< (upper − radius) ≤ tolerance · upper
+  bool cut_off = false;    ///< stopped early: `upper` fell below LawsonHint::stop_below
+  VectorX weights;         ///< final Lawson weights (a warm start for a neighbouring candidate)
+};
+
+/// Warm start and early exit of the Lawson iteration, used by the search where most candidates
+/// are rejected: a neighbouring candidate's weights cut the iterations, and a candidate whose
+/// certified upper bound drops below the acceptance threshold need not be solved further.
+struct LawsonHint {
+  VectorX weights;           ///< initial weights (size n, ≥ 0), or empty for uniform
+  double stop_below = 0.0;   ///< stop as soon as the certified upper bound < this (0: never)
 };
 
 /// Program III.3 by Lawson's iteratively reweighted least squares for the group minimax
@@ -100,7 +115,7 @@ struct MinimaxResult {
 /// allocation is unique and the result is exact after one step.
 /// @throws InputError if Q is not symmetric PSD (naming "Q").
 [[nodiscard]] MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix6& Q,
-                                            const ScoreOptions& options = {});
+                                            const ScoreOptions& options = {}, const LawsonHint* hint = nullptr);
 
 /// Wake model (Section V.D, eq. 38). The wake of the module at p_y with rotor η is its rotor disc
 /// (radius R, centre p_y, normal η) swept along −η: a half-infinite solid cylinder. The module at
@@ -126,6 +141,9 @@ struct Score {
   double upper = 0.0;       ///< certified upper bound of `value` (authority objectives)
   int dof = 0;
   bool exact = false;       ///< value certified to ScoreOptions::minimax_tolerance
+  /// The Lawson iteration stopped early because `upper` < LawsonHint::stop_below: `value` is only
+  /// a lower bound and the candidate is known to be worse than the threshold.
+  bool cut_off = false;
   /// Constraint violation of an infeasible candidate (0 if feasible), used by the search to walk
   /// towards feasibility: wake pairs + 2 |DOF deficit| + 3 (no hover) + excess layers + relative
   /// authority shortfalls.
@@ -141,6 +159,12 @@ struct Score {
 /// reported infeasible with the reason. @throws InputError for invalid constraints/options.
 [[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
                           const Constraints& constraints, const ScoreOptions& options = {});
+
+/// `score` with a Lawson warm start / early exit (authority objectives; ignored otherwise). On
+/// return `hint->weights` holds the final weights of a feasible authority candidate (unchanged
+/// otherwise). `stop_below` is in objective units (the radius).
+[[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                          const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint);
 
 /// Cheap surrogate of `score` for pre-screening: identical constraints, authority objectives
 /// evaluated with the Moore–Penrose allocation (a lower bound of the Program III.3 value).

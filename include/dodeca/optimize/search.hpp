@@ -46,15 +46,15 @@ struct SearchOptions {
   int threads = 1;
   unsigned long long seed = 1;
   /// Annealing iterations per chain (the reproducible budget).
-  long long iterations = 20000;
+  long long iterations = 200000;
   /// Restarts per chain (each restart re-heats from the chain's best; iterations are split).
-  int restarts = 4;
+  int restarts = 24;
   /// Initial temperature as a fraction of |merit| of the starting point, and final/initial ratio.
-  double initial_temperature = 0.05;
+  double initial_temperature = 0.1;
   double final_temperature_ratio = 1e-4;
   /// Relative tolerance of the Lawson scorer inside the chains (the final best is re-scored with
   /// `score.minimax_tolerance`).
-  double search_tolerance = 1e-6;
+  double search_tolerance = 1e-3;
   /// Wall-clock limit in seconds (0: none). Hitting it ends the chains early (status kLimit).
   double time_limit = 0.0;
   /// Stop a chain early when the target value is reached (objective units; 0: none).
