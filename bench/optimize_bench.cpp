@@ -1,5 +1,6 @@
 // Configuration optimisation benchmarks: exact scoring throughput (Lawson bracket vs the
-// allocation library's Ipopt Program III.3, the baseline) and search time-to-target for n = 12.
+// allocation library's Ipopt Program III.3, the baseline), the search's warm-started neighbour
+// scores, and what the search reaches on n = 12 in 10 s against the best known value.
 
 #include <benchmark/benchmark.h>
 
@@ -18,6 +19,25 @@ void BM_ScoreLawson(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(optimize::score(c.modules(), c.params(), optimize::Objective::kTorque, k));
 }
 BENCHMARK(BM_ScoreLawson)->Unit(benchmark::kMicrosecond);
+
+/// What the search pays per candidate: a neighbour (one spin flipped) at the chain tolerance
+/// (1e-3), warm-started from the current state's Lawson weights; with Arg 1 also cut off at a
+/// Metropolis threshold 1 % above its value (a rejected move).
+void BM_ScoreNeighbourWarmStart(benchmark::State& st) {
+  const Configuration c = builtin("omni-12");
+  optimize::ScoreOptions so;
+  so.minimax_tolerance = optimize::SearchOptions{}.search_tolerance;
+  optimize::LawsonHint h;
+  (void)optimize::score(c.modules(), c.params(), optimize::Objective::kTorque, {}, so, &h);
+  auto nb = c.modules();
+  nb[3].spin = nb[3].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+  const double value = optimize::score(nb, c.params(), optimize::Objective::kTorque, {}).value;
+  for (auto _ : st) {
+    optimize::LawsonHint w{h.weights, st.range(0) == 1 ? 1.01 * value : 0.0};
+    benchmark::DoNotOptimize(optimize::score(nb, c.params(), optimize::Objective::kTorque, {}, so, &w));
+  }
+}
+BENCHMARK(BM_ScoreNeighbourWarmStart)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 void BM_ScoreSurrogatePinv(benchmark::State& st) {
   const Configuration c = builtin("omni-12");
@@ -38,25 +58,29 @@ void BM_BaselineIpoptProgramIII3(benchmark::State& st) {
 }
 BENCHMARK(BM_BaselineIpoptProgramIII3)->Unit(benchmark::kMicrosecond);
 
-/// Time until the search reaches `target` (N m) on n = 12, 6DOF, torque, 2 threads.
-void BM_SearchTimeToTarget12(benchmark::State& st) {
-  const double target = static_cast<double>(st.range(0)) / 10.0;
+/// Program V.1 search on n = 12 (6DOF, torque, wake exclusion) for 10 s on 2 threads, one run per
+/// seed: the value reached, and its ratio to the best known value, that of the built-in omni-12
+/// (the target: within 1 % of the best value in 10 s).
+void BM_SearchTenSeconds12(benchmark::State& st) {
+  const Configuration best = builtin("omni-12");
+  const double best_known = optimize::score(best.modules(), best.params(), optimize::Objective::kTorque, {}).value;
   double reached = 0.0;
   for (auto _ : st) {
     optimize::SearchOptions o;
     o.modules = 12;
     o.threads = 2;
-    o.iterations = 20000;
-    o.time_limit = 60.0;
-    o.target = target;
-    o.seed = 1;
+    o.iterations = 1000000;  // more than 10 s: the time limit ends the run
+    o.time_limit = 10.0;
+    o.seed = static_cast<unsigned long long>(st.range(0));
     const auto r = optimize::search(o);
     reached = r.score.value;
     st.counters["time_to_best_s"] = r.time_to_best;
+    st.counters["evaluations"] = static_cast<double>(r.evaluations);
   }
-  st.counters["value"] = reached;
+  st.counters["value_Nm"] = reached;
+  st.counters["ratio_to_best"] = reached / best_known;
 }
-BENCHMARK(BM_SearchTimeToTarget12)->Arg(450)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_SearchTenSeconds12)->DenseRange(1, 4)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

@@ -88,21 +88,17 @@ std::vector<ModuleSpec> array_4x4() {
 }
 
 std::vector<ModuleSpec> omni_12() {
-  // The 12 lattice neighbours of an empty site (a cuboctahedron: 6 in the ring, 3 above, 3 below),
-  // rotors chosen with 3-fold symmetry among the upward directions of H for the largest torque ball
-  // under the Moore–Penrose allocation. A starting design; the optimisation issue replaces it.
-  std::vector<ModuleSpec> m;
-  const std::array<int, 6> ring_rotors{2, 8, 1, 10, 4, 9};
-  const std::array<Spin, 6> ring_spins{CW, CCW, CW, CCW, CW, CCW};
-  for (std::size_t i = 0; i < 6; ++i) m.push_back({kRing[i], ring_rotors[i], ring_spins[i]});
-  // Above, by azimuth -150°, -30°, 90°; below by azimuth -90°, 30°, 150°.
-  const std::array<LatticePoint, 3> top{{{0, 1, 1}, {1, 0, 1}, {1, 1, 0}}};
-  const std::array<LatticePoint, 3> bottom{{kD270, kD30, kD150}};
-  const std::array<int, 3> top_rotors{9, 8, 10};
-  const std::array<int, 3> bottom_rotors{8, 10, 9};
-  for (std::size_t i = 0; i < 3; ++i) m.push_back({top[i], top_rotors[i], CCW});
-  for (std::size_t i = 0; i < 3; ++i) m.push_back({bottom[i], bottom_rotors[i], CW});
-  return m;
+  // Program V.1 (Section V.G): the best 12-module 6DOF configuration found for the largest
+  // torque ball around hover (Program III.3 with Q = S_torque, u^h = M_tt⁺ t^h) under the wake
+  // exclusion of eq. (38): 64.59 N m, by `dodeca optimize --modules 12 --dof 6 --objective
+  // torque` (annealing search, seed 4; optimality not proven, docs/optimize.md). Two layers in a
+  // tripod: arms of tilted rotors whose tangential thrust at long radii gives yaw, vertical
+  // rotors near the tips for roll and pitch. Same as examples/omni-12-optimized.json.
+  return {
+      {{0, 0, 0}, 10, CCW}, {{3, 2, -3}, 2, CCW}, {{0, 6, -4}, 8, CCW}, {{1, 0, -1}, 8, CCW},
+      {{0, 5, -3}, 1, CW},  {{2, 1, -1}, 4, CCW}, {{2, 2, -2}, 0, CCW}, {{5, 1, -6}, 0, CCW},
+      {{1, 3, -2}, 1, CW},  {{4, 1, -5}, 9, CW},  {{1, 4, -3}, 8, CCW}, {{4, 2, -4}, 2, CCW},
+  };
 }
 
 struct Builtin {
@@ -119,7 +115,7 @@ const std::vector<Builtin>& table() {
       {{"tetra-deca", "6 + 3 + 1 tetrahedron, 3 layers"}, tetra_deca},
       {{"tetra-hexadeca", "four tetra-quads at the corners of a double-size tetrahedron, 4 layers"}, tetra_hexadeca},
       {{"array-4x4", "4x4 rhombus in one layer"}, array_4x4},
-      {{"omni-12", "6DOF 12-module cuboctahedral shell with tilted rotors and high torque authority (fig. 7 kind)"},
+      {{"omni-12", "6DOF 12-module two-layer tripod: the best Program V.1 configuration found (largest torque ball, wake-free)"},
        omni_12},
   };
   return t;
