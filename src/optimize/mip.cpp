@@ -6,6 +6,7 @@
 #include <CbcModel.hpp>
 #include <CglCutGenerator.hpp>
 #include <CoinPackedMatrix.hpp>
+#include <CoinTime.hpp>
 #include <CoinPackedVector.hpp>
 #include <OsiAuxInfo.hpp>
 #include <OsiClpSolverInterface.hpp>
@@ -18,8 +19,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
+#include <random>
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
@@ -40,6 +44,15 @@ constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
 constexpr int kRootCutPasses = 50;
 constexpr int kNodeCutPasses = 5;
+/// Symmetric start (symmetric_start): orbit size of C3v, the box |coordinate| <= kOrbitBox of the
+/// orbit representatives, and the angle (degrees) within which an image of a rotor must be in H.
+constexpr int kOrbitSize = 6;
+constexpr int kOrbitBox = 3;
+constexpr double kOrbitAngleDeg = 1e-6;
+/// Least time (seconds) left for Cbc's branch and bound to be started at all.
+constexpr double kMinBranchAndBoundSeconds = 0.5;
+/// Cbc is started only if the time left exceeds this many root-LP times.
+constexpr double kRootLpRepeats = 2.0;
 /// Cut-and-resolve rounds for the LP of a warm start (binaries fixed) to reach the cones.
 constexpr int kStartCutRounds = 500;
 /// CbcModel special option bit 2 (4): do not re-solve an integral solution with the integers
@@ -243,7 +256,8 @@ class Handler : public CbcEventHandler {
       p.phase = "mip";
       p.has_incumbent = out_->found;
       p.incumbent = out_->score.value;
-      p.bound = -model_->getBestPossibleObjValue();
+      // Cbc's best possible value is a bound once the root is processed; before, the root LP's.
+      p.bound = model_->getNodeCount() > 0 ? -model_->getBestPossibleObjValue() : root_bound_;
       p.has_bound = std::isfinite(p.bound) && std::abs(p.bound) < kInf;
       if (p.has_incumbent && p.has_bound && p.incumbent > 0.0) p.gap = std::max(0.0, (p.bound - p.incumbent) / p.incumbent);
       p.nodes = model_->getNodeCount();
@@ -266,6 +280,7 @@ class Handler : public CbcEventHandler {
 
  public:
   bool timed_out_ = false;
+  double root_bound_ = kInf;  ///< the root LP's value (set before the branch and bound)
   int rejected_ = 0;     ///< candidate incumbents killed for a cone violation
   int global_cuts_ = 0;  ///< tangent cuts added to the global pool at rejected candidates
 };
@@ -286,6 +301,23 @@ std::vector<Vector3> initial_directions(int count) {
   all.insert(all.end(), corners.begin(), corners.end());
   all.resize(std::min<std::size_t>(all.size(), static_cast<std::size_t>(std::max(6, count))));
   return all;
+}
+
+/// True when every module of `start` lies in `sites` after translating some module to the root
+/// (and rotating by 0, 120 or 240° about z).
+bool start_fits(const std::vector<ModuleSpec>& start, const std::vector<LatticePoint>& sites) {
+  const std::set<LatticePoint> V(sites.begin(), sites.end());
+  std::vector<LatticePoint> pts;
+  for (const auto& x : start) pts.push_back(x.lattice);
+  for (int rot = 0; rot < 3; ++rot) {
+    for (const auto& r : pts) {
+      bool all = true;
+      for (const auto& x : pts) all = all && V.count(LatticePoint{x[0] - r[0], x[1] - r[1], x[2] - r[2]});
+      if (all) return true;
+    }
+    for (auto& x : pts) x = geometry::rotate_120_about_z(x);
+  }
+  return false;
 }
 
 /// Where a start configuration sits in the model.
@@ -416,6 +448,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   MipOptions o = o_in;
   o.constraints.hover = HoverMode::kUniform;
   const auto t0 = Clock::now();
+  auto elapsed_s = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
   MipResult out;
   const int n = o.modules;
   if (n < o.constraints.dof) {
@@ -432,6 +465,35 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     for (const auto& s : sites)
       if (std::abs(geometry::layer_of(s)) < o.constraints.max_layers) kept.push_back(s);
     sites.swap(kept);
+  }
+  // A warm start outside G_k (for no choice of root) extends the site set by its positions
+  // around its most central module, with their 120° rotations (the set stays invariant).
+  std::string site_note;
+  if (o.start && !o.sites && !o.fixed_positions && !start_fits(*o.start, sites)) {
+    const auto& st = *o.start;
+    std::size_t centre = 0;
+    double best_radius = kInf;
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      double radius = 0.0;
+      for (const auto& x : st)
+        radius = std::max(radius, (geometry::lattice_to_body(x.lattice) - geometry::lattice_to_body(st[i].lattice)).norm());
+      if (radius < best_radius) {
+        best_radius = radius;
+        centre = i;
+      }
+    }
+    std::set<LatticePoint> V(sites.begin(), sites.end());
+    const std::size_t before = V.size();
+    for (const auto& x : st) {
+      LatticePoint p{x.lattice[0] - st[centre].lattice[0], x.lattice[1] - st[centre].lattice[1],
+                     x.lattice[2] - st[centre].lattice[2]};
+      for (int t = 0; t < 3; ++t) {
+        if (o.constraints.max_layers <= 0 || std::abs(geometry::layer_of(p)) < o.constraints.max_layers) V.insert(p);
+        p = geometry::rotate_120_about_z(p);
+      }
+    }
+    sites.assign(V.begin(), V.end());
+    site_note = "sites G_k extended by " + std::to_string(V.size() - before) + " points of the start; ";
   }
   std::sort(sites.begin(), sites.end());
   if (static_cast<int>(sites.size()) > o.max_sites)
@@ -719,12 +781,15 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // symmetry rows hold), fix its binaries, and solve the LP for the continuous variables with
   // tangent cuts until the point lies in the cones; the cuts (globally valid) stay in the model.
   std::vector<double> start_x;
+  bool start_basis = false;
   if (o.start) {
     StartPlacement placement;
     out.start_message = place_start(*o.start, sites, opts, symmetry_rows, placement);
+    if (!out.start_message.empty()) out.start_message = site_note + out.start_message;
     if (out.start_message.empty()) {
       OsiClpSolverInterface lp(solver);
       lp.messageHandler()->setLogLevel(0);
+      lp.getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, o.time_limit - elapsed_s()));
       for (int s = 0; s < L.N; ++s) {
         const int k_on = placement.option[static_cast<std::size_t>(s)];
         lp.setColBounds(L.chi(s), k_on >= 0 ? 1.0 : 0.0, k_on >= 0 ? 1.0 : 0.0);
@@ -764,9 +829,14 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
         std::vector<const OsiRowCut*> rows;
         for (const auto& c : kept) rows.push_back(&c);
         solver.applyRowCuts(static_cast<int>(rows.size()), rows.data());
+        // The start's basis is primal feasible for the relaxation (same rows; its binaries sit
+        // at bounds), so the root LP starts from it with the primal simplex.
+        std::unique_ptr<CoinWarmStart> basis(lp.getWarmStart());
+        solver.setWarmStart(basis.get());
+        start_basis = true;
         out.start_used = true;
         out.start_model_value = start_x[static_cast<std::size_t>(L.r)];
-        out.start_message = "start placed with module " + std::to_string(placement.root_module) + " at the root" +
+        out.start_message = site_note + "start placed with module " + std::to_string(placement.root_module) + " at the root" +
                             (placement.rotation ? ", rotated " + std::to_string(120 * placement.rotation) + " deg" : "") +
                             ": model value " + std::to_string(out.start_model_value);
       }
@@ -781,9 +851,34 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // mustCallAgain makes Cbc re-solve an integral node with the new cuts (a dummy branch) instead
   // of accepting it, and the event handler rejects any candidate incumbent that still violates a
   // cone (heuristics), after adding its tangent cuts to the global cut pool.
+  // The root LP, solved here (Cbc then starts from its optimal basis); with a wall-clock limit.
+  // Its value is a valid bound even when Cbc stops inside the root cut loop (where Cbc's own
+  // "best possible" is only the incumbent).
+  bool root_solved = false;
+  double root_bound = kInf, root_seconds = 0.0;
+  {
+    const auto lp0 = Clock::now();
+    solver.getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, o.time_limit - elapsed_s()));
+    if (start_basis) {
+      solver.setHintParam(OsiDoDualInResolve, false, OsiHintDo);
+      solver.resolve();
+      solver.setHintParam(OsiDoDualInResolve, true, OsiHintTry);
+    } else {
+      solver.initialSolve();
+    }
+    root_seconds = std::chrono::duration<double>(Clock::now() - lp0).count();
+    if (solver.isProvenOptimal()) {
+      root_solved = true;
+      root_bound = -solver.getObjValue();
+    }
+  }
   CbcModel model(solver);
-  model.setLogLevel(std::getenv("DODECA_MIP_LOG") ? 3 : 0);
-  model.messageHandler()->setLogLevel(std::getenv("DODECA_MIP_LOG") ? 3 : 0);
+  // Cbc checks its time limit between nodes only; a single LP of a large model can run for
+  // minutes, so Clp gets the same wall-clock deadline (CoinWallclockTime is absolute).
+  if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver()))
+    clp->getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, o.time_limit - elapsed_s()));
+  model.setLogLevel(0);
+  model.messageHandler()->setLogLevel(0);
   model.solver()->messageHandler()->setLogLevel(0);
   OsiBabSolver characteristics;
   characteristics.setSolverType(4);
@@ -802,11 +897,12 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   model.setNumberBeforeTrust(0);
   model.setMaximumCutPassesAtRoot(kRootCutPasses);
   model.setMaximumCutPasses(kNodeCutPasses);
-  model.setMaximumSeconds(o.time_limit);
+  model.setMaximumSeconds(std::max(0.0, o.time_limit - elapsed_s()));
   model.setAllowableFractionGap(kCbcRelativeGap);
   model.setAllowableGap(kCbcAbsoluteGap);
   if (o.threads > 1) model.setNumberThreads(o.threads);
   Handler handler(L, sites, opts, o, params, progress, t0, &out);
+  handler.root_bound_ = root_bound;
   model.passInEventHandler(&handler);
   if (!start_x.empty()) {
     model.setBestSolution(start_x.data(), static_cast<int>(start_x.size()), -start_x[static_cast<std::size_t>(L.r)]);
@@ -819,7 +915,11 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       out.model_value = start_x[static_cast<std::size_t>(L.r)];
     }
   }
-  model.branchAndBound();
+  // Cbc runs its root processing even with no time left; skip it then (the start and the root
+  // LP bound are reported).
+  // Each LP of the root cut loop costs about as much as the root LP; Cbc cannot stop inside one.
+  const bool ran = o.time_limit - elapsed_s() > std::max(kMinBranchAndBoundSeconds, kRootLpRepeats * root_seconds);
+  if (ran) model.branchAndBound();
   const auto* handler_used = dynamic_cast<const Handler*>(model.getEventHandler());
   if (handler_used) out.rejected = handler_used->rejected_;
   out.nodes = model.getNodeCount();
@@ -827,10 +927,23 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   out.cuts_added = (gen ? gen->added() : cuts.added()) + (handler_used ? handler_used->global_cuts_ : 0);
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
   const bool timed_out = (handler_used && handler_used->timed_out_) || elapsed >= o.time_limit;
-  const bool proven_run = model.isProvenOptimal() && !timed_out;
-  const bool infeasible_run = model.isProvenInfeasible() && !timed_out;
+  const bool proven_run = ran && model.isProvenOptimal() && !timed_out;
+  const bool infeasible_run = ran && model.isProvenInfeasible() && !timed_out;
   const bool limit_run = !proven_run && !infeasible_run;
-  const double bound = -model.getBestPossibleObjValue();
+  // A valid bound: Cbc's once it has processed the root (nodes > 0 or finished), and the root LP.
+  double bound = kInf;
+  bool has_bound = false;
+  if (ran && (proven_run || model.getNodeCount() > 0)) {
+    const double b = -model.getBestPossibleObjValue();
+    if (std::isfinite(b) && std::abs(b) < kInf) {
+      bound = b;
+      has_bound = true;
+    }
+  }
+  if (root_solved) {
+    bound = has_bound ? std::min(bound, root_bound) : root_bound;
+    has_bound = true;
+  }
   std::vector<double> best_x;
   if (model.bestSolution()) best_x.assign(model.bestSolution(), model.bestSolution() + model.getNumCols());
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -859,13 +972,16 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     out.status = limit_run ? SolveStatus::kLimit : SolveStatus::kFailure;
     out.message = limit_run ? "time limit reached before any configuration was found"
                                                 : "Cbc stopped without a configuration";
-    out.bound = std::isfinite(bound) && std::abs(bound) < kInf ? bound : 0.0;
+    out.has_bound = has_bound;
+    out.bound = has_bound ? bound : 0.0;
     return out;
   }
-  out.bound = proven ? std::max(bound, out.model_value) : bound;
-  if (!(std::isfinite(out.bound) && std::abs(out.bound) < kInf)) out.bound = out.model_value;
-  out.bound = std::max(out.bound, out.score.value);
-  out.gap = out.score.value > 0.0 ? (out.bound - out.score.value) / out.score.value : 0.0;
+  out.has_bound = has_bound || proven;
+  out.bound = proven ? std::max(has_bound ? bound : 0.0, out.model_value) : (has_bound ? bound : 0.0);
+  if (out.has_bound) {
+    out.bound = std::max(out.bound, out.score.value);
+    out.gap = out.score.value > 0.0 ? (out.bound - out.score.value) / out.score.value : 0.0;
+  }
   if (proven && out.gap <= o.score.minimax_tolerance + kOptimalAgreement) {
     out.status = SolveStatus::kOptimal;
     out.message = "optimal (Cbc proved the outer approximation's optimum; the exact value agrees)";
@@ -877,6 +993,113 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     out.message = "time limit reached: best configuration found, gap to the bound reported";
   }
   return out;
+}
+
+std::optional<std::vector<ModuleSpec>> symmetric_start(const MipOptions& o, const ModuleParams& params,
+                                                       double seconds, unsigned long long seed, std::string* note) {
+  auto say = [&](const std::string& m) {
+    if (note) *note = m;
+  };
+  const int n = o.modules;
+  if (n % kOrbitSize != 0) {
+    say("no symmetric start: n = " + std::to_string(n) + " is not a multiple of 6");
+    return std::nullopt;
+  }
+  // The point group C3v of the lattice about z: the 6 permutations of the cubic coordinates
+  // (cyclic ones: rotations about z = [111]; transpositions: mirror planes containing z).
+  const std::array<std::array<int, 3>, kOrbitSize> perms{
+      {{0, 1, 2}, {2, 0, 1}, {1, 2, 0}, {1, 0, 2}, {0, 2, 1}, {2, 1, 0}}};
+  const std::array<bool, kOrbitSize> mirror{false, false, false, true, true, true};
+  const auto& H = geometry::rotor_directions();
+  const std::vector<int>& allowed = o.constraints.allowed_rotors.empty() ? upward_rotors() : o.constraints.allowed_rotors;
+  // Body-frame matrix of each permutation, from its action on three independent lattice points.
+  std::array<Matrix3, kOrbitSize> G;
+  const std::array<LatticePoint, 3> basis{{{1, 1, 0}, {1, 0, 1}, {0, 1, 1}}};
+  Matrix3 A;
+  for (int i = 0; i < 3; ++i) A.col(i) = geometry::lattice_to_body(basis[static_cast<std::size_t>(i)]);
+  for (std::size_t g = 0; g < perms.size(); ++g) {
+    Matrix3 B;
+    for (int i = 0; i < 3; ++i) {
+      const auto& q = basis[static_cast<std::size_t>(i)];
+      B.col(i) = geometry::lattice_to_body({q[static_cast<std::size_t>(perms[g][0])], q[static_cast<std::size_t>(perms[g][1])],
+                                            q[static_cast<std::size_t>(perms[g][2])]});
+    }
+    G[g] = B * A.inverse();
+  }
+  // Rotors whose 6 images are allowed directions of H (exactly, up to kOrbitAngleDeg).
+  std::vector<std::array<int, kOrbitSize>> rotor_orbits;
+  for (int r : allowed) {
+    std::array<int, kOrbitSize> img{};
+    bool ok = true;
+    for (std::size_t g = 0; g < G.size() && ok; ++g) {
+      double angle = 0.0;
+      img[g] = geometry::nearest_direction(G[g] * H[static_cast<std::size_t>(r)].eta, &angle);
+      ok = angle <= kOrbitAngleDeg && std::find(allowed.begin(), allowed.end(), img[g]) != allowed.end();
+    }
+    if (ok) rotor_orbits.push_back(img);
+  }
+  // Site orbits of size 6 (distinct coordinates; a module on a mirror plane would have to equal
+  // its mirror image, whose spin is flipped) near the axis.
+  std::vector<LatticePoint> reps;
+  for (int i = -kOrbitBox; i <= kOrbitBox; ++i)
+    for (int j = i + 1; j <= kOrbitBox; ++j)
+      for (int k = j + 1; k <= kOrbitBox; ++k) {
+        const LatticePoint q{i, j, k};
+        if (!geometry::is_lattice_point(q)) continue;
+        if (o.constraints.max_layers > 0 && std::abs(geometry::layer_of(q)) >= o.constraints.max_layers) continue;
+        reps.push_back(q);
+      }
+  if (rotor_orbits.empty() || static_cast<int>(reps.size()) < n / kOrbitSize) {
+    say("no symmetric start: no rotor or site orbit of the point group C3v fits the constraints");
+    return std::nullopt;
+  }
+  // Only configurations inside the model's site set (for some root) are kept, so that the start
+  // does not enlarge the model.
+  std::vector<LatticePoint> fit_sites = o.sites ? *o.sites : graph_sites(o.graph_radius >= 0 ? o.graph_radius : n / 2);
+  // Random sampling (seeded) of orbit choices, each scored exactly; the best valid one is kept.
+  Constraints k = o.constraints;
+  k.hover = HoverMode::kUniform;
+  std::mt19937_64 rng(seed);
+  const auto t0 = Clock::now();
+  std::optional<std::vector<ModuleSpec>> best;
+  double best_merit = -kInf;
+  long long tried = 0, valid = 0;
+  while (std::chrono::duration<double>(Clock::now() - t0).count() < seconds) {
+    ++tried;
+    std::vector<ModuleSpec> m;
+    std::set<LatticePoint> used;
+    bool ok = true;
+    for (int orbit = 0; orbit < n / kOrbitSize && ok; ++orbit) {
+      const LatticePoint q = reps[rng() % reps.size()];
+      const auto& ro = rotor_orbits[rng() % rotor_orbits.size()];
+      const Spin spin = rng() % 2 == 0 ? Spin::kCW : Spin::kCCW;
+      for (std::size_t g = 0; g < perms.size() && ok; ++g) {
+        const LatticePoint p{q[static_cast<std::size_t>(perms[g][0])], q[static_cast<std::size_t>(perms[g][1])],
+                             q[static_cast<std::size_t>(perms[g][2])]};
+        ok = used.insert(p).second;
+        const Spin sg = mirror[g] ? (spin == Spin::kCW ? Spin::kCCW : Spin::kCW) : spin;
+        m.push_back({p, ro[g], sg});
+      }
+    }
+    if (!ok || (o.start_must_fit && !start_fits(m, fit_sites))) continue;
+    const Score sc = score(m, params, o.objective, k, o.score);
+    if (!sc.feasible) continue;
+    ++valid;
+    if (sc.merit > best_merit) {
+      best_merit = sc.merit;
+      best = m;
+    }
+  }
+  if (!best) {
+    say("no symmetric start: none of " + std::to_string(tried) +
+        " sampled C3v configurations is valid and inside the site set");
+    return std::nullopt;
+  }
+  std::ostringstream msg;
+  msg << "symmetric start: best of " << valid << " valid C3v configurations (" << tried << " sampled), value "
+      << (is_maximised(o.objective) ? best_merit : -best_merit);
+  say(msg.str());
+  return best;
 }
 
 }  // namespace dodeca::optimize

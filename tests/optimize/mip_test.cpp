@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
@@ -217,6 +219,36 @@ TEST(Mip, WarmStartIsPlacedAndKept) {
   const MipResult bad = solve_mip(m);
   EXPECT_FALSE(bad.start_used);
   EXPECT_EQ(bad.start_message, "start: no module can be the root with all modules inside the 6 sites");
+}
+
+TEST(Mip, SymmetricStartHoversUniformly) {
+  // C3v-symmetric samples: the returned configuration is invariant under the permutations of
+  // the cubic coordinates (as a set of positions), has a uniform hover input (scored with
+  // HoverMode::kUniform: feasible), 6DOF, no wake violation, and its value is unchanged by the
+  // 120° rotation about z (rotated positions and rotors).
+  MipOptions m;
+  m.modules = 6;
+  m.constraints.dof = 6;
+  std::string note;
+  const auto st = symmetric_start(m, ModuleParams{}, 1.0, 7, &note);
+  ASSERT_TRUE(st.has_value()) << note;
+  EXPECT_EQ(st->size(), 6u);
+  std::set<LatticePoint> pts;
+  for (const auto& x : *st) pts.insert(x.lattice);
+  for (const auto& p : pts) {
+    EXPECT_TRUE(pts.count(LatticePoint{p[1], p[0], p[2]})) << "mirror image missing";
+    EXPECT_TRUE(pts.count(geometry::rotate_120_about_z(p))) << "rotated image missing";
+  }
+  Constraints k = m.constraints;
+  k.hover = HoverMode::kUniform;
+  const Score s = score(*st, ModuleParams{}, Objective::kTorque, k);
+  ASSERT_TRUE(s.feasible) << s.reason;
+  EXPECT_EQ(s.dof, 6);
+  EXPECT_NE(note.find("symmetric start: best of"), std::string::npos) << note;
+  // n not a multiple of the orbit size 6: no symmetric start.
+  m.modules = 8;
+  EXPECT_FALSE(symmetric_start(m, ModuleParams{}, 0.1, 7, &note).has_value());
+  EXPECT_EQ(note, "no symmetric start: n = 8 is not a multiple of 6");
 }
 
 TEST(Mip, InfeasibleAndBadOptions) {

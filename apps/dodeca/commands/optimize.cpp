@@ -18,6 +18,10 @@ namespace {
 /// Relative agreement required between the reported value and the allocation library's
 /// recomputation (Ipopt at its default tolerance vs the Lawson bracket at 1e-10).
 constexpr double kRecheckRelative = 1e-6;
+/// Default share of --time-limit spent in the search that warm-starts --method mip.
+constexpr double kWarmStartShare = 0.25;
+/// Least time given to the symmetric-start sampler when the search used up the warm-start share.
+constexpr double kMinSymmetricSeconds = 2.0;
 
 struct OptimizeCli {
   int modules = 12;
@@ -33,7 +37,8 @@ struct OptimizeCli {
   bool no_wake = false;
   std::string hover = "min-norm";
   double s = 1.0;
-  int graph_radius = 2;
+  int graph_radius = 1;
+  double warm_start = -1.0;  ///< seconds of search before the MIP (−1: kWarmStartShare of the limit)
   std::string output;
   bool json = false;
   bool quiet = false;
@@ -143,13 +148,59 @@ void run(const OptimizeCli& o, ExitCode* code) {
     mo.threads = o.threads;
     mo.graph_radius = o.graph_radius;
     if (std::string w = mo.validate(); !w.empty()) throw InputError(w);
-    const optimize::MipResult r = optimize::solve_mip(mo, params, progress);
+    if (!std::isfinite(o.warm_start) || (o.warm_start < 0.0 && o.warm_start != -1.0))
+      throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + std::to_string(o.warm_start));
+    const double warm = o.warm_start < 0.0 ? kWarmStartShare * o.time_limit : o.warm_start;
+    if (warm >= o.time_limit)
+      throw InputError("--warm-start: " + fmt(warm, 3) + " s leaves no time for the MIP within --time-limit " +
+                       fmt(o.time_limit, 3) + " s");
+    nlohmann::json ws = {{"seconds", warm}};
+    double search_seconds = 0.0;
+    if (warm > 0.0) {
+      // The search with the MIP's restrictions (uniform hover input, same constraints and rotor
+      // options) for the first share of the time; its best is the MIP's incumbent at the start.
+      optimize::SearchOptions sopt;
+      sopt.modules = o.modules;
+      sopt.objective = objective;
+      sopt.constraints = k;
+      sopt.constraints.hover = optimize::HoverMode::kUniform;
+      sopt.score = so;
+      sopt.threads = o.threads;
+      sopt.seed = o.seed;
+      sopt.iterations = o.iterations;
+      sopt.time_limit = warm;
+      if (std::string w = sopt.validate(); !w.empty()) throw InputError(w);
+      const optimize::SearchResult sr = optimize::search(sopt, params, progress);
+      search_seconds = sr.seconds;
+      ws["search_status"] = to_string(sr.status);
+      ws["search_value"] = num(sr.best.empty() ? std::nan("") : sr.score.value);
+      if (!sr.best.empty()) mo.start = sr.best;
+    }
+    if (warm > 0.0 && !mo.start) {
+      // The search found no configuration with a uniform hover input: sample C3v-symmetric ones
+      // (uniform hover by construction) for the rest of the warm-start share.
+      std::string note;
+      const double left = std::max(warm - search_seconds, kMinSymmetricSeconds);
+      mo.start = optimize::symmetric_start(mo, params, left, o.seed, &note);
+      search_seconds += left;
+      ws["fallback"] = note;
+      if (!o.quiet) std::cerr << "[optimize mip] " << note << "\n";
+    }
+    mo.time_limit = o.time_limit - std::max(search_seconds, 0.0);
+    if (!(mo.time_limit > 0.0)) mo.time_limit = o.time_limit * (1.0 - kWarmStartShare);
+    optimize::MipResult r = optimize::solve_mip(mo, params, progress);
+    r.seconds += search_seconds;
+    ws["used"] = r.start_used;
+    ws["message"] = r.start_message.empty() ? std::string(warm > 0.0 ? "search found nothing" : "off") : r.start_message;
+    if (r.start_used) ws["model_value"] = num(r.start_model_value);
+    extra["warm_start"] = ws;
+    if (!o.quiet && warm > 0.0) std::cerr << "[optimize mip] warm start: " << ws["message"].get<std::string>() << "\n";
     status = r.status;
     message = r.message;
     best = r.best;
     sc = r.score;
     seconds = r.seconds;
-    if (r.found) {
+    if (r.found && r.has_bound) {
       bound = r.bound;
       gap = r.gap;
     }
@@ -245,7 +296,11 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_flag("--no-wake", o->no_wake, "allow modules in the wake of others (eq. 38 off)");
   cmd->add_option("--hover-input", o->hover, "min-norm (u^h = M_tt+ t^h, default) | uniform (u^h = u 1)");
   cmd->add_option("--s", o->s, "s of the ellipse objective Q_s (default 1)");
-  cmd->add_option("--graph-radius", o->graph_radius, "MIP sites: G_k with k = this (default 2)");
+  cmd->add_option("--graph-radius", o->graph_radius, "MIP sites: G_k with k = this, plus the warm start's sites (default 1; the LP of G_2 for "
+                  "n = 12 takes longer than a 60 s limit allows)");
+  cmd->add_option("--warm-start", o->warm_start,
+                  "MIP: seconds of the search (uniform hover input, same constraints) run first; its best is "
+                  "Cbc's first incumbent; counted in --time-limit (default 25% of it, 0: off)");
   cmd->add_option("-o,--output", o->output, "write the best configuration (configuration file format)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");

@@ -65,6 +65,9 @@ struct MipOptions {
   double fractional_cone_violation = 1e-3;
   /// An incumbent (optional) to warm-start Cbc, e.g. the best of a search.
   std::optional<std::vector<ModuleSpec>> start;
+  /// symmetric_start: keep only samples inside the site set (otherwise the model's sites are
+  /// extended by the start's, see solve_mip).
+  bool start_must_fit = false;
   bool symmetry_breaking = true;
   [[nodiscard]] std::string validate() const;
 };
@@ -76,8 +79,9 @@ struct MipResult {
   std::vector<ModuleSpec> best;
   double model_value = 0.0;  ///< the model's r of the incumbent (outer approximation)
   Score score;               ///< exact score of `best` outside the model (u^h uniform)
-  double bound = 0.0;        ///< proven upper bound on the optimum (objective units)
-  double gap = 0.0;          ///< (bound − score.value) / score.value
+  bool has_bound = false;    ///< false when time ran out before the root LP was solved
+  double bound = 0.0;        ///< proven upper bound on the optimum (objective units), if has_bound
+  double gap = 0.0;          ///< (bound − score.value) / score.value, if has_bound
   double seconds = 0.0;
   long long nodes = 0;
   int sites = 0;
@@ -99,5 +103,18 @@ struct MipResult {
 /// dof 5, too many sites).
 [[nodiscard]] MipResult solve_mip(const MipOptions& options, const ModuleParams& params = {},
                                   const ProgressCallback& progress = {});
+
+/// A start with a uniform hover input for the MIP's restrictions, built without the search:
+/// configurations symmetric under the point group C3v of the lattice about z (the 6 permutations
+/// of the cubic coordinates; mirror images spin the other way). Such a configuration has a
+/// vertical total force and zero torque at u^h = ū 1 (the torque is invariant under the 120°
+/// rotations, so along z, and odd under the mirrors, which contain z), i.e. a uniform hover input
+/// by construction. n/6 orbits of 6 modules are sampled at random (seeded) for `seconds`, each
+/// scored exactly (validity, wake, DOF, objective); the best is returned. Empty (with the reason
+/// in `note`) when n is not a multiple of 6 or no sample is valid.
+[[nodiscard]] std::optional<std::vector<ModuleSpec>> symmetric_start(const MipOptions& options,
+                                                                     const ModuleParams& params, double seconds,
+                                                                     unsigned long long seed = 1,
+                                                                     std::string* note = nullptr);
 
 }  // namespace dodeca::optimize
