@@ -39,6 +39,36 @@ TEST(OptimizeCli, SearchTwelveModulesSixDofTorque) {
   std::filesystem::remove(out);
 }
 
+TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
+  // --method mip: the warm start (search, else the C3v-symmetric sampler) gives Cbc an incumbent,
+  // the JSON carries status, bound, gap and the re-check, and the bound is above the value.
+  const auto r = run_cli("optimize --modules 6 --dof 6 --objective torque --method mip --time-limit 8 "
+                         "--warm-start 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"status", "bound", "gap", "recheck", "warm_start", "model_value", "nodes"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["status"] == "limit" || j["status"] == "optimal") << j["status"];
+  EXPECT_TRUE(j["warm_start"]["used"].get<bool>()) << j["warm_start"].dump();
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  ASSERT_TRUE(j["bound"].is_number());
+  EXPECT_GE(j["bound"].get<double>(), j["value"].get<double>());
+  EXPECT_NEAR(j["gap"].get<double>(), j["bound"].get<double>() / j["value"].get<double>() - 1.0, 1e-9);
+  // The model value of the incumbent equals its exact re-score (cones exact at the incumbent).
+  EXPECT_NEAR(j["model_value"].get<double>(), j["value"].get<double>(), 1e-6 * j["value"].get<double>());
+  EXPECT_NE(r.err.find("[optimize mip]"), std::string::npos);  // progress line
+}
+
+TEST(OptimizeCli, MipWarmStartBadInput) {
+  auto r = run_cli("optimize --modules 6 --method mip --warm-start -3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--warm-start: must be >= 0 seconds (0: off), got -3"), std::string::npos) << r.err;
+  r = run_cli("optimize --modules 6 --method mip --time-limit 10 --warm-start 10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--warm-start: 10 s leaves no time for the MIP within --time-limit 10 s"), std::string::npos)
+      << r.err;
+}
+
 TEST(OptimizeCli, InfeasibleRequestsExitThree) {
   auto r = run_cli("optimize --modules 3 --dof 6 --objective torque -o /tmp/never.json");
   EXPECT_EQ(r.exit_code, 3);

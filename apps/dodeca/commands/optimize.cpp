@@ -44,6 +44,13 @@ struct OptimizeCli {
   bool quiet = false;
 };
 
+/// A number as the user would write it (shortest round-trip-ish form, no trailing zeros).
+std::string plain(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
 optimize::MinAuthority parse_min_authority(const std::string& kv) {
@@ -149,11 +156,11 @@ void run(const OptimizeCli& o, ExitCode* code) {
     mo.graph_radius = o.graph_radius;
     if (std::string w = mo.validate(); !w.empty()) throw InputError(w);
     if (!std::isfinite(o.warm_start) || (o.warm_start < 0.0 && o.warm_start != -1.0))
-      throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + std::to_string(o.warm_start));
+      throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(o.warm_start));
     const double warm = o.warm_start < 0.0 ? kWarmStartShare * o.time_limit : o.warm_start;
     if (warm >= o.time_limit)
-      throw InputError("--warm-start: " + fmt(warm, 3) + " s leaves no time for the MIP within --time-limit " +
-                       fmt(o.time_limit, 3) + " s");
+      throw InputError("--warm-start: " + plain(warm) + " s leaves no time for the MIP within --time-limit " +
+                       plain(o.time_limit) + " s");
     nlohmann::json ws = {{"seconds", warm}};
     double search_seconds = 0.0;
     if (warm > 0.0) {
