@@ -1,6 +1,7 @@
 #include "dodeca/optimize/search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <thread>
 
 #include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
 
 namespace dodeca::optimize {
 
@@ -138,6 +140,7 @@ std::string SearchOptions::validate() const {
   if (!(initial_temperature > 0.0) || !(final_temperature_ratio > 0.0) || final_temperature_ratio >= 1.0)
     return "initial_temperature/final_temperature_ratio: need > 0 and ratio < 1";
   if (!(search_tolerance > 0.0)) return "search_tolerance: must be > 0";
+  if (search_lawson_iterations < 1) return "search_lawson_iterations: must be >= 1";
   if (!(time_limit >= 0.0) || !std::isfinite(time_limit)) return "--time-limit: must be finite and >= 0";
   if (start && static_cast<int>(start->size()) != modules) return "start: must have --modules modules";
   if (start_attempts < 1) return "start_attempts: must be >= 1";
@@ -174,6 +177,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
       options.constraints.allowed_rotors.empty() ? upward_rotors() : options.constraints.allowed_rotors;
   ScoreOptions loose = options.score;
   loose.minimax_tolerance = std::max(options.search_tolerance, options.score.minimax_tolerance);
+  loose.minimax_max_iterations = std::min(options.search_lawson_iterations, options.score.minimax_max_iterations);
   Shared sh;
   sh.start = Clock::now();
   const int T = options.threads;
@@ -222,11 +226,21 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     };
     // Constraint violations of a start are walked down by the annealing moves (infeasible
     // candidates ranked by violation_measure) until it is feasible; false if that fails.
-    auto repair = [&](std::vector<ModuleSpec>& cur, Score& cur_s) {
+    auto repair = [&](std::vector<ModuleSpec>& cur, Score& cur_s, long long attempts) {
       if (!cur_s.feasible) cur_s.violation = violation_measure(cur, params, options.constraints);
-      for (long long a = 0; !cur_s.feasible && a < options.start_attempts; ++a) {
+      std::vector<std::array<int, 2>> wakes;
+      if (options.constraints.wake) wakes = wake_violations(cur, params, options.constraints.wake_disc_radius_m);
+      for (long long a = 0; !cur_s.feasible && a < attempts; ++a) {
         if (a % kCheckEvery == 0 && time_up()) break;
-        auto mv = propose(cur, allowed, rng);
+        std::optional<Move> mv;
+        if (!wakes.empty() && rng.below(2) == 0) {
+          // Targeted: re-aim the rotor of a module whose wake covers another (large n has many).
+          mv = Move{cur, -1};
+          const int y = wakes[rng.below(wakes.size())][1];
+          mv->candidate[static_cast<std::size_t>(y)].rotor = allowed[rng.below(allowed.size())];
+        } else {
+          mv = propose(cur, allowed, rng);
+        }
         if (!mv) continue;
         auto& cand = mv->candidate;
         if (mv->refit >= 0 && rng.below(2) == 0)
@@ -237,6 +251,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
         if (dv <= 0.0 || rng.unit() < std::exp(-dv / kRepairTemperature)) {
           cur = std::move(cand);
           cur_s = sc;
+          if (options.constraints.wake) wakes = wake_violations(cur, params, options.constraints.wake_disc_radius_m);
         }
       }
       return cur_s.feasible;
@@ -332,12 +347,27 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
       return true;
     };
 
-    // Start: given, or grown at random, then repaired; then annealed.
+    // Start: given, or grown at random, then repaired. Should half the repair budget not
+    // suffice (large n: a random multi-layer blob has many modules in wakes), restart from a
+    // flat animal with every rotor vertical, which has no wake pair and hovers, so the walk
+    // only has to tilt rotors until the DOF is reached.
     std::vector<ModuleSpec> cur =
         options.start ? *options.start
                       : random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
     Score cur_s = eval(cur, nullptr);
-    if (!repair(cur, cur_s)) {
+    if (!repair(cur, cur_s, options.start ? options.start_attempts : options.start_attempts / 2) && !options.start &&
+        !sh.out_of_time.load()) {
+      const int up = geometry::up_direction();
+      if (std::find(allowed.begin(), allowed.end(), up) != allowed.end()) {
+        cur = random_rotors(random_animal(options.modules, rng.g(), 1));
+        for (auto& m : cur) m.rotor = up;
+      } else {
+        cur = random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
+      }
+      cur_s = eval(cur, nullptr);
+      (void)repair(cur, cur_s, options.start_attempts - options.start_attempts / 2);
+    }
+    if (!cur_s.feasible) {
       res.hit_limit = sh.out_of_time.load();
       return;
     }
@@ -370,18 +400,27 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   }
   const auto& r = results[static_cast<std::size_t>(best)];
   // Deterministic polish: steepest ascent over every single move (rotor, spin, relocation) of the
-  // best configuration, repeated while it improves (and time remains).
+  // best configuration, repeated while it improves, within a budget of `iterations` candidates
+  // (large n: one round costs n × (rotors + frontier sites) scores) and the time limit.
   std::vector<ModuleSpec> cur = r.best;
   Score cur_s = r.score;
   double ttb = r.time_to_best;
-  for (bool improved = true; improved && !time_up();) {
+  const bool maximise_polish = is_maximised(options.objective);
+  long long polish_budget = options.iterations;
+  for (bool improved = true; improved && polish_budget > 0 && !time_up();) {
     improved = false;
     std::vector<ModuleSpec> best_n;
     Score best_ns = cur_s;
+    LawsonHint base;
+    (void)score(cur, params, options.objective, options.constraints, loose, &base);
     auto consider = [&](const std::vector<ModuleSpec>& m) {
+      if (polish_budget <= 0) return;
+      --polish_budget;
       ++sh.evaluations;
-      const Score s = score(m, params, options.objective, options.constraints, loose);
-      if (s.feasible && s.merit > best_ns.merit * (1.0 + kPolishMinGain) + (best_ns.merit < 0 ? 0.0 : 0.0)) {
+      const double floor = best_ns.merit + kPolishMinGain * std::abs(best_ns.merit);
+      LawsonHint h{base.weights, maximise_polish ? std::max(floor, 0.0) : 0.0};
+      const Score s = score(m, params, options.objective, options.constraints, loose, &h);
+      if (s.feasible && !s.cut_off && s.merit > floor) {
         best_ns = s;
         best_n = m;
       }

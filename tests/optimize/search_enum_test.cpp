@@ -108,6 +108,27 @@ TEST(Search, ReproducibleAndRechecked) {
   EXPECT_NEAR(v.value, a.score.value, 1e-6 * a.score.value);
 }
 
+TEST(Search, LargeVehicleFindsAValidStart) {
+  // n = 45: a random multi-layer start has dozens of modules in wakes; the walk re-aims the
+  // offending rotors, or restarts flat with vertical rotors and tilts them until 6DOF.
+  SearchOptions s;
+  s.modules = 45;
+  s.constraints.dof = 6;
+  s.iterations = 300;
+  s.restarts = 2;
+  s.seed = 3;
+  const SearchResult r = search(s);
+  ASSERT_EQ(r.status, SolveStatus::kFeasible) << r.message;
+  ASSERT_EQ(r.best.size(), 45u);
+  const Verification v = verify(r.best, ModuleParams{}, Objective::kTorque, s.constraints);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.dof, 6);
+  EXPECT_EQ(v.wake_violations, 0);
+  EXPECT_GT(r.score.value, 0.0);
+  // The final re-score is certified: the allocation library's Program III.3 agrees.
+  EXPECT_NEAR(v.value, r.score.value, 1e-6 * r.score.value);
+}
+
 TEST(Search, InfeasibleRequests) {
   Constraints k;
   k.dof = 6;

@@ -55,6 +55,11 @@ struct SearchOptions {
   /// Relative tolerance of the Lawson scorer inside the chains (the final best is re-scored with
   /// `score.minimax_tolerance`).
   double search_tolerance = 1e-3;
+  /// Lawson iterations per candidate inside the chains. Lawson converges linearly and slowly for
+  /// large n (thousands of iterations at n = 100); a candidate stopped here is ranked by its
+  /// certified lower bound, which is conservative. The final best is re-scored with
+  /// `score.minimax_max_iterations`.
+  int search_lawson_iterations = 400;
   /// Wall-clock limit in seconds (0: none). Hitting it ends the chains early (status kLimit).
   double time_limit = 0.0;
   /// Stop a chain early when the target value is reached (objective units; 0: none).
