@@ -1,6 +1,7 @@
 // Report section "Configuration optimisation" (order 50): Program V.1 (12 modules, 6DOF, largest
-// torque ball) by the annealing search, and the current built-in
-// omni-12 (which is meant to be examples/omni-12-optimized.json), each re-checked by the allocation library (Ipopt, Program III.3).
+// torque ball) by the annealing search, beside the built-in omni-12 (the best configuration found
+// for Program V.1, examples/omni-12-optimized.json), each re-checked by the allocation library
+// (Ipopt, Program III.3), with pictures of both.
 
 #include <cmath>
 #include <filesystem>
@@ -20,9 +21,10 @@ namespace fs = std::filesystem;
 
 constexpr int kModules = 12;
 constexpr long long kQuickIterations = 300;
-constexpr long long kFullIterations = 6000;
+constexpr long long kFullIterations = 1000000;  // the time limit ends the full run
 constexpr int kThreads = 2;
-constexpr double kTimeLimit = 120.0;
+constexpr double kQuickTimeLimit = 20.0;
+constexpr double kFullTimeLimit = 10.0;  // the budget for n = 12
 constexpr int kPictureWidthPx = 640;
 
 std::string row(const std::string& what, const optimize::Score& s, const optimize::Verification& v,
@@ -40,15 +42,16 @@ void write(const ReportContext& ctx, std::ostream& html) {
   o.constraints.dof = 6;
   o.threads = kThreads;
   o.iterations = ctx.quick ? kQuickIterations : kFullIterations;
-  o.time_limit = kTimeLimit;
+  o.time_limit = ctx.quick ? kQuickTimeLimit : kFullTimeLimit;
   o.seed = 1;
   const optimize::SearchResult r = optimize::search(o);
   const ModuleParams params;
   html << "<p>Program V.1: 12 modules, 6DOF, maximise the radius of the largest torque ball around hover "
           "(Program III.3 with Q = S<sub>torque</sub>, u<sup>h</sup> = M<sub>tt</sub><sup>+</sup> t<sup>h</sup>), "
           "with wake exclusion (eq. 38, docs/optimize.md). Search: simulated annealing, "
-       << o.threads << " threads, " << o.iterations << " iterations per thread, seed " << o.seed
-       << (ctx.quick ? " (quick mode)" : "")
+       << o.threads << " threads, seed " << o.seed << ", "
+       << (ctx.quick ? std::to_string(o.iterations) + " iterations per thread (quick mode)"
+                     : "a " + fmt(o.time_limit, 0) + " s time limit")
        << ". Values in N m; the recheck column is the allocation library's Ipopt solution of Program III.3 for "
           "the same configuration. The heuristic search proves no bound; the MIP "
           "(<code>dodeca optimize --method mip</code>) gives one, see docs/optimize.md.</p>\n";
@@ -60,26 +63,27 @@ void write(const ReportContext& ctx, std::ostream& html) {
   } else {
     html << "<tr><td>search result</td><td colspan=5>" << r.message << "</td></tr>\n";
   }
+  const Configuration omni = builtin("omni-12");
   {
-    const Configuration c = builtin("omni-12");
-    optimize::Constraints nw = o.constraints;
-    const auto s = optimize::score(c.modules(), c.params(), optimize::Objective::kTorque, o.constraints);
-    const auto v = optimize::verify(c.modules(), c.params(), optimize::Objective::kTorque, o.constraints);
-    html << row("built-in omni-12", s, v, "built-in", 0.0);
-    nw.wake = false;
-    const auto s2 = optimize::score(c.modules(), c.params(), optimize::Objective::kTorque, nw);
-    html << row("built-in omni-12, wake ignored", s2, v, "built-in", 0.0);
+    const auto sc = optimize::score(omni.modules(), omni.params(), optimize::Objective::kTorque, o.constraints);
+    const auto v = optimize::verify(omni.modules(), omni.params(), optimize::Objective::kTorque, o.constraints);
+    html << row("built-in omni-12 (best found)", sc, v, "built-in", 0.0);
   }
   html << "</table>\n";
+  render::RenderOptions ro;
+  ro.width_px = kPictureWidthPx;
+  ro.title = "built-in omni-12: best Program V.1 configuration found";
+  const fs::path best_pic = ctx.out_dir / "optimize_omni12_iso.png";
+  render::render_vehicle(omni, ro, best_pic.string());
+  html << "<p><img src=\"" << best_pic.filename().string() << "\" alt=\"built-in omni-12\">";
   if (!r.best.empty()) {
     const Configuration c = Configuration::create("optimized-12", r.best, params);
-    render::RenderOptions ro;
-    ro.width_px = kPictureWidthPx;
-    ro.title = "Program V.1 search result";
+    ro.title = "this run's search result";
     const fs::path pic = ctx.out_dir / "optimize_v1_iso.png";
     render::render_vehicle(c, ro, pic.string());
-    html << "<p><img src=\"" << pic.filename().string() << "\" alt=\"optimised 12-module configuration\"></p>\n";
+    html << " <img src=\"" << pic.filename().string() << "\" alt=\"search result of this run\">";
   }
+  html << "</p>\n";
 }
 
 DODECA_REGISTER_REPORT_SECTION(50, "Configuration optimisation (Section V)", write);
