@@ -26,6 +26,9 @@ constexpr double kWeightFloor = 1e-14;
 constexpr double kWarmStartFloor = 1e-3;
 /// Exponent of the hover power model P ∝ u^{3/2} (Section III.B.3).
 constexpr double kPowerExponent = 1.5;
+/// Weight of the relative uniform-hover residual in the violation measure (HoverMode::kUniform):
+/// a residual of 10 % of the weight counts as one wake pair.
+constexpr double kUniformHoverWeight = 10.0;
 /// Violation of a candidate that is not a connected set of distinct lattice points.
 constexpr double kInvalidViolation = 1e6;
 
@@ -469,6 +472,15 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
   ap.u_max = params.u_max;
   const int rank = degrees_of_freedom(ap.M_tt);
   v += 2.0 * std::abs(rank - c.dof);
+  if (c.hover == HoverMode::kUniform) {
+    // Distance from a uniform hover input: the wrench residual of M_tt(ū·1) = t^h relative to the
+    // weight (no upward thrust at all counts as the whole weight).
+    const double vertical = ap.M_tt.row(kFz).sum();
+    const double weight = ap.t_h(kFz);
+    const double res = vertical > 0.0 ? (ap.M_tt * VectorX::Constant(ap.M_tt.cols(), weight / vertical) - ap.t_h).norm()
+                                      : weight;
+    if (res > tol::kLpFeasibility * std::max(weight, 1.0)) v += kUniformHoverWeight * res / weight;
+  }
   try {
     const auto p = allocation::prepare(ap);
     if (!c.min_authority.empty()) {

@@ -252,3 +252,28 @@ TEST(Scoring, LawsonWarmStartAndCutOffKeepTheCertifiedValue) {
 
 }  // namespace
 }  // namespace dodeca::optimize
+
+namespace dodeca::optimize {
+namespace {
+
+TEST(Scoring, ViolationMeasuresTheUniformHoverResidual) {
+  // The hexarotor (vertical rotors, alternating spins) hovers at u^h = ū 1: no violation. With
+  // one spin flipped the yaw drag no longer cancels: the residual 2 k_to ū of the weight counts.
+  Constraints k;
+  k.dof = 4;
+  k.hover = HoverMode::kUniform;
+  const Configuration h = builtin("hexarotor");
+  EXPECT_EQ(violation_measure(h.modules(), h.params(), k), 0.0);
+  auto m = h.modules();
+  m[0].spin = m[0].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+  const double weight = 6 * h.params().mass_kg * kGravity;
+  const double ubar = weight / (6 * h.params().thrust_coefficient_n);
+  const double expected = 10.0 * 2.0 * h.params().torque_coefficient_nm * ubar / weight;
+  EXPECT_NEAR(violation_measure(m, h.params(), k), expected, 1e-9 * expected);
+  const Score s = score(m, h.params(), Objective::kTorque, k);
+  EXPECT_FALSE(s.feasible);
+  EXPECT_EQ(s.reason.rfind("no uniform hover input", 0), 0u);
+}
+
+}  // namespace
+}  // namespace dodeca::optimize

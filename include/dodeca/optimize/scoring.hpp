@@ -146,7 +146,7 @@ struct Score {
   bool cut_off = false;
   /// Constraint violation of an infeasible candidate (0 if feasible), used by the search to walk
   /// towards feasibility: wake pairs + 2 |DOF deficit| + 3 (no hover) + excess layers + relative
-  /// authority shortfalls.
+  /// authority shortfalls + (HoverMode::kUniform) 10 × the uniform-hover wrench residual / weight.
   double violation = 0.0;
 };
 
