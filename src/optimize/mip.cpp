@@ -51,8 +51,8 @@ constexpr int kOrbitBox = 3;
 constexpr double kOrbitAngleDeg = 1e-6;
 /// Least time (seconds) left for Cbc's branch and bound to be started at all.
 constexpr double kMinBranchAndBoundSeconds = 0.5;
-/// Cbc is started only if the time left exceeds this many root-LP times.
-constexpr double kRootLpRepeats = 2.0;
+/// Cbc is started only if its budget exceeds this many root-LP times (it cannot stop inside an LP).
+constexpr double kRootLpRepeats = 1.0;
 /// Cut-and-resolve rounds for the LP of a warm start (binaries fixed) to reach the cones.
 constexpr int kStartCutRounds = 500;
 /// CbcModel special option bit 2 (4): do not re-solve an integral solution with the integers
@@ -102,6 +102,10 @@ class ConeCuts : public CglCutGenerator {
         deadline_(deadline) {}
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs, const CglTreeInfo = CglTreeInfo()) override {
     if (Clock::now() > deadline_) return;  // no cuts ends Cbc's cut loop; the handler then stops
+    // Cbc resets Clp's limits; the LP that follows this cut pass gets the wall-clock deadline
+    // again (the node is then abandoned at the limit and the handler stops Cbc).
+    if (const auto* clp = dynamic_cast<const OsiClpSolverInterface*>(&si); clp && wall_deadline_ > 0.0)
+      const_cast<OsiClpSolverInterface*>(clp)->getModelPtr()->setMaximumWallSeconds(wall_deadline_);
     const double* x = si.getColSolution();
     bool integral = true;
     for (int s = 0; s < L_.N && integral; ++s)
@@ -169,6 +173,11 @@ class ConeCuts : public CglCutGenerator {
   Layout L_;
   double u_min_, u_max_, tol_, fractional_tol_;
   Clock::time_point deadline_;
+
+ public:
+  double wall_deadline_ = 0.0;  ///< CoinWallclockTime() at the deadline (0: none)
+
+ private:
   int added_ = 0;
 };
 
@@ -213,7 +222,7 @@ class Handler : public CbcEventHandler {
       : L_(L), sites_(sites), opts_(opts), o_(o), params_(params), progress_(progress), t0_(t0), out_(out) {}
   CbcAction event(CbcEvent e) override {
     const double t = std::chrono::duration<double>(Clock::now() - t0_).count();
-    if (t > o_.time_limit) {
+    if (t > stop_at_) {
       timed_out_ = true;
       return stop;  // Cbc checks maximumSeconds only between nodes; this also stops long cut loops
     }
@@ -281,6 +290,7 @@ class Handler : public CbcEventHandler {
  public:
   bool timed_out_ = false;
   double root_bound_ = kInf;  ///< the root LP's value (set before the branch and bound)
+  double stop_at_ = kInf;     ///< seconds since t0 at which Cbc is stopped
   int rejected_ = 0;     ///< candidate incumbents killed for a cone violation
   int global_cuts_ = 0;  ///< tangent cuts added to the global pool at rejected candidates
 };
@@ -872,11 +882,14 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       root_bound = -solver.getObjValue();
     }
   }
+  // Cbc's budget: the time left minus one root-LP time, which Cbc spends after it stops (its
+  // final LP); measured 13 s over a 45 s budget at n = 12 without this reserve.
+  const double stop_at = std::max(elapsed_s(), o.time_limit - root_seconds);
   CbcModel model(solver);
   // Cbc checks its time limit between nodes only; a single LP of a large model can run for
   // minutes, so Clp gets the same wall-clock deadline (CoinWallclockTime is absolute).
   if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver()))
-    clp->getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, o.time_limit - elapsed_s()));
+    clp->getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, stop_at - elapsed_s()));
   model.setLogLevel(0);
   model.messageHandler()->setLogLevel(0);
   model.solver()->messageHandler()->setLogLevel(0);
@@ -884,8 +897,9 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   characteristics.setSolverType(4);
   model.solver()->setAuxiliaryInfo(&characteristics);
   model.passInSolverCharacteristics(&characteristics);
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(o.time_limit));
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop_at));
   ConeCuts cuts(L, umin, umax, o.cone_violation, o.fractional_cone_violation, deadline);
+  cuts.wall_deadline_ = CoinWallclockTime() + std::max(0.0, stop_at - elapsed_s());
   model.addCutGenerator(&cuts, 1, "cone tangents", true, true, true);
   model.cutGenerator(0)->setMustCallAgain(true);
   model.cutGenerator(0)->setWhetherCallAtEnd(true);
@@ -897,12 +911,13 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   model.setNumberBeforeTrust(0);
   model.setMaximumCutPassesAtRoot(kRootCutPasses);
   model.setMaximumCutPasses(kNodeCutPasses);
-  model.setMaximumSeconds(std::max(0.0, o.time_limit - elapsed_s()));
+  model.setMaximumSeconds(std::max(0.0, stop_at - elapsed_s()));
   model.setAllowableFractionGap(kCbcRelativeGap);
   model.setAllowableGap(kCbcAbsoluteGap);
   if (o.threads > 1) model.setNumberThreads(o.threads);
   Handler handler(L, sites, opts, o, params, progress, t0, &out);
   handler.root_bound_ = root_bound;
+  handler.stop_at_ = stop_at;
   model.passInEventHandler(&handler);
   if (!start_x.empty()) {
     model.setBestSolution(start_x.data(), static_cast<int>(start_x.size()), -start_x[static_cast<std::size_t>(L.r)]);
@@ -918,7 +933,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // Cbc runs its root processing even with no time left; skip it then (the start and the root
   // LP bound are reported).
   // Each LP of the root cut loop costs about as much as the root LP; Cbc cannot stop inside one.
-  const bool ran = o.time_limit - elapsed_s() > std::max(kMinBranchAndBoundSeconds, kRootLpRepeats * root_seconds);
+  const bool ran = stop_at - elapsed_s() > std::max(kMinBranchAndBoundSeconds, kRootLpRepeats * root_seconds);
   if (ran) model.branchAndBound();
   const auto* handler_used = dynamic_cast<const Handler*>(model.getEventHandler());
   if (handler_used) out.rejected = handler_used->rejected_;
@@ -926,7 +941,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   const auto* gen = dynamic_cast<const ConeCuts*>(model.cutGenerator(0)->generator());
   out.cuts_added = (gen ? gen->added() : cuts.added()) + (handler_used ? handler_used->global_cuts_ : 0);
   const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
-  const bool timed_out = (handler_used && handler_used->timed_out_) || elapsed >= o.time_limit;
+  const bool timed_out = (handler_used && handler_used->timed_out_) || elapsed >= stop_at;
   const bool proven_run = ran && model.isProvenOptimal() && !timed_out;
   const bool infeasible_run = ran && model.isProvenInfeasible() && !timed_out;
   const bool limit_run = !proven_run && !infeasible_run;
