@@ -84,6 +84,16 @@ TEST(Search, FindsTheEnumeratedOptimumForFourModules) {
   EXPECT_NEAR(sr.score.value, en.score.value, kSameOptimum * en.score.value);
 }
 
+/// Outside re-check of a search result: valid, the DOF asked for, no wake violation, and the
+/// allocation library's Program III.3 (Ipopt) equal to the certified value.
+void expect_rechecked(const SearchResult& r, const Constraints& k) {
+  const Verification v = verify(r.best, ModuleParams{}, Objective::kTorque, k);
+  EXPECT_TRUE(v.valid) << v.message;
+  EXPECT_EQ(v.dof, k.dof);
+  EXPECT_EQ(v.wake_violations, 0);
+  EXPECT_NEAR(v.value, r.score.value, 1e-6 * r.score.value);
+}
+
 TEST(Search, ReproducibleAndRechecked) {
   SearchOptions s;
   s.modules = 8;
@@ -100,12 +110,7 @@ TEST(Search, ReproducibleAndRechecked) {
     EXPECT_EQ(a.best[i].spin, b.best[i].spin);
   }
   EXPECT_EQ(a.score.value, b.score.value);
-  // Outside re-check: valid, 6DOF, no wake violation, Program III.3 by Ipopt equals the value.
-  const Verification v = verify(a.best, ModuleParams{}, Objective::kTorque, s.constraints);
-  EXPECT_TRUE(v.valid) << v.message;
-  EXPECT_EQ(v.dof, 6);
-  EXPECT_EQ(v.wake_violations, 0);
-  EXPECT_NEAR(v.value, a.score.value, 1e-6 * a.score.value);
+  expect_rechecked(a, s.constraints);
 }
 
 TEST(Search, LargeVehicleFindsAValidStart) {
@@ -120,13 +125,8 @@ TEST(Search, LargeVehicleFindsAValidStart) {
   const SearchResult r = search(s);
   ASSERT_EQ(r.status, SolveStatus::kFeasible) << r.message;
   ASSERT_EQ(r.best.size(), 45u);
-  const Verification v = verify(r.best, ModuleParams{}, Objective::kTorque, s.constraints);
-  EXPECT_TRUE(v.valid) << v.message;
-  EXPECT_EQ(v.dof, 6);
-  EXPECT_EQ(v.wake_violations, 0);
   EXPECT_GT(r.score.value, 0.0);
-  // The final re-score is certified: the allocation library's Program III.3 agrees.
-  EXPECT_NEAR(v.value, r.score.value, 1e-6 * r.score.value);
+  expect_rechecked(r, s.constraints);
 }
 
 TEST(Search, InfeasibleRequests) {
