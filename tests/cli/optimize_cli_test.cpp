@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
@@ -67,6 +68,24 @@ TEST(OptimizeCli, MipWarmStartBadInput) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--warm-start: 10 s leaves no time for the MIP within --time-limit 10 s"), std::string::npos)
       << r.err;
+}
+
+TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
+  // 12 modules in the 13 sites of G_1 with wake exclusion: Cbc proves the model infeasible.
+  auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --time-limit 30 --quiet");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("optimize --method mip: the model is infeasible: no configuration satisfies the constraints"),
+            std::string::npos)
+      << r.err;
+  // G_2 without a warm start: the root LP does not finish in 3 s, nothing found: exit 4, no hang.
+  const auto t0 = std::chrono::steady_clock::now();
+  r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 2 --warm-start 0 --time-limit 3 --quiet");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_EQ(r.exit_code, 4);
+  EXPECT_NE(r.err.find("time limit reached before any configuration was found"), std::string::npos) << r.err;
+  // No hang: building the G_2 model (~30 000 rows, about 5 s here) is not interruptible, every
+  // LP after it gets the deadline.
+  EXPECT_LT(wall, 3.0 + 10.0);
 }
 
 TEST(OptimizeCli, InfeasibleRequestsExitThree) {
