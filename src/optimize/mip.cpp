@@ -3,7 +3,6 @@
 #include <CbcModel.hpp>
 #include <CbcCutGenerator.hpp>
 #include <CbcEventHandler.hpp>
-#include <CbcModel.hpp>
 #include <CglCutGenerator.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <CoinTime.hpp>
@@ -20,7 +19,6 @@
 #include <cstdlib>
 #include <map>
 #include <memory>
-#include <mutex>
 #include <set>
 #include <sstream>
 #include <random>
@@ -615,7 +613,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     row(t, n, n);
   }
   // Eqs. (35)-(37): flow to the root sink (γ_root = 1).
-  if (!o.fixed_positions || true) {
+  {  // also with fixed positions (the rows are then trivially satisfiable)
     for (int s = 0; s < L.N; ++s) {
       std::vector<std::pair<int, double>> net{{L.chi(s), -1.0}}, outflow{{L.chi(s), -(n - 1.0)}};
       for (std::size_t a = 0; a < L.arcs.size(); ++a) {
@@ -645,7 +643,6 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   }
   // Layer count: ℓ_j ≥ χ_x for x in layer j, Σ ℓ ≤ L (ℓ as extra binaries).
   std::vector<int> layer_cols;
-  std::vector<std::pair<int, int>> layer_links;
   std::map<int, int> layer_col;  // layer -> column of its binary ℓ_j
   if (o.constraints.max_layers > 0) {
     for (int s = 0; s < L.N; ++s) {

@@ -16,12 +16,15 @@
 ///    (z-free) and the force columns M_th C_f = E_f, M_to(0) C_f = −[z]× E_f; products b·C are
 ///    linearised by big-M with the exact aggregation Σ_k q_{x,k} = c_x;
 ///  - the cones of Program V.1 (Program III.3 with Q = S, u^h = ū 1) in the scaled variables
-///    D_τ = r C_τ: M_tt(0) D_τ = r E_τ, ‖d_x‖ ≤ ū − u_min, ‖d_x‖ ≤ u_max − ū; maximise r.
-///    The cones are outer-approximated: a fixed polyhedron at the start, then tangent cuts from a
-///    CglCutGenerator inside the one branch and bound (also at integer solutions, solver type 4).
+///    D_τ = r C_τ: M_tt(0) D_τ = r E_τ, maximise r; per option (perspective formulation)
+///    ‖q_{x,k}‖ ≤ w_{x,k} − u_min b_{x,k}, ‖q_{x,k}‖ ≤ u_max b_{x,k} − w_{x,k} (at b = 1:
+///    ‖d_x‖ ≤ ū − u_min, ‖d_x‖ ≤ u_max − ū). The cones are outer-approximated: a fixed polyhedron
+///    at the start, then tangent cuts from a CglCutGenerator inside the one branch and bound
+///    (solver type 4 with mustCallAgain: integral nodes are re-solved with their cuts; candidate
+///    incumbents outside a cone are killed and cut off globally);
+///  - an optional warm start (`start`), placed with a module at the root.
 ///  - symmetry breaking for the 120° rotation about z: Σ i χ ≥ Σ j χ, Σ i χ ≥ Σ k χ.
-/// Restrictions (stated in docs/optimize.md): authority objectives (torque, thrust, ellipse with a
-/// diagonal Q) only; u^h uniform; DOF 6 (H = I) or 4 (H the projector on f_z and torques, which
+/// Restrictions (stated in docs/optimize.md): the torque objective only; u^h uniform; DOF 6 (H = I) or 4 (H the projector on f_z and torques, which
 /// forces vertical rotors); force allocation entries bounded by `force_big_m`.
 
 #include <optional>
