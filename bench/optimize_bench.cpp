@@ -58,9 +58,10 @@ void BM_BaselineIpoptProgramIII3(benchmark::State& st) {
 }
 BENCHMARK(BM_BaselineIpoptProgramIII3)->Unit(benchmark::kMicrosecond);
 
-/// Program V.1 search on n = 12 (6DOF, torque, wake exclusion) for 10 s on 2 threads, one run per
-/// seed: the value reached, and its ratio to the best known value, that of the built-in omni-12
-/// (the target: within 1 % of the best value in 10 s).
+/// Program V.1 search on n = 12 (6DOF, torque, wake exclusion) with the CLI's defaults (2 threads,
+/// 200 000 iterations per thread) capped at 10 s, one run per seed: the value reached, the time,
+/// and the ratio to the best known value, that of the built-in omni-12 (the target:
+/// within 1 % of the best value in 10 s).
 void BM_SearchTenSeconds12(benchmark::State& st) {
   const Configuration best = builtin("omni-12");
   const double best_known = optimize::score(best.modules(), best.params(), optimize::Objective::kTorque, {}).value;
@@ -69,18 +70,17 @@ void BM_SearchTenSeconds12(benchmark::State& st) {
     optimize::SearchOptions o;
     o.modules = 12;
     o.threads = 2;
-    o.iterations = 1000000;  // more than 10 s: the time limit ends the run
     o.time_limit = 10.0;
     o.seed = static_cast<unsigned long long>(st.range(0));
     const auto r = optimize::search(o);
     reached = r.score.value;
-    st.counters["time_to_best_s"] = r.time_to_best;
+    st.counters["seconds"] = r.seconds;
     st.counters["evaluations"] = static_cast<double>(r.evaluations);
   }
   st.counters["value_Nm"] = reached;
   st.counters["ratio_to_best"] = reached / best_known;
 }
-BENCHMARK(BM_SearchTenSeconds12)->DenseRange(1, 4)->Iterations(1)->Unit(benchmark::kSecond);
+BENCHMARK(BM_SearchTenSeconds12)->DenseRange(1, 8)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 

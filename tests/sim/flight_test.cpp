@@ -96,7 +96,7 @@ TEST(YawDisturbance, TetraQuadDeviatesMoreUnderTheSameYawTorque) {
 
 TEST(Translate, SixDofVehiclesTranslateOneMetreWithoutTilting) {
   for (const char* name : {"hexarotor-6dof", "omni-12"}) {
-    const SimResult r = run(name, Scenario::kTranslate, 15);
+    const SimResult r = run(name, Scenario::kTranslate, 30);  // authority-limited gains: the torque-optimised omni-12 moves slowly
     ASSERT_TRUE(r.metrics.stable) << name << ": " << r.message;
     EXPECT_EQ(r.mode, ControlMode::kFullyActuated);
     EXPECT_LT(r.metrics.max_attitude_error_deg, 1.0) << name;

@@ -16,8 +16,9 @@ namespace dodeca::cli {
 namespace {
 
 /// Relative agreement required between the reported value and the allocation library's
-/// recomputation (Ipopt at its default tolerance vs the Lawson bracket at 1e-10).
-constexpr double kRecheckRelative = 1e-6;
+/// recomputation (Ipopt at its default tolerance vs the Lawson bracket at 1e-10): Ipopt's
+/// interior point stops about 1e-6 short of the optimum on n = 100 (measured 1.1e-6).
+constexpr double kRecheckRelative = 1e-5;
 /// Default share of --time-limit spent in the search that warm-starts --method mip.
 constexpr double kWarmStartShare = 0.25;
 /// Least time given to the symmetric-start sampler when the search used up the warm-start share.
@@ -29,9 +30,9 @@ struct OptimizeCli {
   std::string objective = "torque";
   std::string method = "search";
   double time_limit = 60.0;
-  int threads = 1;
+  int threads = 2;
   unsigned long long seed = 1;
-  long long iterations = 20000;
+  long long iterations = 200000;
   std::vector<std::string> min_authority;
   int layers = 0;
   bool no_wake = false;
@@ -293,9 +294,9 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--objective", o->objective, "torque | thrust | ellipse | sigma1 | sigma2 | power (default torque)");
   cmd->add_option("--method", o->method, "search (default) | mip");
   cmd->add_option("--time-limit", o->time_limit, "wall-clock limit in seconds (default 60)");
-  cmd->add_option("--threads", o->threads, "worker threads (default 1)");
+  cmd->add_option("--threads", o->threads, "worker threads (default 2; the result depends on seed, threads and iterations, not on the machine)");
   cmd->add_option("--seed", o->seed, "random seed of the search (default 1)");
-  cmd->add_option("--iterations", o->iterations, "annealing iterations per thread (default 20000)");
+  cmd->add_option("--iterations", o->iterations, "annealing iterations per thread (default 200000: about 5-10 s for n = 12 on one core)");
   cmd->add_option("--min-authority", o->min_authority,
                   "AXIS=VALUE lower bound on the Moore-Penrose authority (thrust_3d, torque_3d, fx..tz; N, N m); "
                   "repeatable");
