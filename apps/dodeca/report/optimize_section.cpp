@@ -11,6 +11,9 @@
 #include "command_registry.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/enumerate.hpp"
+#include "dodeca/optimize/mip.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/render/vehicle_render.hpp"
 
@@ -26,6 +29,40 @@ constexpr int kThreads = 2;
 constexpr double kQuickTimeLimit = 20.0;
 constexpr double kFullTimeLimit = 10.0;  // the budget for n = 12
 constexpr int kPictureWidthPx = 640;
+constexpr double kMipTimeLimit = 20.0;
+
+/// The mixed-integer model against exhaustive enumeration on a restricted case (the issue's
+/// validation): the hexarotor ring with rotors among the three 41.8° directions, 6DOF, uniform
+/// hover input. One table row.
+std::string mip_row() {
+  const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};
+  std::vector<int> tilted;
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_group == 1) tilted.push_back(d.index);
+  optimize::EnumerationOptions e;
+  e.modules = 6;
+  e.positions = ring;
+  e.constraints.dof = 6;
+  e.constraints.wake = false;
+  e.constraints.hover = optimize::HoverMode::kUniform;
+  e.constraints.allowed_rotors = tilted;
+  const optimize::EnumerationResult en = optimize::enumerate(e);
+  optimize::MipOptions m;
+  m.modules = 6;
+  m.sites = ring;
+  m.fixed_positions = true;
+  m.constraints = e.constraints;
+  m.time_limit = kMipTimeLimit;
+  const optimize::MipResult mr = optimize::solve_mip(m);
+  std::string r = "<tr><td>6-module ring, 41.8&deg; rotors, 6DOF, uniform u<sup>h</sup></td><td>";
+  r += en.found ? fmt(en.score.value, 4) + " (" + std::to_string(en.candidates) + " candidates, " +
+                      std::to_string(en.feasible) + " feasible, " + fmt(en.seconds, 2) + " s)"
+                : std::string("none feasible");
+  r += "</td><td>" + std::string(to_string(mr.status)) + "</td><td>" + (mr.found ? fmt(mr.score.value, 4) : "-") +
+       "</td><td>" + fmt(mr.bound, 4) + "</td><td>" + fmt(100.0 * mr.gap, 2) + " %</td><td>" +
+       std::to_string(mr.nodes) + "</td><td>" + fmt(mr.seconds, 2) + "</td></tr>\n";
+  return r;
+}
 
 std::string row(const std::string& what, const optimize::Score& s, const optimize::Verification& v,
                 const std::string& status, double seconds) {
@@ -70,6 +107,11 @@ void write(const ReportContext& ctx, std::ostream& html) {
     html << row("built-in omni-12 (best found)", sc, v, "built-in", 0.0);
   }
   html << "</table>\n";
+  html << "<p>The mixed-integer model (Sections V.A&ndash;V.E, Cbc with tangent cuts for the cones in one branch "
+          "and bound) against exhaustive enumeration on a restricted case; values in N m. For n = 12 its bound is "
+          "loose (docs/optimize.md).</p>\n<table><tr><th>case</th><th>enumeration</th><th>MIP status</th>"
+          "<th>MIP value</th><th>bound</th><th>gap</th><th>nodes</th><th>seconds</th></tr>\n"
+       << mip_row() << "</table>\n";
   render::RenderOptions ro;
   ro.width_px = kPictureWidthPx;
   ro.title = "built-in omni-12: best Program V.1 configuration found";
