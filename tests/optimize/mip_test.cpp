@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+
 #include <set>
 
 #include "dodeca/config/builtins.hpp"
@@ -73,8 +75,9 @@ TEST(Mip, QuadrotorPositionsSpinsOnly4Dof) {
   expect_same_optimum(e, m, true);
 }
 
-TEST(Mip, RingOfSixTiltedRotors6Dof) {
-  // Restricted n = 6: the hexarotor ring, rotors among the three 41.8° directions, no wake.
+/// Restricted n = 6: the hexarotor ring, rotors among the three 41.8° directions, no wake,
+/// uniform hover input; the enumeration and the MIP (perspective cones or big-M only).
+std::pair<EnumerationOptions, MipOptions> ring_of_six(bool perspective, double time_limit) {
   const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};
   std::vector<int> tilted;
   for (const auto& d : geometry::rotor_directions())
@@ -91,32 +94,21 @@ TEST(Mip, RingOfSixTiltedRotors6Dof) {
   m.sites = ring;
   m.fixed_positions = true;
   m.constraints = e.constraints;
-  m.time_limit = 20;
+  m.perspective = perspective;
+  m.time_limit = time_limit;
+  return {e, m};
+}
+
+TEST(Mip, RingOfSixTiltedRotors6Dof) {
   // With the perspective option cones Cbc proves this case optimal in well under a second.
+  const auto [e, m] = ring_of_six(true, 20);
   expect_same_optimum(e, m, true);
 }
 
 TEST(Mip, RingOfSixBigMOnlyKeepsAValidBound) {
   // The same case without the perspective cones (big-M |q| <= M_d b only): the relaxation is
   // weak (bound ~22 % above the optimum at the root), but every incumbent and bound stays valid.
-  const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};
-  std::vector<int> tilted;
-  for (const auto& d : geometry::rotor_directions())
-    if (d.tilt_group == 1) tilted.push_back(d.index);
-  EnumerationOptions e;
-  e.modules = 6;
-  e.positions = ring;
-  e.constraints.dof = 6;
-  e.constraints.wake = false;
-  e.constraints.hover = HoverMode::kUniform;
-  e.constraints.allowed_rotors = tilted;
-  MipOptions m;
-  m.modules = 6;
-  m.sites = ring;
-  m.fixed_positions = true;
-  m.constraints = e.constraints;
-  m.perspective = false;
-  m.time_limit = 3;
+  const auto [e, m] = ring_of_six(false, 3);
   expect_same_optimum(e, m, false);
 }
 
