@@ -162,28 +162,12 @@ TEST(Mip, WarmStartIsPlacedAndKept) {
   // The enumerated optimum of the ring case, translated, as the start: it is re-placed with a
   // module at the root, its model value (LP with its binaries fixed, cut into the cones) equals
   // its exact value, and Cbc keeps it and proves it optimal.
-  const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};
-  std::vector<int> tilted;
-  for (const auto& d : geometry::rotor_directions())
-    if (d.tilt_group == 1) tilted.push_back(d.index);
-  EnumerationOptions e;
-  e.modules = 6;
-  e.positions = ring;
-  e.constraints.dof = 6;
-  e.constraints.wake = false;
-  e.constraints.hover = HoverMode::kUniform;
-  e.constraints.allowed_rotors = tilted;
+  auto [e, m] = ring_of_six(true, 20);
   const EnumerationResult en = enumerate(e);
   ASSERT_TRUE(en.found);
   std::vector<ModuleSpec> start = en.best;
-  for (auto& m : start) m.lattice = LatticePoint{m.lattice[0] - 2, m.lattice[1] + 1, m.lattice[2] + 1};
-  MipOptions m;
-  m.modules = 6;
-  m.sites = ring;
-  m.fixed_positions = true;
-  m.constraints = e.constraints;
+  for (auto& x : start) x.lattice = LatticePoint{x.lattice[0] - 2, x.lattice[1] + 1, x.lattice[2] + 1};
   m.start = start;
-  m.time_limit = 20;
   const MipResult r = solve_mip(m);
   std::printf("%s | %s %g bound %g\n", r.start_message.c_str(), to_string(r.status), r.score.value, r.bound);
   EXPECT_TRUE(r.start_used) << r.start_message;
@@ -207,7 +191,8 @@ TEST(Mip, WarmStartIsPlacedAndKept) {
     EXPECT_NEAR(r2.score.value, en.score.value, kSameOptimum * en.score.value);
   }
   // A start that cannot be placed (outside the site set) is skipped with the reason.
-  m.start = std::vector<ModuleSpec>{{{0, 0, 0}, tilted[0], Spin::kCW}, {{4, 0, 0}, tilted[0], Spin::kCW}};
+  const int tilted = e.constraints.allowed_rotors[0];
+  m.start = std::vector<ModuleSpec>{{{0, 0, 0}, tilted, Spin::kCW}, {{4, 0, 0}, tilted, Spin::kCW}};
   const MipResult bad = solve_mip(m);
   EXPECT_FALSE(bad.start_used);
   EXPECT_EQ(bad.start_message, "start: no module can be the root with all modules inside the 6 sites");
