@@ -911,7 +911,11 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   model.setMaximumSeconds(std::max(0.0, stop_at - elapsed_s()));
   model.setAllowableFractionGap(kCbcRelativeGap);
   model.setAllowableGap(kCbcAbsoluteGap);
-  if (o.threads > 1) model.setNumberThreads(o.threads);
+  // Deviation: Cbc runs its tree search on one thread whatever `threads` says. Cbc 2.10's threaded
+  // mode aborts with the lazy cone cuts of this model (assertion in CbcRowCuts::eraseRowCut,
+  // called from CbcModel::moveToModel when the threads' cut pools are merged; reproduced with
+  // `dodeca optimize --modules 4 --dof 4 --method mip --threads 2`). `threads` still drives the
+  // warm-start search in the CLI.
   Handler handler(L, sites, opts, o, params, progress, t0, &out);
   handler.root_bound_ = root_bound;
   handler.stop_at_ = stop_at;

@@ -11,6 +11,8 @@
 #include "dodeca/allocation/programs.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/enumerate.hpp"
 
 namespace {
 
@@ -58,6 +60,28 @@ TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
   // The model value of the incumbent equals its exact re-score (cones exact at the incumbent).
   EXPECT_NEAR(j["model_value"].get<double>(), j["value"].get<double>(), 1e-6 * j["value"].get<double>());
   EXPECT_NE(r.err.find("[optimize mip]"), std::string::npos);  // progress line
+}
+
+TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
+  // 4 modules in G_1 (13 sites), vertical rotors, wake exclusion: Cbc proves the optimum, equal
+  // to exhaustive enumeration over every 4-module lattice animal (its optimum, the rhombus, has
+  // a module adjacent to all others, so it lies in G_1).
+  // --threads 2 drives the warm-start search; Cbc's own tree search stays on one thread (its
+  // threaded mode aborts with lazy cuts, mip.cpp).
+  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --threads 2 --time-limit 30 --json --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "optimal");
+  EXPECT_LE(j["gap"].get<double>(), 1e-6);
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  dodeca::optimize::EnumerationOptions e;
+  e.modules = 4;
+  e.constraints.dof = 4;
+  e.constraints.hover = dodeca::optimize::HoverMode::kUniform;
+  e.constraints.allowed_rotors = {dodeca::geometry::up_direction()};
+  const dodeca::optimize::EnumerationResult en = dodeca::optimize::enumerate(e);
+  ASSERT_TRUE(en.found);
+  EXPECT_NEAR(j["value"].get<double>(), en.score.value, 1e-8 * en.score.value);
 }
 
 TEST(OptimizeCli, MipWarmStartBadInput) {

@@ -48,7 +48,8 @@ struct MipOptions {
   /// Refuse models with more sites than this (the model grows as sites × rotors × spins).
   int max_sites = 200;
   double time_limit = 60.0;       ///< seconds (Cbc maximumSeconds)
-  int threads = 1;                ///< Cbc threads (1: deterministic)
+  /// Validated but not passed to Cbc: its threaded tree search aborts with lazy cuts (mip.cpp).
+  int threads = 1;
   /// Bound on |C_f| entries (force columns), in units of 1/k_th: 6DOF vehicles whose force
   /// allocation needs larger entries are outside the model.
   double force_big_m = 10.0;
