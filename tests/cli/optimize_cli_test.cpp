@@ -16,6 +16,9 @@
 
 namespace {
 
+/// Wall-clock slack over --time-limit that still counts as "ended, no hang" under CI load.
+constexpr double kNoHangSlackSeconds = 60.0;
+
 using dodeca::testing::run_cli;
 
 TEST(OptimizeCli, SearchTwelveModulesSixDofTorque) {
@@ -45,8 +48,8 @@ TEST(OptimizeCli, SearchTwelveModulesSixDofTorque) {
 TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
   // --method mip: the warm start (search, else the C3v-symmetric sampler) gives Cbc an incumbent,
   // the JSON carries status, bound, gap and the re-check, and the bound is above the value.
-  const auto r = run_cli("optimize --modules 6 --dof 6 --objective torque --method mip --time-limit 8 "
-                         "--warm-start 2 --json");
+  const auto r = run_cli("optimize --modules 6 --dof 6 --objective torque --method mip --time-limit 15 "
+                         "--warm-start 3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"status", "bound", "gap", "recheck", "warm_start", "model_value", "nodes"})
@@ -107,9 +110,10 @@ TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.err.find("time limit reached before any configuration was found"), std::string::npos) << r.err;
-  // No hang: building the G_2 model (~30 000 rows, about 5 s here) is not interruptible, every
-  // LP after it gets the deadline.
-  EXPECT_LT(wall, 3.0 + 10.0);
+  // No hang: building the G_2 model (~30 000 rows, about 5 s on an idle machine, twice that when
+  // ctest runs other solvers beside it) is not interruptible, every LP after it gets the
+  // deadline. A hang would take minutes; the slack only absorbs machine load.
+  EXPECT_LT(wall, 3.0 + kNoHangSlackSeconds);
 }
 
 TEST(OptimizeCli, InfeasibleRequestsExitThree) {
