@@ -68,6 +68,40 @@ bool subspace_in_range(const allocation::PreparedProblem& p, const Matrix6& S) {
   return ((Matrix6::Identity() - p.H) * S).norm() <= allocation::kSubspaceInRange * S.norm();
 }
 
+/// The allocation problem of a candidate: M_tt of Fact II.6 (centred), the hover wrench t^h of
+/// its weight, the input box; u^h left to `prepare` (minimum norm) unless set by the caller.
+allocation::AllocationProblem candidate_problem(const std::vector<ModuleSpec>& modules, const ModuleParams& params) {
+  allocation::AllocationProblem ap;
+  ap.M_tt = candidate_actuation(modules, params);
+  ap.t_h = Wrench::Zero();
+  ap.t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
+  ap.u_min = params.u_min;
+  ap.u_max = params.u_max;
+  return ap;
+}
+
+/// The uniform hover input u^h = ū·1 with ū from the vertical balance, and the wrench residual
+/// ‖M_tt(ū·1) − t^h‖ (N) it leaves; without upward thrust `u` is empty and the residual is the weight.
+struct UniformHover {
+  VectorX u;
+  double residual = 0.0;
+  [[nodiscard]] bool exact(const Wrench& t_h) const {
+    return u.size() > 0 && residual <= tol::kLpFeasibility * std::max(t_h.norm(), 1.0);
+  }
+};
+
+UniformHover uniform_hover(const allocation::AllocationProblem& ap) {
+  UniformHover h;
+  const double vertical = ap.M_tt.row(kFz).sum();
+  if (!(vertical > 0.0)) {
+    h.residual = ap.t_h.norm();
+    return h;
+  }
+  h.u = VectorX::Constant(ap.M_tt.cols(), ap.t_h(kFz) / vertical);
+  h.residual = (ap.M_tt * h.u - ap.t_h).norm();
+  return h;
+}
+
 /// Shared part of score / surrogate_score up to the prepared problem. Returns false with `out` set
 /// when the candidate fails a constraint.
 bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& params, const Constraints& constraints,
@@ -84,25 +118,18 @@ bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& p
       return false;
     }
   }
-  allocation::AllocationProblem ap;
-  ap.M_tt = candidate_actuation(modules, params);
-  ap.t_h = Wrench::Zero();
-  ap.t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
-  ap.u_min = params.u_min;
-  ap.u_max = params.u_max;
+  allocation::AllocationProblem ap = candidate_problem(modules, params);
   if (constraints.hover == HoverMode::kUniform) {
-    const double vertical = ap.M_tt.row(kFz).sum();
-    if (!(vertical > 0.0)) {
+    UniformHover h = uniform_hover(ap);
+    if (h.u.size() == 0) {
       out = infeasible("cannot hover: no upward thrust");
       return false;
     }
-    const VectorX u = VectorX::Constant(ap.M_tt.cols(), ap.t_h(kFz) / vertical);
-    const double res = (ap.M_tt * u - ap.t_h).norm();
-    if (res > tol::kLpFeasibility * std::max(ap.t_h.norm(), 1.0)) {
-      out = infeasible("no uniform hover input: residual of M_tt(u*1) = t^h is " + std::to_string(res) + " N");
+    if (!h.exact(ap.t_h)) {
+      out = infeasible("no uniform hover input: residual of M_tt(u*1) = t^h is " + std::to_string(h.residual) + " N");
       return false;
     }
-    ap.u_h = u;
+    ap.u_h = std::move(h.u);
   }
   try {
     prepared = allocation::prepare(ap);
@@ -464,22 +491,14 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
     for (const auto& m : modules) layers.insert(geometry::layer_of(m.lattice));
     v += std::max(0, static_cast<int>(layers.size()) - c.max_layers);
   }
-  allocation::AllocationProblem ap;
-  ap.M_tt = candidate_actuation(modules, params);
-  ap.t_h = Wrench::Zero();
-  ap.t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
-  ap.u_min = params.u_min;
-  ap.u_max = params.u_max;
+  const allocation::AllocationProblem ap = candidate_problem(modules, params);
   const int rank = degrees_of_freedom(ap.M_tt);
   v += 2.0 * std::abs(rank - c.dof);
   if (c.hover == HoverMode::kUniform) {
-    // Distance from a uniform hover input: the wrench residual of M_tt(ū·1) = t^h relative to the
-    // weight (no upward thrust at all counts as the whole weight).
-    const double vertical = ap.M_tt.row(kFz).sum();
-    const double weight = ap.t_h(kFz);
-    const double res = vertical > 0.0 ? (ap.M_tt * VectorX::Constant(ap.M_tt.cols(), weight / vertical) - ap.t_h).norm()
-                                      : weight;
-    if (res > tol::kLpFeasibility * std::max(weight, 1.0)) v += kUniformHoverWeight * res / weight;
+    // Distance from a uniform hover input: the wrench residual relative to the weight (no upward
+    // thrust at all counts as the whole weight).
+    const UniformHover h = uniform_hover(ap);
+    if (!h.exact(ap.t_h)) v += kUniformHoverWeight * h.residual / ap.t_h(kFz);
   }
   try {
     const auto p = allocation::prepare(ap);
