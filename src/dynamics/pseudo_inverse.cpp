@@ -29,16 +29,6 @@ RangeSvd decompose(const ActuationMatrix& M_tt) {
 
 }  // namespace
 
-AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt) {
-  const RangeSvd r = decompose(M_tt);
-  const auto& U = r.svd.matrixU();
-  const auto& V = r.svd.matrixV();
-  const auto& s = r.svd.singularValues();
-  AllocationMatrix C = AllocationMatrix::Zero(M_tt.cols(), 6);
-  for (int i = 0; i < r.rank; ++i) C += (V.col(i) / s(i)) * U.col(i).transpose();
-  return C;
-}
-
 RangeDecomposition range_decomposition(const ActuationMatrix& M_tt) {
   const RangeSvd r = decompose(M_tt);
   const auto& U = r.svd.matrixU();
@@ -51,6 +41,8 @@ RangeDecomposition range_decomposition(const ActuationMatrix& M_tt) {
   for (int i = 0; i < r.rank; ++i) d.pinv += (V.col(i) / d.singular_values(i)) * U.col(i).transpose();
   return d;
 }
+
+AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt) { return range_decomposition(M_tt).pinv; }
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> range_basis(const ActuationMatrix& M_tt) {
   const RangeSvd r = decompose(M_tt);
