@@ -48,6 +48,21 @@ bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
   return is_connected(pts, static_cast<int>(skip));
 }
 
+/// Free lattice sites adjacent to the modules other than `skip`, without skip's own site: where
+/// module `skip` can be relocated (ordered, so the draw from it is reproducible).
+std::set<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip) {
+  std::set<LatticePoint> occ;
+  for (std::size_t k = 0; k < m.size(); ++k)
+    if (k != skip) occ.insert(m[k].lattice);
+  std::set<LatticePoint> frontier;
+  for (const auto& q : occ)
+    for (const auto& d : geometry::neighbour_offsets()) {
+      const LatticePoint s = geometry::operator+(q, d);
+      if (!occ.count(s) && s != m[skip].lattice) frontier.insert(s);
+    }
+  return frontier;
+}
+
 /// A proposed move: the candidate state, and the element whose rotor and spin are to be refitted
 /// (chosen as the best of every allowed rotor and spin at its new site), or −1.
 struct Move {
@@ -63,15 +78,7 @@ std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vecto
   if (kind < 3 && n > 1) {
     const std::size_t i = rng.below(n);
     if (!connected_without(c, i)) return std::nullopt;
-    std::set<LatticePoint> occ;
-    for (std::size_t k = 0; k < n; ++k)
-      if (k != i) occ.insert(c[k].lattice);
-    std::set<LatticePoint> frontier;
-    for (const auto& q : occ)
-      for (const auto& d : geometry::neighbour_offsets()) {
-        const LatticePoint s = geometry::operator+(q, d);
-        if (!occ.count(s) && s != c[i].lattice) frontier.insert(s);
-      }
+    const std::set<LatticePoint> frontier = relocation_sites(c, i);
     if (frontier.empty()) return std::nullopt;
     auto it = frontier.begin();
     std::advance(it, static_cast<long>(rng.below(frontier.size())));
@@ -262,14 +269,14 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
         m.push_back({pts[i], allowed[rng.below(allowed.size())], i % 2 == 0 ? Spin::kCW : Spin::kCCW});
       return m;
     };
-    // A Markov chain state; its Lawson weights warm-start the scoring of its neighbours.
-    struct Replica {
+    // The chain's current state; its Lawson weights warm-start the scoring of its neighbours.
+    struct ChainState {
       std::vector<ModuleSpec> cur;
       Score score;
       VectorX weights;
     };
-    auto make_replica = [&](const std::vector<ModuleSpec>& m) {
-      Replica rp;
+    auto make_state = [&](const std::vector<ModuleSpec>& m) {
+      ChainState rp;
       rp.cur = m;
       LawsonHint h;
       rp.score = eval(m, &h);
@@ -279,7 +286,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     // One Metropolis step at temperature `temp`. The uniform is drawn first, so a candidate is
     // accepted iff merit ≥ threshold, and one whose certified upper bound falls below the
     // threshold is cut off early (the same decision, fewer Lawson iterations).
-    auto step = [&](Replica& rp, double temp) {
+    auto step = [&](ChainState& rp, double temp) {
       auto mv = propose(rp.cur, allowed, rng);
       if (!mv) return;
       const double threshold = rp.score.merit + temp * std::log(std::max(rng.unit(), kMinUniform));
@@ -316,35 +323,28 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
       improve_best(rp.cur, rp.score);
     };
     // Simulated annealing: geometric cooling from initial_temperature·|merit| by
-    // final_temperature_ratio, `restarts` times, each restart re-heated from the best state.
-    // Returns false when the time limit or target stops the chain.
-    auto anneal = [&](std::vector<ModuleSpec> start, long long iterations, std::vector<ModuleSpec>& best_state) {
-      best_state = start;
-      Replica rp = make_replica(start);
-      Score best_s = rp.score;
+    // final_temperature_ratio, `restarts` times, each restart re-heated from the chain's best
+    // (`res`, kept by improve_best for the start and every accepted state).
+    auto anneal = [&](const std::vector<ModuleSpec>& start, long long iterations) {
+      ChainState rp = make_state(start);
       const long long per = std::max<long long>(1, iterations / options.restarts);
       for (int r = 0; r < options.restarts; ++r) {
-        if (r > 0) rp = make_replica(best_state);
+        if (r > 0) rp = make_state(res.best);
         const double T0 = options.initial_temperature * std::max(std::abs(rp.score.merit), kMinTemperatureScale);
         for (long long it = 0; it < per; ++it) {
           if (it % kCheckEvery == 0) {
             if (time_up()) {
               res.hit_limit = true;
-              return false;
+              return;
             }
             if (t == 0) report(false);
           }
           if (options.target > 0.0 && res.found &&
               (maximise ? res.score.value >= options.target : res.score.value <= options.target))
-            return false;
+            return;
           step(rp, T0 * std::pow(options.final_temperature_ratio, static_cast<double>(it) / per));
-          if (rp.score.merit > best_s.merit) {
-            best_s = rp.score;
-            best_state = rp.cur;
-          }
         }
       }
-      return true;
     };
 
     // Start: given, or grown at random, then repaired. Should half the repair budget not
@@ -372,8 +372,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
       return;
     }
     improve_best(cur, cur_s);
-    std::vector<ModuleSpec> best_state;
-    anneal(cur, options.iterations, best_state);
+    anneal(cur, options.iterations);
   };
 
   std::vector<std::thread> pool;
@@ -405,7 +404,6 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   std::vector<ModuleSpec> cur = r.best;
   Score cur_s = r.score;
   double ttb = r.time_to_best;
-  const bool maximise_polish = is_maximised(options.objective);
   long long polish_budget = options.iterations;
   for (bool improved = true; improved && polish_budget > 0 && !time_up();) {
     improved = false;
@@ -418,7 +416,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
       --polish_budget;
       ++sh.evaluations;
       const double floor = best_ns.merit + kPolishMinGain * std::abs(best_ns.merit);
-      LawsonHint h{base.weights, maximise_polish ? std::max(floor, 0.0) : 0.0};
+      LawsonHint h{base.weights, maximise ? std::max(floor, 0.0) : 0.0};
       const Score s = score(m, params, options.objective, options.constraints, loose, &h);
       if (s.feasible && !s.cut_off && s.merit > floor) {
         best_ns = s;
@@ -437,16 +435,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
       m[i].spin = m[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
       consider(m);
       if (n > 1 && connected_without(cur, i)) {
-        std::set<LatticePoint> occ;
-        for (std::size_t k = 0; k < n; ++k)
-          if (k != i) occ.insert(cur[k].lattice);
-        std::set<LatticePoint> frontier;
-        for (const auto& q : occ)
-          for (const auto& d : geometry::neighbour_offsets()) {
-            const LatticePoint st = geometry::operator+(q, d);
-            if (!occ.count(st) && st != cur[i].lattice) frontier.insert(st);
-          }
-        for (const auto& st : frontier) {
+        for (const auto& st : relocation_sites(cur, i)) {
           auto mm = cur;
           mm[i].lattice = st;
           consider(mm);
