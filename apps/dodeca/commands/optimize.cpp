@@ -122,17 +122,22 @@ void run(const OptimizeCli& o, ExitCode* code) {
   optimize::Score sc;
   double bound = std::nan(""), gap = std::nan(""), seconds = 0.0;
   nlohmann::json extra = nlohmann::json::object();
-  if (o.method == "search") {
+  // The search's options from the command line (the MIP's warm start changes hover and limit).
+  auto search_options = [&](const optimize::Constraints& constraints, double time_limit) {
     optimize::SearchOptions sopt;
     sopt.modules = o.modules;
     sopt.objective = objective;
-    sopt.constraints = k;
+    sopt.constraints = constraints;
     sopt.score = so;
     sopt.threads = o.threads;
     sopt.seed = o.seed;
     sopt.iterations = o.iterations;
-    sopt.time_limit = o.time_limit;
+    sopt.time_limit = time_limit;
     if (std::string w = sopt.validate(); !w.empty()) throw InputError(w);
+    return sopt;
+  };
+  if (o.method == "search") {
+    const optimize::SearchOptions sopt = search_options(k, o.time_limit);
     const optimize::SearchResult r = optimize::search(sopt, params, progress);
     status = r.status;
     message = r.message;
@@ -167,18 +172,9 @@ void run(const OptimizeCli& o, ExitCode* code) {
     if (warm > 0.0) {
       // The search with the MIP's restrictions (uniform hover input, same constraints and rotor
       // options) for the first share of the time; its best is the MIP's incumbent at the start.
-      optimize::SearchOptions sopt;
-      sopt.modules = o.modules;
-      sopt.objective = objective;
-      sopt.constraints = k;
-      sopt.constraints.hover = optimize::HoverMode::kUniform;
-      sopt.score = so;
-      sopt.threads = o.threads;
-      sopt.seed = o.seed;
-      sopt.iterations = o.iterations;
-      sopt.time_limit = warm;
-      if (std::string w = sopt.validate(); !w.empty()) throw InputError(w);
-      const optimize::SearchResult sr = optimize::search(sopt, params, progress);
+      optimize::Constraints uniform = k;
+      uniform.hover = optimize::HoverMode::kUniform;
+      const optimize::SearchResult sr = optimize::search(search_options(uniform, warm), params, progress);
       search_seconds = sr.seconds;
       ws["search_status"] = to_string(sr.status);
       ws["search_value"] = num(sr.best.empty() ? std::nan("") : sr.score.value);
