@@ -48,30 +48,26 @@ std::string run_lua(const std::string& script, int& status) {
   return ss.str();
 }
 
+/// Exports the Moore-Penrose mixer of a built-in to ArduPilot Lua, runs it against the scripting
+/// stub, and expects the stub to report `motors_class` with one motor per module and the script
+/// to set FRAME_CLASS `frame_class`.
+void expect_lua_runs(const char* name, const std::string& motors_class, int frame_class) {
+  const Configuration c = builtin(name);
+  const ActuationMatrix M = actuation_matrix(c);
+  const std::string lua = ardupilot_lua(c, allocation::pseudo_inverse(M), degrees_of_freedom(M), "pinv");
+  int st = 0;
+  const std::string out = run_lua(lua, st);
+  EXPECT_EQ(st, 0) << name << ": " << out;
+  EXPECT_EQ(out, "OK " + motors_class + " " + std::to_string(c.size()) + "\n") << name;
+  EXPECT_NE(lua.find("FRAME_CLASS " + std::to_string(frame_class)), std::string::npos) << name;
+}
+
 TEST(ArduPilot, FourDofScriptRunsAgainstTheScriptingStub) {
-  for (const char* name : {"quadrotor", "tetra-quad", "array-4x4"}) {
-    const Configuration c = builtin(name);
-    const ActuationMatrix M = actuation_matrix(c);
-    const std::string lua = ardupilot_lua(c, allocation::pseudo_inverse(M), degrees_of_freedom(M), "pinv");
-    int st = 0;
-    const std::string out = run_lua(lua, st);
-    EXPECT_EQ(st, 0) << name << ": " << out;
-    EXPECT_EQ(out, "OK MotorsMatrix " + std::to_string(c.size()) + "\n") << name;
-    EXPECT_NE(lua.find("FRAME_CLASS 15"), std::string::npos);
-  }
+  for (const char* name : {"quadrotor", "tetra-quad", "array-4x4"}) expect_lua_runs(name, "MotorsMatrix", 15);
 }
 
 TEST(ArduPilot, SixDofScriptUsesMotors6DoF) {
-  for (const char* name : {"hexarotor-6dof", "omni-12"}) {
-    const Configuration c = builtin(name);
-    const ActuationMatrix M = actuation_matrix(c);
-    const std::string lua = ardupilot_lua(c, allocation::pseudo_inverse(M), degrees_of_freedom(M), "pinv");
-    int st = 0;
-    const std::string out = run_lua(lua, st);
-    EXPECT_EQ(st, 0) << name << ": " << out;
-    EXPECT_EQ(out, "OK Motors_6DoF " + std::to_string(c.size()) + "\n") << name;
-    EXPECT_NE(lua.find("FRAME_CLASS 16"), std::string::npos);
-  }
+  for (const char* name : {"hexarotor-6dof", "omni-12"}) expect_lua_runs(name, "Motors_6DoF", 16);
 }
 
 TEST(ArduPilot, StubRejectsAMalformedScript) {
