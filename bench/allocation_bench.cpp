@@ -65,22 +65,19 @@ void BM_ProgramIII2_Ipopt(benchmark::State& state) {
 }
 BENCHMARK(BM_ProgramIII2_Ipopt)->Arg(12)->Arg(48)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
-void BM_MatrixAllocator(benchmark::State& state) {
+/// The two allocators built on the Moore-Penrose matrix (a-posteriori scaling, sequential
+/// desaturation), on the same unsaturated torque command.
+template <class Allocator>
+void BM_PinvAllocator(benchmark::State& state) {
   const PreparedProblem p = prepare(lattice_block(static_cast<int>(state.range(0))));
-  MatrixAllocator a(pseudo_inverse(p.M_tt), p.u_h, p.t_h, p.u_min, p.u_max);
+  Allocator a(pseudo_inverse(p.M_tt), p.u_h, p.t_h, p.u_min, p.u_max);
   VectorX u(p.n());
   Wrench t = p.t_h;
   t(kTx) += 30;
   for (auto _ : state) benchmark::DoNotOptimize(a.allocate(t, u));
 }
-void BM_SequentialAllocator(benchmark::State& state) {
-  const PreparedProblem p = prepare(lattice_block(static_cast<int>(state.range(0))));
-  SequentialAllocator a(pseudo_inverse(p.M_tt), p.u_h, p.t_h, p.u_min, p.u_max);
-  VectorX u(p.n());
-  Wrench t = p.t_h;
-  t(kTx) += 30;
-  for (auto _ : state) benchmark::DoNotOptimize(a.allocate(t, u));
-}
+void BM_MatrixAllocator(benchmark::State& state) { BM_PinvAllocator<MatrixAllocator>(state); }
+void BM_SequentialAllocator(benchmark::State& state) { BM_PinvAllocator<SequentialAllocator>(state); }
 void BM_WlsAllocator(benchmark::State& state) {
   const PreparedProblem p = prepare(lattice_block(static_cast<int>(state.range(0))));
   WlsAllocator a(p.M_tt, p.u_h, p.u_min, p.u_max);
