@@ -78,7 +78,7 @@ class RowTnlp final : public Ipopt::TNLP {
     for (int j = 0; j < n_; ++j) {
       const double v = p_.phi(j, &x[j * r_], grad_.data(), nullptr);
       if (!std::isfinite(v)) return false;
-      g[r_ * r_ + j] = v - p_.w(j) * tau;
+      g[r_ * r_ + j] = v / p_.w(j) - tau;
     }
     return true;
   }
@@ -110,8 +110,8 @@ class RowTnlp final : public Ipopt::TNLP {
         for (int j = 0; j < n_; ++j) values[k++] = p_.P(a, j);
     for (int j = 0; j < n_; ++j) {
       (void)p_.phi(j, &x[j * r_], grad_.data(), nullptr);
-      for (int b = 0; b < r_; ++b) values[k++] = grad_[static_cast<std::size_t>(b)];
-      values[k++] = -p_.w(j);
+      for (int b = 0; b < r_; ++b) values[k++] = grad_[static_cast<std::size_t>(b)] / p_.w(j);
+      values[k++] = -1.0;
     }
     return true;
   }
@@ -131,7 +131,7 @@ class RowTnlp final : public Ipopt::TNLP {
     }
     for (int j = 0; j < n_; ++j) {
       (void)p_.phi(j, &x[j * r_], grad_.data(), hess_.data());
-      const double l = lambda[r_ * r_ + j];
+      const double l = lambda[r_ * r_ + j] / p_.w(j);
       for (int b1 = 0; b1 < r_; ++b1)
         for (int b2 = 0; b2 <= b1; ++b2) values[k++] = l * hess_[static_cast<std::size_t>(b2 * r_ + b1)];
     }

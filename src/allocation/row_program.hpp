@@ -2,6 +2,10 @@
 /// @file (internal) The row-separable convex program shared by Programs III.3 and III.4:
 ///   minimise τ  s.t.  P D = I_r,  φ_j(d_j) − w_j τ ≤ 0  (j = 0 … n−1),
 /// D (n × r) with rows d_j, P (r × n) full row rank, φ_j convex and twice differentiable.
+/// The Ipopt back-end passes each inequality divided by w_j (φ_j/w_j − τ ≤ 0, the same set):
+/// Ipopt's feasibility tolerance is absolute, and a module whose hover input is near a bound has
+/// w_j ~ 1e-6 of the others, so unscaled rows let it exceed its margin and lose authority (a
+/// 45-module vehicle came out 8e-4 below CSDP and the Lawson bracket).
 
 #include <functional>
 #include <string>

@@ -92,6 +92,33 @@ TEST(ProgramIII3, TorqueProjectorMaximisesTorqueAuthority) {
   EXPECT_GE(a.radius, ball_radius(p, pseudo_inverse(p.M_tt), S));
 }
 
+// A module whose hover input is close to a bound has a margin ~1e-3 of the others: Ipopt's
+// absolute feasibility tolerance must not let that row exceed its margin (the rows are scaled by
+// 1/w_j in the Ipopt back-end). Before the scaling Ipopt reported success 8e-4 short of CSDP on
+// a 45-module vehicle of the search.
+TEST(ProgramIII3, ModuleNearItsBoundAgreesAcrossBackends) {
+  AllocationProblem q = testing::synthetic_problem(12, 9);
+  const PreparedProblem base = prepare(q);
+  Eigen::JacobiSVD<Eigen::MatrixXd> svd(base.M_tt, Eigen::ComputeFullV);
+  const VectorX z = svd.matrixV().rightCols(base.n() - base.rank).col(0);  // M_tt z = 0
+  // Move u_h along z until the first module comes within kTinyMargin of a bound.
+  constexpr double kTinyMargin = 1e-3;
+  double step = std::numeric_limits<double>::infinity();
+  for (int j = 0; j < base.n(); ++j) {
+    if (z(j) > 0) step = std::min(step, (q.u_max - kTinyMargin - base.u_h(j)) / z(j));
+    if (z(j) < 0) step = std::min(step, (base.u_h(j) - q.u_min - kTinyMargin) / -z(j));
+  }
+  q.u_h = VectorX(base.u_h + step * z);
+  const PreparedProblem p = prepare(q);
+  ASSERT_NEAR(p.margin.minCoeff(), kTinyMargin, 1e-9);
+  const Matrix6 S = subspace_projector(Subspace::kTorque3d);
+  const ProgramResult a = largest_ellipse(p, S, with(Backend::kIpopt));
+  const ProgramResult b = largest_ellipse(p, S, with(Backend::kCsdp));
+  ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_status;
+  ASSERT_EQ(b.status, SolveStatus::kOptimal) << b.solver_status;
+  EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * b.radius);
+}
+
 TEST(ProgramIII2, EveryBuiltinBothBackends) {
   for (const auto& info : builtin_list()) {
     SCOPED_TRACE(info.name);
