@@ -40,6 +40,8 @@ constexpr double kPolishMinGain = 1e-9;
 constexpr double kMinUniform = 1e-300;
 /// Floor of |merit| in the temperature scale (a zero-merit start still gets a temperature).
 constexpr double kMinTemperatureScale = 1e-12;
+/// Fewest annealing iterations an exploration start gets (shorter coolings rank basins badly).
+constexpr long long kMinExploreIterations = 1000;
 
 bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
   std::vector<LatticePoint> pts;
@@ -70,11 +72,63 @@ struct Move {
   int refit = -1;
 };
 
+/// Branch shift: the part of the vehicle hanging at module i off its neighbour j (the component
+/// of i once j is removed; or the rest, whichever is smaller) moves by one lattice offset with
+/// its rotors and spins. An arm of a tree-like vehicle gets longer, shorter or turns in one step,
+/// keeping the rotor pattern that made it good; single-module relocations would have to pass
+/// through many poor intermediate states for the same change. False if the shifted part
+/// overlaps the rest or the result is disconnected.
+bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
+  const std::size_t n = c.size();
+  const std::size_t i = rng.below(n);
+  std::vector<std::size_t> nb;
+  for (std::size_t k = 0; k < n; ++k)
+    if (k != i && geometry::are_neighbours(c[i].lattice, c[k].lattice)) nb.push_back(k);
+  if (nb.empty()) return false;
+  const std::size_t j = nb[rng.below(nb.size())];
+  std::vector<char> moved(n, 0);
+  std::vector<std::size_t> stack{i};
+  moved[i] = 1;
+  std::size_t count = 1;
+  while (!stack.empty()) {
+    const std::size_t a = stack.back();
+    stack.pop_back();
+    for (std::size_t k = 0; k < n; ++k)
+      if (!moved[k] && k != j && geometry::are_neighbours(c[a].lattice, c[k].lattice)) {
+        moved[k] = 1;
+        ++count;
+        stack.push_back(k);
+      }
+  }
+  if (2 * count > n)  // the complement is the same change up to a translation of the whole
+    for (auto& f : moved) f = !f;
+  std::set<LatticePoint> rest;
+  for (std::size_t k = 0; k < n; ++k)
+    if (!moved[k]) rest.insert(c[k].lattice);
+  const auto& offsets = geometry::neighbour_offsets();
+  const LatticePoint d = offsets[rng.below(offsets.size())];
+  std::vector<LatticePoint> pts;
+  pts.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (moved[k]) {
+      c[k].lattice = geometry::operator+(c[k].lattice, d);
+      if (rest.count(c[k].lattice)) return false;
+    }
+    pts.push_back(c[k].lattice);
+  }
+  return is_connected(pts);
+}
+
 std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vector<int>& allowed, Rng& rng) {
   Move mv{cur, -1};
   std::vector<ModuleSpec>& c = mv.candidate;
   const std::size_t n = c.size();
-  const std::size_t kind = rng.below(8);  // 3/8 relocate (+refit), 3/8 rotor, 1/8 spin, 1/8 swap
+  // 3/9 relocate (+refit), 3/9 rotor, 1/9 spin, 1/9 swap, 1/9 branch shift.
+  const std::size_t kind = rng.below(9);
+  if (kind == 8) {
+    if (n < 3 || !shift_branch(c, rng)) return std::nullopt;
+    return mv;
+  }
   if (kind < 3 && n > 1) {
     const std::size_t i = rng.below(n);
     if (!connected_without(c, i)) return std::nullopt;
@@ -144,6 +198,8 @@ std::string SearchOptions::validate() const {
   if (threads < 1 || threads > 256) return "--threads: expected 1..256, got " + std::to_string(threads);
   if (iterations < 1) return "--iterations: must be >= 1";
   if (restarts < 1) return "restarts: must be >= 1";
+  if (explore_starts < 1) return "explore_starts: must be >= 1";
+  if (!(explore_share >= 0.0 && explore_share < 1.0)) return "explore_share: expected [0, 1)";
   if (!(initial_temperature > 0.0) || !(final_temperature_ratio > 0.0) || final_temperature_ratio >= 1.0)
     return "initial_temperature/final_temperature_ratio: need > 0 and ratio < 1";
   if (!(search_tolerance > 0.0)) return "search_tolerance: must be > 0";
@@ -214,8 +270,10 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   auto chain = [&](int t) {
     Rng rng(options.seed + static_cast<unsigned long long>(t) * 0x9E3779B97F4A7C15ULL);
     ChainResult& res = results[static_cast<std::size_t>(t)];
+    long long chain_evaluations = 0;  // this chain's own count (deterministic, unlike the shared one)
     auto eval = [&](const std::vector<ModuleSpec>& m, LawsonHint* hint) {
       ++sh.evaluations;
+      ++chain_evaluations;
       return score(m, params, options.objective, options.constraints, loose, hint);
     };
     auto improve_best = [&](const std::vector<ModuleSpec>& state, const Score& sc) {
@@ -325,10 +383,10 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     // Simulated annealing: geometric cooling from initial_temperature·|merit| by
     // final_temperature_ratio, `restarts` times, each restart re-heated from the chain's best
     // (`res`, kept by improve_best for the start and every accepted state).
-    auto anneal = [&](const std::vector<ModuleSpec>& start, long long iterations) {
+    auto anneal = [&](const std::vector<ModuleSpec>& start, long long iterations, int restarts) {
       ChainState rp = make_state(start);
-      const long long per = std::max<long long>(1, iterations / options.restarts);
-      for (int r = 0; r < options.restarts; ++r) {
+      const long long per = std::max<long long>(1, iterations / restarts);
+      for (int r = 0; r < restarts; ++r) {
         if (r > 0) rp = make_state(res.best);
         const double T0 = options.initial_temperature * std::max(std::abs(rp.score.merit), kMinTemperatureScale);
         for (long long it = 0; it < per; ++it) {
@@ -351,28 +409,50 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     // suffice (large n: a random multi-layer blob has many modules in wakes), restart from a
     // flat animal with every rotor vertical, which has no wake pair and hovers, so the walk
     // only has to tilt rotors until the DOF is reached.
-    std::vector<ModuleSpec> cur =
-        options.start ? *options.start
-                      : random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
-    Score cur_s = eval(cur, nullptr);
-    if (!repair(cur, cur_s, options.start ? options.start_attempts : options.start_attempts / 2) && !options.start &&
-        !sh.out_of_time.load()) {
-      const int up = geometry::up_direction();
-      if (std::find(allowed.begin(), allowed.end(), up) != allowed.end()) {
-        cur = random_rotors(random_animal(options.modules, rng.g(), 1));
-        for (auto& m : cur) m.rotor = up;
-      } else {
-        cur = random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
-      }
+    auto grow_start = [&](std::vector<ModuleSpec>& cur, Score& cur_s) {
+      cur = options.start ? *options.start
+                          : random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
       cur_s = eval(cur, nullptr);
-      (void)repair(cur, cur_s, options.start_attempts - options.start_attempts / 2);
-    }
-    if (!cur_s.feasible) {
+      if (!repair(cur, cur_s, options.start ? options.start_attempts : options.start_attempts / 2) &&
+          !options.start && !sh.out_of_time.load()) {
+        const int up = geometry::up_direction();
+        if (std::find(allowed.begin(), allowed.end(), up) != allowed.end()) {
+          cur = random_rotors(random_animal(options.modules, rng.g(), 1));
+          for (auto& m : cur) m.rotor = up;
+        } else {
+          cur = random_rotors(random_animal(options.modules, rng.g(), options.constraints.max_layers));
+        }
+        cur_s = eval(cur, nullptr);
+        (void)repair(cur, cur_s, options.start_attempts - options.start_attempts / 2);
+      }
+      return cur_s.feasible;
+    };
+    std::vector<ModuleSpec> cur;
+    Score cur_s;
+    if (!grow_start(cur, cur_s)) {
       res.hit_limit = sh.out_of_time.load();
       return;
     }
     improve_best(cur, cur_s);
-    anneal(cur, options.iterations);
+    // Exploration: `explore_starts` independent starts, each cooled once, share the first
+    // `explore_share` of the budget; the chain then anneals with restarts from the best of them.
+    // The basin a chain settles in is set early, so sampling several basins first pays. Skipped
+    // when a start costs more candidates than its cooling would get (large n) or is given.
+    const long long start_cost = chain_evaluations;
+    long long left = options.iterations;
+    const long long per_start =
+        static_cast<long long>(options.explore_share * static_cast<double>(options.iterations)) /
+        options.explore_starts;
+    if (!options.start && options.explore_starts > 1 && per_start >= kMinExploreIterations &&
+        start_cost <= per_start) {
+      for (int k = 0; k < options.explore_starts && !sh.out_of_time.load(); ++k) {
+        if (k > 0 && !grow_start(cur, cur_s)) continue;
+        improve_best(cur, cur_s);
+        anneal(cur, per_start, 1);
+        left -= per_start;
+      }
+    }
+    anneal(res.best, std::max<long long>(left, 1), options.restarts);
   };
 
   std::vector<std::thread> pool;

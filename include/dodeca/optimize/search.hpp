@@ -7,7 +7,11 @@
 ///    adjacent to the rest (with a rotor drawn from the allowed set);
 ///  - rotor: one module takes another allowed rotor direction;
 ///  - spin: one module's spin is flipped;
-///  - swap: two modules exchange rotor and spin.
+///  - swap: two modules exchange rotor and spin;
+///  - branch shift: the part hanging at a module off one of its neighbours moves by a lattice
+///    offset with its rotors (an arm grows, shrinks or turns in one step).
+/// Each chain first cools `explore_starts` independent random starts briefly, then anneals with
+/// `restarts` restarts from the best of them.
 /// Every candidate is scored exactly by `score` (constraints first; Program III.3 by the bracketing
 /// Lawson iteration at `search_tolerance`), the best of each chain is re-scored at the tight
 /// tolerance. Chain t uses the seed `seed + t`; chains run on `threads` std::threads; the result
@@ -48,9 +52,14 @@ struct SearchOptions {
   /// Annealing iterations per chain (the reproducible budget).
   long long iterations = 200000;
   /// Restarts per chain (each restart re-heats from the chain's best; iterations are split).
-  int restarts = 24;
+  int restarts = 48;
+  /// Independent random starts per chain, each cooled once with an equal part of the first
+  /// `explore_share` of `iterations` (skipped when a start is given, or when growing a valid
+  /// start costs more candidates than its cooling would get, as for large n).
+  int explore_starts = 16;
+  double explore_share = 0.4;
   /// Initial temperature as a fraction of |merit| of the starting point, and final/initial ratio.
-  double initial_temperature = 0.1;
+  double initial_temperature = 0.05;
   double final_temperature_ratio = 1e-4;
   /// Relative tolerance of the Lawson scorer inside the chains (the final best is re-scored with
   /// `score.minimax_tolerance`).
