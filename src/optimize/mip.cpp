@@ -23,8 +23,14 @@
 #include <sstream>
 #include <random>
 
+#include "dodeca/config/configuration.hpp"
+#include "dodeca/geometry/dodecahedron.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/structure/beam_element.hpp"
+#include "dodeca/structure/compliance_solver.hpp"
+#include "dodeca/structure/indicators.hpp"
+#include "dodeca/structure/load_cases.hpp"
 #include "dodeca/tolerances.hpp"
 
 namespace dodeca::optimize {
@@ -63,10 +69,43 @@ constexpr double kCbcAbsoluteGap = 1e-9;
 /// the Lawson bracket `minimax_tolerance`).
 constexpr double kOptimalAgreement = 1e-6;
 
+/// Relative agreement of the model's ‖K⁺c‖ (J_V, k_D) and the structure library's (its own
+/// frame) for status `optimal` with the structural constraint; both are sparse Cholesky solves
+/// of the same frame (measured agreement ~1e-12).
+constexpr double kDeflectionAgreement = 1e-6;
+/// Clp scaling mode with the structural rows: 1 = equilibrium (the default, 3 = automatic,
+/// picked geometric scaling and took 2–3× longer on the ring-of-six test, measured).
+constexpr int kStructuralScaling = 1;
+/// DOFs per joint and per module (20 vertex joints).
+constexpr int kJointDofs = 6;
+constexpr int kModuleDofs = kJointDofs * geometry::kNumVertices;
+
 /// One rotor/spin option of a site.
 struct Option {
   int rotor;
   Spin spin;
+};
+
+/// The structural constraint eqs. (40)–(44) in the model. Scaling (docs/optimize.md): the
+/// displacement is ŵ = w/λ (so ‖ŵ‖ ≤ 1, box |ŵ_j| ≤ 1), the big-M products (joint forces of one
+/// module) are ŷ = y/c_ref with c_ref = m g/20 the weight share of a joint, so the balance rows
+/// Σ_x ŷ_{x,d} = c_d/c_ref are O(1) and the rows ŷ_{x,d} − (λ/c_ref)(k_x ŵ)_d carry the
+/// stiffness (λ k/c_ref: about 1e-2 .. 1e4 at λ = 2 mm).
+struct Structural {
+  double lambda = 0.0;   ///< λ (m)
+  double load_ref = 1.0;  ///< c_ref (N): scale of the joint loads and of ŷ
+  int nj = 0;            ///< |J_V|
+  int wv0 = 0;           ///< first column of ŵ (6 nj)
+  /// First ŷ column of each site (120 columns), −1 for a site that is always occupied (the root,
+  /// or every site with fixed positions): there χ_x = 1 and (k_x ŵ) enters the balance rows directly.
+  std::vector<int> y0;
+  ExtendedJointList ext;
+  std::vector<Vector3> eta;  ///< rotor direction of each option
+  std::vector<double> eps;   ///< spin sign of each option
+  double k_th = 0.0, k_to = 0.0, weight = 0.0;  ///< weight = m g of one module
+  double tol = 0.0, fractional_tol = 0.0;
+  int wv(int j, int c) const { return wv0 + kJointDofs * j + c; }
+  int y(int s, int l) const { return y0[static_cast<std::size_t>(s)] + l; }
 };
 
 /// Column indices of the model.
@@ -78,6 +117,7 @@ struct Layout {
   int b0 = 0, chi0 = 0, w0 = 0, ws0 = 0, d0 = 0, q0 = 0, p0 = 0, flow0 = 0, ubar = 0, r = 0, total = 0;
   std::vector<std::array<int, 2>> arcs;  ///< directed edges (site, site)
   bool perspective = true;               ///< option cones (perspective formulation) present
+  std::shared_ptr<const Structural> st;  ///< structural constraint (eqs. 43–44), or null
   int b(int s, int k) const { return b0 + s * K + k; }
   int chi(int s) const { return chi0 + s; }
   int w(int s, int k) const { return w0 + s * K + k; }
@@ -87,6 +127,86 @@ struct Layout {
   int p(int s, int k, int c) const { return p0 + (s * K + k) * fcols + c; }
   int flow(int a) const { return flow0 + a; }
 };
+
+/// K⁺c (m) on J_V for the K of the occupied sites (eq. 42, assembled from k_D) and a load c on J_V:
+/// zero on the joints of empty sites. The occupied joints' K, their rigid modes (eq. 21) and the
+/// structure library's sparse K⁺ solver. Empty if the placed frame is a mechanism.
+VectorX model_displacement(const ExtendedJointList& ext, const std::vector<int>& occupied, const VectorX& c) {
+  const auto nj = static_cast<int>(ext.joints_m.size());
+  std::vector<int> local(static_cast<std::size_t>(nj), -1), global;
+  for (int s : occupied)
+    for (int j : ext.site_joints[static_cast<std::size_t>(s)])
+      if (local[static_cast<std::size_t>(j)] < 0) {
+        local[static_cast<std::size_t>(j)] = static_cast<int>(global.size());
+        global.push_back(j);
+      }
+  const auto m = static_cast<int>(global.size());
+  if (m < 2) return {};
+  std::vector<Eigen::Triplet<double, int>> trip;
+  const MatrixX& kD = ext.module_stiffness;
+  for (int s : occupied) {
+    const auto& J = ext.site_joints[static_cast<std::size_t>(s)];
+    for (int a = 0; a < kModuleDofs; ++a)
+      for (int b = 0; b < kModuleDofs; ++b)
+        if (kD(a, b) != 0.0)
+          trip.emplace_back(kJointDofs * local[static_cast<std::size_t>(J[static_cast<std::size_t>(a / kJointDofs)])] + a % kJointDofs,
+                            kJointDofs * local[static_cast<std::size_t>(J[static_cast<std::size_t>(b / kJointDofs)])] + b % kJointDofs,
+                            kD(a, b));
+  }
+  structure::SparseMatrix K(kJointDofs * m, kJointDofs * m);
+  K.setFromTriplets(trip.begin(), trip.end());
+  K.makeCompressed();
+  structure::Frame f;  // joints only (metres), for the rigid modes
+  f.length_unit_m = 1.0;
+  for (int j : global) f.joints.push_back(ext.joints_m[static_cast<std::size_t>(j)]);
+  const structure::CompliancePseudoInverse solver(K, structure::rigid_body_modes(f));
+  if (!solver.ok()) return {};
+  VectorX cl(kJointDofs * m);
+  for (int i = 0; i < m; ++i) cl.segment<kJointDofs>(kJointDofs * i) = c.segment<kJointDofs>(kJointDofs * global[static_cast<std::size_t>(i)]);
+  const VectorX v = solver.apply(cl);
+  VectorX out = VectorX::Zero(kJointDofs * nj);
+  for (int i = 0; i < m; ++i) out.segment<kJointDofs>(kJointDofs * global[static_cast<std::size_t>(i)]) = v.segment<kJointDofs>(kJointDofs * i);
+  return out;
+}
+
+/// The hover load c on J_V from the column values x (w_{s,k}, χ_s): linear in the variables; at
+/// integral points w_{s,k} = ū b_{s,k} and c is the load of `hover_load`.
+VectorX model_load(const Layout& L, const double* x) {
+  const Structural& st = *L.st;
+  VectorX c = VectorX::Zero(kJointDofs * st.nj);
+  constexpr double share = 1.0 / geometry::kNumVertices;
+  for (int s = 0; s < L.N; ++s) {
+    Vector3 f = -st.weight * x[L.chi(s)] * Vector3::UnitZ(), t = Vector3::Zero();
+    for (int k = 0; k < L.K; ++k) {
+      f += st.k_th * x[L.w(s, k)] * st.eta[static_cast<std::size_t>(k)];
+      t += st.k_to * st.eps[static_cast<std::size_t>(k)] * x[L.w(s, k)] * st.eta[static_cast<std::size_t>(k)];
+    }
+    for (int j : st.ext.site_joints[static_cast<std::size_t>(s)]) {
+      c.segment<3>(kJointDofs * j) += share * f;
+      c.segment<3>(kJointDofs * j + 3) += share * t;
+    }
+  }
+  return c;
+}
+
+/// The exact min-norm ŵ* = K⁺c/λ of the configuration at an integral point x (eqs. 43–44: every
+/// feasible ŵ there is ŵ* + null(K) with (ŵ*)ᵀ(null part) = 0, so the tangent cut at a = ŵ*
+/// decides ‖K⁺c‖ ≤ λ exactly). Empty for a mechanism.
+VectorX exact_w(const Layout& L, const double* x) {
+  std::vector<int> occupied;
+  for (int s = 0; s < L.N; ++s)
+    if (x[L.chi(s)] >= kBinaryHalf) occupied.push_back(s);
+  VectorX v = model_displacement(L.st->ext, occupied, model_load(L, x));
+  if (v.size() > 0) v /= L.st->lambda;
+  return v;
+}
+
+/// ‖ŵ*‖ − 1 at an integral point (relative violation of ‖K⁺c‖ ≤ λ); +inf for a mechanism, 0 if off.
+double structural_violation(const Layout& L, const double* x) {
+  if (!L.st) return 0.0;
+  const VectorX a = exact_w(L, x);
+  return a.size() == 0 ? kInf : a.norm() - 1.0;
+}
 
 /// Tangent cuts for the cones ‖d_s‖ ≤ ū − u_min and ‖d_s‖ ≤ u_max − ū (Program V.1).
 class ConeCuts : public CglCutGenerator {
@@ -113,13 +233,43 @@ class ConeCuts : public CglCutGenerator {
       }
     const double keep = tol_;
     tol_ = integral ? keep : fractional_tol_;
-    generate_at(x, cs);
+    generate_at(x, cs, integral);
     tol_ = keep;
+  }
+  /// Tangent cuts aᵀŵ ≤ ‖a‖ of the structural cone ‖ŵ‖ ≤ 1 (eq. 44, scaled): at an integral point
+  /// a = ŵ* (exact, see exact_w) when ‖ŵ*‖ > 1 + tol; at a fractional point a = the LP's ŵ when
+  /// ‖ŵ‖ > 1 + fractional_tol. Written normalised, (a/‖a‖)ᵀŵ ≤ 1.
+  void structural_cut(const double* x, bool integral, OsiCuts& cs) {
+    const Structural& st = *L_.st;
+    VectorX a;
+    if (integral) {
+      a = exact_w(L_, x);
+      if (a.size() == 0) return;  // a mechanism: not a configuration of this model (connected)
+    } else {
+      a = Eigen::Map<const VectorX>(x + st.wv0, kJointDofs * st.nj);
+    }
+    const double nrm = a.norm();
+    if (nrm <= 1.0 + (integral ? st.tol : st.fractional_tol)) return;
+    std::vector<int> idx;
+    std::vector<double> val;
+    for (int i = 0; i < a.size(); ++i)
+      if (a(i) != 0.0) {
+        idx.push_back(st.wv0 + i);
+        val.push_back(a(i) / nrm);
+      }
+    OsiRowCut rc;
+    rc.setRow(static_cast<int>(idx.size()), idx.data(), val.data());
+    rc.setLb(-kInf);
+    rc.setUb(1.0);
+    rc.setGloballyValid(true);
+    cs.insert(rc);
+    ++added_;
   }
   /// Tangent cuts of every cone violated at the point x (column values): the site cones
   /// ‖d_s‖ ≤ ū − u_min, ‖d_s‖ ≤ u_max − ū and, with `perspective`, the option cones
   /// ‖q_{s,k}‖ ≤ w_{s,k} − u_min b_{s,k}, ‖q_{s,k}‖ ≤ u_max b_{s,k} − w_{s,k}.
-  void generate_at(const double* x, OsiCuts& cs) {
+  void generate_at(const double* x, OsiCuts& cs, bool integral = true) {
+    if (L_.st) structural_cut(x, integral, cs);
     const double ub = x[L_.ubar];
     const double scale = u_max_ - u_min_;
     for (int s = 0; s < L_.N; ++s) {
@@ -231,7 +381,9 @@ class Handler : public CbcEventHandler {
       // incumbents).
       const double* x = model_->bestSolution();
       if (!x) return noAction;
-      if (cone_violation(L_, x, params_.u_min, params_.u_max) <= o_.cone_violation) return noAction;
+      if (cone_violation(L_, x, params_.u_min, params_.u_max) <= o_.cone_violation &&
+          structural_violation(L_, x) <= o_.deflection_violation)
+        return noAction;
       OsiCuts cs;
       ConeCuts at(L_, params_.u_min, params_.u_max, o_.cone_violation);
       at.generate_at(x, cs);
@@ -432,8 +584,116 @@ std::string MipOptions::validate() const {
       return "sites: with fixed_positions the number of sites must equal --modules";
   }
   if (!constraints.min_authority.empty()) return "--method mip: --min-authority is not in the model; use --method search";
+  if (!(std::isfinite(max_hover_deflection) && max_hover_deflection >= 0.0)) {
+    std::ostringstream os;
+    os << "max_hover_deflection: must be finite and >= 0 (metres, 0 = off), got " << max_hover_deflection;
+    return os.str();
+  }
+  if (!(deflection_violation > 0.0)) return "deflection_violation: must be > 0";
+  if (!(fractional_deflection_violation >= deflection_violation))
+    return "fractional_deflection_violation: must be >= deflection_violation";
   if (std::string w = constraints.validate(); !w.empty()) return w;
   return score.validate();
+}
+
+ExtendedJointList extended_joint_list(const std::vector<LatticePoint>& sites, const ModuleParams& params) {
+  const auto& D = geometry::dodecahedron();
+  const double merge = structure::FrameOptions{}.merge_tolerance;  // inradius units, as build_frame
+  ExtendedJointList ext;
+  std::vector<Vector3> pts;  // inradius units
+  std::map<std::array<long long, 3>, std::vector<int>> cells;
+  auto cell = [&](const Vector3& p) {
+    return std::array<long long, 3>{std::llround(p.x() / merge), std::llround(p.y() / merge), std::llround(p.z() / merge)};
+  };
+  for (const auto& site : sites) {
+    std::array<int, geometry::kNumVertices> J{};
+    const Vector3 centre = geometry::lattice_to_body(site);
+    for (int g = 0; g < geometry::kNumVertices; ++g) {
+      const Vector3 p = centre + D.vertices[static_cast<std::size_t>(g)];
+      const auto c = cell(p);
+      int idx = -1;
+      for (long long dx = -1; dx <= 1 && idx < 0; ++dx)
+        for (long long dy = -1; dy <= 1 && idx < 0; ++dy)
+          for (long long dz = -1; dz <= 1 && idx < 0; ++dz) {
+            const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+            if (it == cells.end()) continue;
+            for (int q : it->second)
+              if ((pts[static_cast<std::size_t>(q)] - p).norm() <= merge) idx = q;
+          }
+      if (idx < 0) {
+        idx = static_cast<int>(pts.size());
+        pts.push_back(p);
+        cells[c].push_back(idx);
+      }
+      J[static_cast<std::size_t>(g)] = idx;
+    }
+    ext.site_joints.push_back(J);
+  }
+  for (const auto& p : pts) ext.joints_m.push_back(p * params.inradius_m);
+  // k_D: the 30 members of one module (structure::global_beam_stiffness, metres), DOF 6g + c.
+  const structure::BeamSection section = structure::tube_section(params.tube);
+  ext.module_stiffness = MatrixX::Zero(kModuleDofs, kModuleDofs);
+  for (const auto& e : D.edges) {
+    const structure::BeamMatrix k = structure::global_beam_stiffness(
+        section, D.vertices[static_cast<std::size_t>(e[0])] * params.inradius_m,
+        D.vertices[static_cast<std::size_t>(e[1])] * params.inradius_m);
+    for (int r = 0; r < 12; ++r)
+      for (int c = 0; c < 12; ++c)
+        ext.module_stiffness(kJointDofs * e[static_cast<std::size_t>(r / 6)] + r % 6,
+                             kJointDofs * e[static_cast<std::size_t>(c / 6)] + c % 6) += k(r, c);
+  }
+  return ext;
+}
+
+Eigen::SparseMatrix<double> placed_stiffness(const ExtendedJointList& ext, const std::vector<int>& occupied_sites) {
+  std::vector<Eigen::Triplet<double, int>> trip;
+  for (int s : occupied_sites) {
+    const auto& J = ext.site_joints.at(static_cast<std::size_t>(s));
+    for (int a = 0; a < kModuleDofs; ++a)
+      for (int b = 0; b < kModuleDofs; ++b)
+        if (ext.module_stiffness(a, b) != 0.0)
+          trip.emplace_back(kJointDofs * J[static_cast<std::size_t>(a / kJointDofs)] + a % kJointDofs,
+                            kJointDofs * J[static_cast<std::size_t>(b / kJointDofs)] + b % kJointDofs,
+                            ext.module_stiffness(a, b));
+  }
+  const auto n = static_cast<int>(kJointDofs * ext.joints_m.size());
+  Eigen::SparseMatrix<double> K(n, n);
+  K.setFromTriplets(trip.begin(), trip.end());
+  K.makeCompressed();
+  return K;
+}
+
+VectorX hover_load(const ExtendedJointList& ext, const std::vector<std::optional<ModuleSpec>>& placement,
+                   const ModuleParams& params, double ubar) {
+  if (placement.size() != ext.site_joints.size())
+    throw InputError("placement: expected " + std::to_string(ext.site_joints.size()) + " sites, got " +
+                     std::to_string(placement.size()));
+  const auto& H = geometry::rotor_directions();
+  VectorX c = VectorX::Zero(static_cast<Eigen::Index>(kJointDofs * ext.joints_m.size()));
+  constexpr double share = 1.0 / geometry::kNumVertices;
+  for (std::size_t s = 0; s < placement.size(); ++s) {
+    if (!placement[s]) continue;
+    const Vector3& eta = H.at(static_cast<std::size_t>(placement[s]->rotor)).eta;
+    const Vector3 f = params.thrust_coefficient_n * ubar * eta - params.mass_kg * kGravity * Vector3::UnitZ();
+    const Vector3 t = params.torque_coefficient_nm * spin_sign(placement[s]->spin) * ubar * eta;
+    for (int j : ext.site_joints[s]) {
+      c.segment<3>(kJointDofs * j) += share * f;
+      c.segment<3>(kJointDofs * j + 3) += share * t;
+    }
+  }
+  return c;
+}
+
+double uniform_hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params) {
+  const Configuration config = Configuration::create("hover-deflection", modules, params);
+  double sum_z = 0.0;
+  for (int i = 0; i < config.size(); ++i) sum_z += config.rotor(i).z();
+  if (!(sum_z > 0.0)) return std::nan("");
+  const double ubar = config.size() * params.mass_kg * kGravity / (params.thrust_coefficient_n * sum_z);
+  const auto fa = structure::make_frame_analysis(config);
+  if (!fa->ok()) return std::nan("");
+  const VectorX P = structure::module_joint_loads(config, fa->frame(), VectorX::Constant(config.size(), ubar));
+  return fa->displacements(P).norm();
 }
 
 std::vector<LatticePoint> graph_sites(int k) {
@@ -665,8 +925,157 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     for (const auto& [l, col] : layer_col) t.push_back({col, 1.0});
     row(t, -kInf, o.constraints.max_layers);
   }
-  const int ncols = static_cast<int>(collb.size());
+  const int ncols = static_cast<int>(collb.size());  // the integer columns end here
   A.setDimensions(static_cast<int>(rlb.size()), ncols);
+  // Structural constraint, eqs. (40)–(44) (docs/optimize.md, "Structural constraint"): K w = c
+  // with K = Σ χ_x k_x (eq. 42) over the extended joint list J_V (eq. 41), products χ_x (k_x w)
+  // linearised by big-M, ‖w‖ ≤ λ by tangent cuts (ConeCuts::structural_cut). Scaled: ŵ = w/λ,
+  // ŷ = y/c_ref.
+  if (o.max_hover_deflection > 0.0) {
+    auto st = std::make_shared<Structural>();
+    st->lambda = o.max_hover_deflection;
+    st->ext = extended_joint_list(sites, params);
+    st->nj = static_cast<int>(st->ext.joints_m.size());
+    st->load_ref = params.mass_kg * kGravity / geometry::kNumVertices;
+    st->k_th = kth;
+    st->k_to = kto;
+    st->weight = params.mass_kg * kGravity;
+    st->tol = o.deflection_violation;
+    st->fractional_tol = o.fractional_deflection_violation;
+    for (const auto& op : opts) {
+      st->eta.push_back(H[static_cast<std::size_t>(op.rotor)].eta);
+      st->eps.push_back(spin_sign(op.spin));
+    }
+    st->wv0 = ncols;
+    int next_col = ncols + kJointDofs * st->nj;
+    for (int sidx = 0; sidx < L.N; ++sidx) {
+      const bool always = collb[static_cast<std::size_t>(L.chi(sidx))] >= 1.0;
+      st->y0.push_back(always ? -1 : next_col);
+      if (!always) next_col += kModuleDofs;
+    }
+    const MatrixX kh = st->ext.module_stiffness * (st->lambda / st->load_ref);
+    // M̂_l = Σ_j |k̂_D[l, j]| = λ Σ_j |k_D[l, j]|/c_ref (valid since |ŵ_j| ≤ ‖ŵ‖ ≤ 1).
+    const VectorX Mhat = kh.cwiseAbs().rowwise().sum();
+    for (int j = 0; j < kJointDofs * st->nj; ++j) {
+      collb.push_back(-1.0);
+      colub.push_back(1.0);
+      obj.push_back(0.0);
+    }
+    const bool copies = o.deflection_copies;
+    for (int sidx = 0; sidx < L.N; ++sidx)
+      for (int l = 0; l < kModuleDofs && st->y0[static_cast<std::size_t>(sidx)] >= 0; ++l) {
+        collb.push_back(copies ? -1.0 : -Mhat(l));
+        colub.push_back(copies ? 1.0 : Mhat(l));
+        obj.push_back(0.0);
+      }
+    A.setDimensions(static_cast<int>(rlb.size()), static_cast<int>(collb.size()));
+    // Deviation (default, `deflection_copies`): the product is linearised one step earlier,
+    // χ_x k_x w = k_x (χ_x w), with per-site copies ŵ_x of ŵ on x's joints:
+    // |ŵ_{x,l} − ŵ_{J(l)}| ≤ 1 − χ_x, |ŵ_{x,l}| ≤ χ_x (M = λ, i.e. 1 scaled, instead of
+    // λ Σ|k|: the stiffness stays out of the big-M rows; measured much faster in Clp).
+    for (int sidx = 0; sidx < L.N && copies; ++sidx) {
+      if (st->y0[static_cast<std::size_t>(sidx)] < 0) continue;
+      const auto& J = st->ext.site_joints[static_cast<std::size_t>(sidx)];
+      for (int l = 0; l < kModuleDofs; ++l) {
+        const int jw = st->wv(J[static_cast<std::size_t>(l / kJointDofs)], l % kJointDofs);
+        row({{st->y(sidx, l), 1.0}, {jw, -1.0}, {L.chi(sidx), 1.0}}, -kInf, 1.0);
+        row({{st->y(sidx, l), 1.0}, {jw, -1.0}, {L.chi(sidx), -1.0}}, -1.0, kInf);
+        row({{st->y(sidx, l), 1.0}, {L.chi(sidx), -1.0}}, -kInf, 0.0);
+        row({{st->y(sidx, l), 1.0}, {L.chi(sidx), 1.0}}, 0.0, kInf);
+      }
+    }
+    // The brief's form: |ŷ_{x,l} − (k̂_x ŵ)_l| ≤ M̂_l (1 − χ_x),  |ŷ_{x,l}| ≤ M̂_l χ_x.
+    for (int sidx = 0; sidx < L.N && !copies; ++sidx) {
+      if (st->y0[static_cast<std::size_t>(sidx)] < 0) continue;
+      const auto& J = st->ext.site_joints[static_cast<std::size_t>(sidx)];
+      for (int l = 0; l < kModuleDofs; ++l) {
+        std::vector<std::pair<int, double>> t{{st->y(sidx, l), 1.0}};
+        for (int b = 0; b < kModuleDofs; ++b)
+          if (kh(l, b) != 0.0) t.push_back({st->wv(J[static_cast<std::size_t>(b / kJointDofs)], b % kJointDofs), -kh(l, b)});
+        auto up = t, lo = t;
+        up.push_back({L.chi(sidx), Mhat(l)});
+        lo.push_back({L.chi(sidx), -Mhat(l)});
+        row(up, -kInf, Mhat(l));
+        row(lo, -Mhat(l), kInf);
+        row({{st->y(sidx, l), 1.0}, {L.chi(sidx), -Mhat(l)}}, -kInf, 0.0);
+        row({{st->y(sidx, l), 1.0}, {L.chi(sidx), Mhat(l)}}, 0.0, kInf);
+      }
+    }
+    // Σ_{x ∋ d} ŷ_{x,d} = c_d/c_ref, c_d linear in w_{s,k} and χ_s (the hover load).
+    const double cs = 1.0 / st->load_ref;
+    const double share = 1.0 / geometry::kNumVertices;
+    std::vector<std::vector<std::pair<int, double>>> bal(static_cast<std::size_t>(kJointDofs * st->nj));
+    for (int sidx = 0; sidx < L.N; ++sidx) {
+      const auto& J = st->ext.site_joints[static_cast<std::size_t>(sidx)];
+      for (int g = 0; g < geometry::kNumVertices; ++g) {
+        const int j = J[static_cast<std::size_t>(g)];
+        for (int cc = 0; cc < kJointDofs; ++cc) {
+          auto& t = bal[static_cast<std::size_t>(kJointDofs * j + cc)];
+          const int l = kJointDofs * g + cc;
+          if (st->y0[static_cast<std::size_t>(sidx)] >= 0 && !copies) {
+            t.push_back({st->y(sidx, l), 1.0});
+          } else if (st->y0[static_cast<std::size_t>(sidx)] >= 0) {
+            for (int b = 0; b < kModuleDofs; ++b)
+              if (kh(l, b) != 0.0) t.push_back({st->y(sidx, b), kh(l, b)});
+          } else {
+            for (int b = 0; b < kModuleDofs; ++b)
+              if (kh(l, b) != 0.0) t.push_back({st->wv(J[static_cast<std::size_t>(b / kJointDofs)], b % kJointDofs), kh(l, b)});
+          }
+          for (int k = 0; k < L.K; ++k) {
+            const Vector3& eta = st->eta[static_cast<std::size_t>(k)];
+            const double a = cc < 3 ? kth * eta(cc) : kto * st->eps[static_cast<std::size_t>(k)] * eta(cc - 3);
+            t.push_back({L.w(sidx, k), -cs * share * a});
+          }
+          if (cc == 2) t.push_back({L.chi(sidx), cs * share * st->weight});
+        }
+      }
+    }
+    // The 6 balance rows of one joint of the root (always occupied) are left out: at integral points
+    // they are implied by the others and the hover rows (net force and moment of c zero), by the
+    // argument of compliance_solver.hpp (a residual vanishing outside one joint and orthogonal to
+    // the rigid modes vanishes); kept, they make the equality system exactly rank deficient,
+    // which Clp's simplex handles badly (repeated refactorisations, measured).
+    const int pinned = st->ext.site_joints[static_cast<std::size_t>(root)][0];
+    for (std::size_t d = 0; d < bal.size(); ++d)
+      if (static_cast<int>(d) / kJointDofs != pinned) row(bal[d], 0.0, 0.0);
+    // ŵ ∈ range(K) (the min-norm solution, eq. 23's K⁺): ŵ vanishes on the joints of empty sites,
+    // |ŵ_{j,c}| ≤ Σ_{s ∋ j} χ_s, and is orthogonal to the rigid modes (eq. 21) of the occupied
+    // joints, Σ_j s_j = 0 and Σ_j (p_j × s_j + r_j) = 0 (the empty joints add nothing). At an
+    // integral point ŵ is then unique, ŵ = K⁺c/λ, so the LP's ŵ is the exact one and tangent
+    // cuts at fractional points do not chase null-space components.
+    std::vector<std::vector<int>> joint_sites(static_cast<std::size_t>(st->nj));
+    for (int sidx = 0; sidx < L.N; ++sidx)
+      for (int j : st->ext.site_joints[static_cast<std::size_t>(sidx)]) joint_sites[static_cast<std::size_t>(j)].push_back(sidx);
+    for (int j = 0; j < st->nj; ++j) {
+      bool always = false;
+      for (int sidx : joint_sites[static_cast<std::size_t>(j)]) always = always || st->y0[static_cast<std::size_t>(sidx)] < 0;
+      if (always) continue;
+      for (int cc = 0; cc < kJointDofs; ++cc) {
+        std::vector<std::pair<int, double>> up{{st->wv(j, cc), 1.0}}, lo{{st->wv(j, cc), 1.0}};
+        for (int sidx : joint_sites[static_cast<std::size_t>(j)]) {
+          up.push_back({L.chi(sidx), -1.0});
+          lo.push_back({L.chi(sidx), 1.0});
+        }
+        row(up, -kInf, 0.0);
+        row(lo, 0.0, kInf);
+      }
+    }
+    for (int k = 0; k < 3; ++k) {
+      std::vector<std::pair<int, double>> tr, rot;
+      for (int j = 0; j < st->nj; ++j) {
+        const Vector3& p = st->ext.joints_m[static_cast<std::size_t>(j)];
+        tr.push_back({st->wv(j, k), 1.0});
+        // e_k · (p × s) = (e_k × p) · s... written per component: (p × s)_k = p_{k+1} s_{k+2} − p_{k+2} s_{k+1}.
+        const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        rot.push_back({st->wv(j, k2), p(k1)});
+        rot.push_back({st->wv(j, k1), -p(k2)});
+        rot.push_back({st->wv(j, 3 + k), 1.0});
+      }
+      row(tr, 0.0, 0.0);
+      row(rot, 0.0, 0.0);
+    }
+    L.st = st;
+  }
   // Hover with a uniform input ū: w_{s,k} = ū b_{s,k} by big-M, aggregated per site.
   for (int s = 0; s < L.N; ++s) {
     std::vector<std::pair<int, double>> agg{{L.ws(s), -1.0}};
@@ -783,6 +1192,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     for (int k = 0; k < L.K; ++k) solver.setInteger(L.b(s, k));
   for (int j = L.total; j < ncols; ++j) solver.setInteger(j);
   solver.messageHandler()->setLogLevel(0);
+  if (L.st) solver.getModelPtr()->scaling(kStructuralScaling);
 
   // Warm start: place the given configuration in the model (a module at the root, rotated so the
   // symmetry rows hold), fix its binaries, and solve the LP for the continuous variables with
@@ -810,9 +1220,12 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
         lp.setColBounds(col, used ? 1.0 : 0.0, used ? 1.0 : 0.0);
       }
       lp.initialSolve();
+      // Structural constraint at the start's binaries: decided exactly by ‖ŵ*‖ (exact_w).
+      double start_deflection_excess = 0.0;
+      if (L.st && lp.isProvenOptimal()) start_deflection_excess = structural_violation(L, lp.getColSolution());
       ConeCuts at(L, umin, umax, o.cone_violation);
       std::vector<OsiRowCut> kept;
-      for (int round = 0; round < kStartCutRounds && lp.isProvenOptimal(); ++round) {
+      for (int round = 0; round < kStartCutRounds && lp.isProvenOptimal() && start_deflection_excess <= o.deflection_violation; ++round) {
         if (cone_violation(L, lp.getColSolution(), umin, umax) <= o.cone_violation) break;
         OsiCuts cs;
         at.generate_at(lp.getColSolution(), cs);
@@ -825,7 +1238,12 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
         lp.applyRowCuts(static_cast<int>(rows.size()), rows.data());
         lp.resolve();
       }
-      if (!lp.isProvenOptimal()) {
+      if (start_deflection_excess > o.deflection_violation) {
+        std::ostringstream os;
+        os << "start: its hover deflection " << (1.0 + start_deflection_excess) * L.st->lambda
+           << " m exceeds max_hover_deflection " << L.st->lambda << " m";
+        out.start_message = os.str();
+      } else if (!lp.isProvenOptimal()) {
         out.start_message = "start: the model has no point with the start's binaries (" +
                             std::string(lp.isProvenPrimalInfeasible() ? "infeasible" : "LP failed") +
                             "; e.g. a wake row, or force-allocation entries beyond force_big_m)";
@@ -885,8 +1303,10 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   CbcModel model(solver);
   // Cbc checks its time limit between nodes only; a single LP of a large model can run for
   // minutes, so Clp gets the same wall-clock deadline (CoinWallclockTime is absolute).
-  if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver()))
+  if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver())) {
     clp->getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, stop_at - elapsed_s()));
+    if (L.st) clp->getModelPtr()->scaling(kStructuralScaling);
+  }
   model.setLogLevel(0);
   model.messageHandler()->setLogLevel(0);
   model.solver()->messageHandler()->setLogLevel(0);
@@ -978,6 +1398,39 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     out.cone_violation = cone_violation(L, best, umin, umax);
   }
   const bool proven = proven_run;
+  // Structural constraint outside the model: ‖K⁺c‖ of the reported configuration by the
+  // structure library (its own frame) against the model's (J_V, k_D); compared as norms.
+  bool deflection_ok = true;
+  std::string deflection_note;
+  if (L.st && out.found) {
+    std::map<LatticePoint, int> site_index;
+    for (int s2 = 0; s2 < L.N; ++s2) site_index[sites[static_cast<std::size_t>(s2)]] = s2;
+    std::vector<std::optional<ModuleSpec>> placement(static_cast<std::size_t>(L.N));
+    std::vector<int> occupied;
+    double sum_z = 0.0;
+    for (const auto& x : out.best) {
+      const int s2 = site_index.at(x.lattice);
+      placement[static_cast<std::size_t>(s2)] = x;
+      occupied.push_back(s2);
+      sum_z += H[static_cast<std::size_t>(x.rotor)].eta.z();
+    }
+    const double ubar_best = n * params.mass_kg * kGravity / (kth * sum_z);
+    const VectorX v = model_displacement(L.st->ext, occupied, hover_load(L.st->ext, placement, params, ubar_best));
+    out.has_hover_deflection = true;
+    out.model_hover_deflection = v.size() ? v.norm() : std::nan("");
+    out.hover_deflection = uniform_hover_deflection(out.best, params);
+    const double lam = L.st->lambda;
+    if (!std::isfinite(out.hover_deflection) || !std::isfinite(out.model_hover_deflection)) {
+      deflection_ok = false;
+      deflection_note = "; the hover deflection could not be computed (mechanism)";
+    } else if (out.hover_deflection > lam * (1.0 + o.deflection_violation + kDeflectionAgreement)) {
+      deflection_ok = false;
+      deflection_note = "; its hover deflection recomputed by the structure library exceeds max_hover_deflection";
+    } else if (std::abs(out.hover_deflection - out.model_hover_deflection) > kDeflectionAgreement * out.hover_deflection) {
+      deflection_ok = false;
+      deflection_note = "; the model's hover deflection and the structure library's disagree";
+    }
+  }
   if (infeasible_run || (proven && !best)) {
     out.status = SolveStatus::kInfeasible;
     out.message = "the model is infeasible: no configuration satisfies the constraints";
@@ -998,7 +1451,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     out.bound = std::max(out.bound, out.score.value);
     out.gap = out.score.value > 0.0 ? (out.bound - out.score.value) / out.score.value : 0.0;
   }
-  if (proven && out.gap <= o.score.minimax_tolerance + kOptimalAgreement) {
+  if (proven && deflection_ok && out.gap <= o.score.minimax_tolerance + kOptimalAgreement) {
     out.status = SolveStatus::kOptimal;
     out.message = "optimal (Cbc proved the outer approximation's optimum; the exact value agrees)";
   } else if (proven) {
@@ -1008,6 +1461,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     out.status = SolveStatus::kLimit;
     out.message = "time limit reached: best configuration found, gap to the bound reported";
   }
+  out.message += deflection_note;
   return out;
 }
 

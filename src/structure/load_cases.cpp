@@ -12,6 +12,11 @@
 
 namespace dodeca::structure {
 
+namespace {
+/// Share of a module load carried by each of its vertex joints.
+constexpr double kShare = 1.0 / geometry::kNumVertices;
+}  // namespace
+
 const char* to_string(LoadCase c) noexcept {
   switch (c) {
     case LoadCase::kHover: return "hover";
@@ -27,6 +32,28 @@ std::string BucklingOptions::validate() const {
     return os.str();
   }
   return {};
+}
+
+VectorX module_joint_loads(const Configuration& config, const Frame& frame, const VectorX& u) {
+  const int n = config.size();
+  if (static_cast<int>(frame.module_joints.size()) != n)
+    throw InputError("load case: the frame has " + std::to_string(frame.module_joints.size()) +
+                     " modules, the configuration " + std::to_string(n));
+  if (u.size() != n)
+    throw InputError("load case: u has " + std::to_string(u.size()) + " entries, the configuration " +
+                     std::to_string(n) + " modules");
+  const ModuleParams& mp = config.params();
+  const double k_th = mp.thrust_coefficient_n, k_to = mp.torque_coefficient_nm;
+  VectorX P = VectorX::Zero(6 * frame.num_joints());
+  for (int i = 0; i < n; ++i) {
+    const Vector3 f = k_th * u(i) * config.rotor(i) - mp.mass_kg * kGravity * Vector3::UnitZ();
+    const Vector3 t = k_to * config.spin(i) * u(i) * config.rotor(i);
+    for (int j : frame.module_joints[static_cast<std::size_t>(i)]) {
+      P.segment<3>(6 * j) += kShare * f;
+      P.segment<3>(6 * j + 3) += kShare * t;
+    }
+  }
+  return P;
 }
 
 LoadCaseResult evaluate_load_case(const Configuration& config, const FrameAnalysis& fa, LoadCase which,
@@ -59,19 +86,10 @@ LoadCaseResult evaluate_load_case(const Configuration& config, const FrameAnalys
   }
   // Joint loads (module loads in 20 equal shares) and lumped masses.
   const int nj = frame.num_joints();
-  VectorX P = VectorX::Zero(6 * nj);
+  const VectorX P = module_joint_loads(config, frame, r.control_input);
   VectorX mass = VectorX::Zero(nj);
-  constexpr double kShare = 1.0 / geometry::kNumVertices;
-  for (int i = 0; i < n; ++i) {
-    const double u = r.control_input(i);
-    const Vector3 f = k_th * u * config.rotor(i) - mp.mass_kg * kGravity * Vector3::UnitZ();
-    const Vector3 t = k_to * config.spin(i) * u * config.rotor(i);
-    for (int j : frame.module_joints[static_cast<std::size_t>(i)]) {
-      P.segment<3>(6 * j) += kShare * f;
-      P.segment<3>(6 * j + 3) += kShare * t;
-      mass(j) += kShare * mp.mass_kg;
-    }
-  }
+  for (int i = 0; i < n; ++i)
+    for (int j : frame.module_joints[static_cast<std::size_t>(i)]) mass(j) += kShare * mp.mass_kg;
   // Inertia relief with raw rigid modes Φ about the joint centroid.
   Vector3 c = Vector3::Zero();
   for (int j = 0; j < nj; ++j) c += joint_m(frame, j);

@@ -3,15 +3,23 @@
 
 #include <gtest/gtest.h>
 
-#include <utility>
-
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
 #include <set>
+#include <utility>
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip.hpp"
+#include "dodeca/structure/indicators.hpp"
+#include "dodeca/structure/load_cases.hpp"
+#include "dodeca/tolerances.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -242,6 +250,212 @@ TEST(Mip, InfeasibleAndBadOptions) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "--method mip: objective 'sigma1' is not in the mixed-integer model (only torque, Program V.1); use --method search");
   }
+}
+
+// ---- Structural constraint, eqs. (40)-(44) ----
+
+/// Eigenvalues of a symmetric matrix, ascending.
+VectorX eigenvalues(const MatrixX& K) { return Eigen::SelfAdjointEigenSolver<MatrixX>(K, Eigen::EigenvaluesOnly).eigenvalues(); }
+
+TEST(MipStructure, ExtendedJointListStiffnessAndHoverLoadMatchTheStructureLibrary) {
+  // The ring-of-six optimum (tilted rotors, uniform hover input): placed in the 7-site hexagon's
+  // extended joint list J_V, Σ_x k_x restricted to the occupied joints has the spectrum of the
+  // structure library's K of the configuration (same frame up to joint permutation), the hover
+  // load c is self-equilibrated, has the norm of module_joint_loads' P, and ‖K⁺c‖ by a dense SVD
+  // pseudo-inverse on J_V equals uniform_hover_deflection (sparse Cholesky on the library frame).
+  const auto [e, m] = ring_of_six(true, 20);
+  const EnumerationResult en = enumerate(e);
+  ASSERT_TRUE(en.found);
+  const ModuleParams params;
+  // Sites: the ring plus an unoccupied extra site (so J_V has joints outside the configuration).
+  std::vector<LatticePoint> sites = *m.sites;
+  sites.push_back({1, 0, -1});
+  const ExtendedJointList ext = extended_joint_list(sites, params);
+  std::vector<std::optional<ModuleSpec>> placement(sites.size());
+  std::vector<int> occupied;
+  double sum_z = 0.0;
+  for (const auto& x : en.best) {
+    const auto s = static_cast<std::size_t>(std::find(sites.begin(), sites.end(), x.lattice) - sites.begin());
+    ASSERT_LT(s, sites.size());
+    placement[s] = x;
+    occupied.push_back(static_cast<int>(s));
+    sum_z += geometry::rotor_directions()[static_cast<std::size_t>(x.rotor)].eta.z();
+  }
+  const double ubar = 6 * params.mass_kg * kGravity / (params.thrust_coefficient_n * sum_z);
+  const MatrixX K = MatrixX(placed_stiffness(ext, occupied));
+  const VectorX c = hover_load(ext, placement, params, ubar);
+  // Occupied joints of J_V.
+  std::vector<int> used;
+  for (int s : occupied)
+    for (int j : ext.site_joints[static_cast<std::size_t>(s)]) used.push_back(j);
+  std::sort(used.begin(), used.end());
+  used.erase(std::unique(used.begin(), used.end()), used.end());
+  const Configuration config = Configuration::create("ring", en.best, params);
+  const auto fa = structure::make_frame_analysis(config);
+  ASSERT_TRUE(fa->ok());
+  ASSERT_EQ(static_cast<int>(used.size()), fa->num_joints());
+  const auto nu = static_cast<Eigen::Index>(6 * used.size());
+  MatrixX Ku(nu, nu);
+  VectorX cu(nu);
+  for (std::size_t a = 0; a < used.size(); ++a) {
+    cu.segment<6>(static_cast<Eigen::Index>(6 * a)) = c.segment<6>(6 * used[a]);
+    for (std::size_t b = 0; b < used.size(); ++b)
+      Ku.block<6, 6>(static_cast<Eigen::Index>(6 * a), static_cast<Eigen::Index>(6 * b)) = K.block<6, 6>(6 * used[a], 6 * used[b]);
+  }
+  // K vanishes outside the occupied joints, c too.
+  EXPECT_NEAR(K.squaredNorm(), Ku.squaredNorm(), 1e-12 * K.squaredNorm());
+  EXPECT_NEAR(c.squaredNorm(), cu.squaredNorm(), 1e-12 * c.squaredNorm());
+  const VectorX ev = eigenvalues(Ku), ev_lib = eigenvalues(MatrixX(fa->stiffness()));
+  EXPECT_LE((ev - ev_lib).cwiseAbs().maxCoeff(), 1e-9 * ev_lib.cwiseAbs().maxCoeff());
+  // Equilibrium of c (net force and net moment about the origin, metres).
+  Vector3 force = Vector3::Zero(), moment = Vector3::Zero();
+  for (std::size_t j = 0; j < ext.joints_m.size(); ++j) {
+    const Vector3 f = c.segment<3>(static_cast<Eigen::Index>(6 * j));
+    force += f;
+    moment += ext.joints_m[j].cross(f) + c.segment<3>(static_cast<Eigen::Index>(6 * j + 3));
+  }
+  const double scale = params.mass_kg * kGravity;
+  EXPECT_LT(force.norm(), 1e-9 * scale);
+  EXPECT_LT(moment.norm(), 1e-9 * scale * params.inradius_m);
+  EXPECT_GT(c.norm(), 0.1 * scale);  // not trivially zero: tilted rotors load the frame
+  // Same load as the structure library's (up to permutation).
+  const VectorX P = structure::module_joint_loads(config, fa->frame(), VectorX::Constant(6, ubar));
+  EXPECT_NEAR(c.norm(), P.norm(), 1e-12 * P.norm());
+  // ‖K⁺c‖ by a dense pseudo-inverse (SVD, rank threshold tol::kRankRelative) on J_V.
+  Eigen::BDCSVD<MatrixX> svd(Ku, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  svd.setThreshold(tol::kRankRelative);
+  EXPECT_EQ(svd.rank(), nu - 6);  // free-floating: null(K) = the 6 rigid modes
+  const double dense = svd.solve(cu).norm();
+  const double lib = uniform_hover_deflection(en.best, params);
+  std::printf("ring optimum: hover deflection %.6e m (dense on J_V %.6e), |c| %.4g N, joints %zu of %zu\n", lib, dense,
+              c.norm(), used.size(), ext.joints_m.size());
+  EXPECT_NEAR(dense, lib, 1e-8 * lib);
+}
+
+/// Every feasible configuration (uniform hover input) with the given fixed positions, rotors among
+/// `rotors`, all spins: its exact value and hover deflection by the structure library.
+struct Candidate {
+  double value;
+  double deflection;
+};
+std::vector<Candidate> fixed_position_candidates(const std::vector<LatticePoint>& pos, const std::vector<int>& rotors,
+                                                 const Constraints& k) {
+  std::vector<Candidate> all;
+  const auto n = pos.size();
+  long long combos = 1;
+  for (std::size_t i = 0; i < n; ++i) combos *= static_cast<long long>(2 * rotors.size());
+  for (long long code = 0; code < combos; ++code) {
+    std::vector<ModuleSpec> mods;
+    long long c = code;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto opt = static_cast<std::size_t>(c % static_cast<long long>(2 * rotors.size()));
+      c /= static_cast<long long>(2 * rotors.size());
+      mods.push_back({pos[i], rotors[opt / 2], opt % 2 ? Spin::kCCW : Spin::kCW});
+    }
+    const Score sc = score(mods, ModuleParams{}, Objective::kTorque, k);
+    if (sc.feasible) all.push_back({sc.value, uniform_hover_deflection(mods, ModuleParams{})});
+  }
+  return all;
+}
+
+TEST(MipStructure, RingOfSixMatchesEnumerationWithTheDeflectionBound) {
+  // The restricted n = 6 case (hexarotor ring, the three 41.8° rotors, 6DOF, uniform hover): the
+  // positions are fixed, so K is too, but the hover load depends on rotors and spins. λ is put
+  // halfway between the least deflection of the unconstrained optima and the next smaller one:
+  // the MIP's optimum must be the best enumerated configuration with ‖K⁺c‖ ≤ λ.
+  auto [e, m] = ring_of_six(true, 60);
+  const std::vector<Candidate> all = fixed_position_candidates(*m.sites, e.constraints.allowed_rotors, e.constraints);
+  ASSERT_FALSE(all.empty());
+  double best = 0.0;
+  for (const auto& c : all) best = std::max(best, c.value);
+  double d_opt = std::numeric_limits<double>::infinity(), d_min = d_opt;
+  for (const auto& c : all) {
+    d_min = std::min(d_min, c.deflection);
+    if (c.value >= best * (1.0 - kSameOptimum)) d_opt = std::min(d_opt, c.deflection);
+  }
+  double d_below = 0.0;
+  for (const auto& c : all)
+    if (c.deflection < d_opt * (1.0 - 1e-3)) d_below = std::max(d_below, c.deflection);
+  ASSERT_GT(d_below, 0.0) << "the unconstrained optimum is the stiffest configuration";
+  const double lambda = 0.5 * (d_below + d_opt);
+  double best_ok = 0.0;
+  for (const auto& c : all)
+    if (c.deflection <= lambda) best_ok = std::max(best_ok, c.value);
+  std::printf("%zu feasible; optimum %.6g (deflection %.6e m); lambda %.6e: best %.6g; least deflection %.6e\n",
+              all.size(), best, d_opt, lambda, best_ok, d_min);
+  m.max_hover_deflection = lambda;
+  const MipResult r = solve_mip(m);
+  std::printf("mip %s %.6g bound %.6g nodes %lld cuts %d rows %d cols %d %.2f s; deflection %.8e (model %.8e) %s\n",
+              to_string(r.status), r.score.value, r.bound, r.nodes, r.cuts_added, r.rows, r.columns, r.seconds,
+              r.hover_deflection, r.model_hover_deflection, r.message.c_str());
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_EQ(r.status, SolveStatus::kOptimal) << r.message;
+  EXPECT_NEAR(r.score.value, best_ok, kSameOptimum * best_ok);
+  EXPECT_LT(best_ok, best * (1.0 - kSameOptimum));  // the constraint is active
+  ASSERT_TRUE(r.has_hover_deflection);
+  EXPECT_LE(r.hover_deflection, lambda * (1.0 + 1e-6));
+  EXPECT_NEAR(r.model_hover_deflection, r.hover_deflection, 1e-6 * r.hover_deflection);
+  EXPECT_NEAR(r.hover_deflection, uniform_hover_deflection(r.best, ModuleParams{}), 1e-12 * r.hover_deflection);
+}
+
+TEST(MipStructure, RhombusBelowEveryDeflectionIsInfeasible) {
+  // The 4-module rhombus, 4DOF, vertical rotors (only spins vary): with λ below the least hover
+  // deflection of every feasible configuration the model is infeasible; with λ just above it
+  // the MIP proves the optimum, whose deflection is that least one.
+  const Configuration quad = builtin("quadrotor");
+  std::vector<LatticePoint> pos;
+  for (const auto& x : quad.modules()) pos.push_back(x.lattice);
+  Constraints k;
+  k.dof = 4;
+  k.hover = HoverMode::kUniform;
+  k.allowed_rotors = {geometry::up_direction()};
+  const std::vector<Candidate> all = fixed_position_candidates(pos, k.allowed_rotors, k);
+  ASSERT_FALSE(all.empty());
+  double d_min = std::numeric_limits<double>::infinity(), v_stiff = 0.0;
+  for (const auto& c : all)
+    if (c.deflection < d_min * (1.0 - 1e-9) || (c.deflection <= d_min * (1.0 + 1e-9) && c.value > v_stiff)) {
+      d_min = std::min(d_min, c.deflection);
+      v_stiff = c.value;
+    }
+  MipOptions m;
+  m.modules = 4;
+  m.sites = pos;
+  m.fixed_positions = true;
+  m.constraints = k;
+  m.time_limit = 30;
+  m.max_hover_deflection = 0.5 * d_min;
+  const MipResult none = solve_mip(m);
+  std::printf("%zu feasible, least deflection %.6e m; lambda %.3e: %s %.2f s nodes %lld rows %d cols %d\n", all.size(),
+              d_min, m.max_hover_deflection, to_string(none.status), none.seconds, none.nodes, none.rows, none.columns);
+  EXPECT_EQ(none.status, SolveStatus::kInfeasible) << none.message;
+  EXPECT_FALSE(none.found);
+  m.max_hover_deflection = d_min * (1.0 + 1e-3);
+  const MipResult r = solve_mip(m);
+  std::printf("lambda %.6e: %s %.6g %.2f s nodes %lld deflection %.8e model %.8e\n", m.max_hover_deflection,
+              to_string(r.status), r.score.value, r.seconds, r.nodes, r.hover_deflection, r.model_hover_deflection);
+  ASSERT_TRUE(r.found) << r.message;
+  EXPECT_EQ(r.status, SolveStatus::kOptimal) << r.message;
+  EXPECT_NEAR(r.hover_deflection, d_min, 1e-9 * d_min);
+  EXPECT_NEAR(r.model_hover_deflection, r.hover_deflection, 1e-6 * r.hover_deflection);
+  EXPECT_NEAR(r.score.value, v_stiff, kSameOptimum * v_stiff);
+}
+
+TEST(MipStructure, BadDeflectionBound) {
+  MipOptions m;
+  m.modules = 4;
+  m.constraints.dof = 4;
+  for (double bad : {-1e-3, std::nan("")}) {
+    m.max_hover_deflection = bad;
+    try {
+      (void)solve_mip(m);
+      ADD_FAILURE() << "expected InputError for " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("max_hover_deflection: must be finite and >= 0 (metres, 0 = off), got ", 0), 0u)
+          << e.what();
+    }
+  }
+  m.max_hover_deflection = -0.5;
+  EXPECT_EQ(m.validate(), "max_hover_deflection: must be finite and >= 0 (metres, 0 = off), got -0.5");
 }
 
 }  // namespace

@@ -27,6 +27,8 @@
 /// Restrictions (stated in docs/optimize.md): the torque objective only; u^h uniform; DOF 6 (H = I) or 4 (H the projector on f_z and torques, which
 /// forces vertical rotors); force allocation entries bounded by `force_big_m`.
 
+#include <Eigen/SparseCore>
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -73,6 +75,20 @@ struct MipOptions {
   /// extended by the start's, see solve_mip).
   bool start_must_fit = false;
   bool symmetry_breaking = true;
+  /// λ of the structural constraint eqs. (40)–(44), metres: ‖K⁺c‖₂ ≤ λ with K the stiffness of
+  /// the placed modules (eq. 42) and c their hover load at u^h = ū 1 (the loads of
+  /// structure::module_joint_loads). 0 = off (default). Formulated as K w = c, ‖w‖₂ ≤ λ (eqs.
+  /// 43–44) with big-M products χ_x k_x w and tangent cuts for the cone (docs/optimize.md).
+  double max_hover_deflection = 0.0;
+  /// Cut generator, structural cone ‖ŵ‖ ≤ 1 (ŵ = w/λ): cut at integral points when the exact
+  /// ‖K⁺c‖/λ exceeds 1 by more than this, at fractional ones when the LP's ‖ŵ‖ exceeds 1 by more
+  /// than `fractional_deflection_violation`.
+  double deflection_violation = 1e-7;
+  double fractional_deflection_violation = 1e-3;
+  /// Linearise χ_x (k_x w) as k_x (χ_x w) with per-site copies of w on x's joints (big-M λ)
+  /// instead of products y_{x,d} = χ_x (k_x w)_d with big-M λ Σ_j |k_x[d, j]| (the stiffness then
+  /// sits in the big-M rows; much slower in Clp, measured in docs/optimize.md). Same integer points.
+  bool deflection_copies = true;
   [[nodiscard]] std::string validate() const;
 };
 
@@ -98,7 +114,44 @@ struct MipResult {
   double start_model_value = 0.0;   ///< its model value r
   std::string start_message;        ///< how the start was placed, or why it was skipped
   int rejected = 0;  ///< candidate incumbents Cbc proposed outside a cone (killed, cut off globally)
+  /// With `max_hover_deflection` > 0 and a configuration found: ‖K⁺c‖₂ (m) of `best` recomputed
+  /// by the structure library on its own frame (build_frame, CompliancePseudoInverse, c =
+  /// module_joint_loads at u = ū 1), and the model's value (its extended joint list J_V and
+  /// module stiffness k_x, eqs. 41–42). Compared as norms (the joint orderings differ).
+  bool has_hover_deflection = false;
+  double hover_deflection = 0.0;
+  double model_hover_deflection = 0.0;
 };
+
+/// The model's structural data (eqs. 41–42): the extended joint list J_V of a site set (module
+/// vertices x + g, g ∈ V^D, coincident ones merged, numbered in order of first appearance, sites
+/// in the given order) and the stiffness k_D of one module's 30 members on its 20 vertex joints
+/// (120 × 120, DOFs 6g .. 6g+5 = [s; r] as in structure/stiffness.hpp). k_x is k_D on the joints
+/// of site x: member stiffness depends only on the member vector, so every site has the same k_D.
+struct ExtendedJointList {
+  std::vector<Vector3> joints_m;                  ///< J_V in metres (uncentred body frame)
+  std::vector<std::array<int, 20>> site_joints;   ///< joint index of vertex g of site s
+  MatrixX module_stiffness;                       ///< k_D (N/m, N/rad, N m/rad)
+};
+
+/// J_V and k_D of `sites` (frame in metres: inradius units × params.inradius_m, the tube section
+/// of params.tube, as structure::build_frame and structure::tube_section).
+[[nodiscard]] ExtendedJointList extended_joint_list(const std::vector<LatticePoint>& sites, const ModuleParams& params);
+
+/// Σ_x χ_x k_x over the occupied sites (eq. 42) on J_V (6 |J_V| square, both triangles).
+[[nodiscard]] Eigen::SparseMatrix<double> placed_stiffness(const ExtendedJointList& ext,
+                                                           const std::vector<int>& occupied_sites);
+
+/// The hover load c ∈ R^{6|J_V|} of a placement at the uniform input ū: module at site s (rotor
+/// η, spin ε) puts (k_th ū η − m g e_z)/20 and k_to ε ū η/20 on each of its 20 vertex joints.
+/// `placement[s]` is the module at site s or std::nullopt.
+[[nodiscard]] VectorX hover_load(const ExtendedJointList& ext, const std::vector<std::optional<ModuleSpec>>& placement,
+                                 const ModuleParams& params, double ubar);
+
+/// ‖K⁺c‖₂ (m) of a configuration by the structure library (its own frame, c the module loads at
+/// the uniform hover input u = ū 1, ū = n m g / (k_th Σ η_z)). NaN if the frame is a mechanism or
+/// Σ η_z ≤ 0.
+[[nodiscard]] double uniform_hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params);
 
 /// The site set G_k of Definition V.2 (lattice points within k hops of the origin).
 [[nodiscard]] std::vector<LatticePoint> graph_sites(int k);

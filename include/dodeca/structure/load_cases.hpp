@@ -49,6 +49,13 @@ struct LoadCaseResult {
   int critical_member = -1;
 };
 
+/// Joint loads P (6n^jt, N and N m) of the module loads at control inputs u (one per module):
+/// module i's thrust k_th u_i η_i, drag torque k_to ε_i u_i η_i (Fact II.6) and weight −m g e_z,
+/// each applied to its 20 vertex joints in 20 equal shares (see the file comment). `frame` must
+/// be the frame of `config` (build_frame). No inertia relief: P is balanced only if u hovers.
+/// @throws InputError if the frame's module count or u's size differs from the configuration's.
+[[nodiscard]] VectorX module_joint_loads(const Configuration& config, const Frame& frame, const VectorX& u);
+
 /// Evaluates a load case on the frame of `config` (fa must be its frame). @throws InputError if
 /// fa does not belong to config (joint count), or fa is a mechanism (std::logic_error).
 [[nodiscard]] LoadCaseResult evaluate_load_case(const Configuration& config, const FrameAnalysis& fa, LoadCase which,
