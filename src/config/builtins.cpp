@@ -90,14 +90,15 @@ std::vector<ModuleSpec> array_4x4() {
 std::vector<ModuleSpec> omni_12() {
   // Program V.1 (Section V.G): the best 12-module 6DOF configuration found for the largest
   // torque ball around hover (Program III.3 with Q = S_torque, u^h = M_tt⁺ t^h) under the wake
-  // exclusion of eq. (38): 65.64 N m, by `dodeca optimize --modules 12 --dof 6 --objective
-  // torque` with its defaults (annealing search, seed 1, 2 threads, 5 s; optimality not proven,
-  // docs/optimize.md). Three layers, arms of tilted rotors whose tangential thrust at long radii
-  // gives yaw and vertical rotors for roll and pitch. Same as examples/omni-12-optimized.json.
+  // exclusion of eq. (38): 67.98 N m, by `dodeca optimize --modules 12 --dof 6 --objective
+  // torque --seed 4` with its other defaults (annealing search, 2 threads, 8 s; optimality not
+  // proven, docs/optimize.md). Two layers, a long bent arm of tilted rotors whose tangential
+  // thrust at long radii gives yaw, and vertical rotors for roll and pitch. Same as
+  // examples/omni-12-optimized.json.
   return {
-      {{0, 0, 0}, 9, CW},   {{-2, 5, -3}, 0, CW}, {{-5, 0, 3}, 9, CW},  {{-1, 1, 0}, 0, CW},
-      {{-3, 1, 2}, 2, CW},  {{-2, 4, -2}, 13, CW}, {{2, -1, 1}, 8, CW}, {{-2, 1, 1}, 2, CW},
-      {{1, 0, 1}, 1, CW},   {{-4, 0, 2}, 8, CCW}, {{-1, 2, -1}, 4, CW}, {{-1, 3, -2}, 8, CW},
+      {{0, 0, 0}, 0, CCW},   {{0, 1, -1}, 8, CCW},  {{-3, 3, 0}, 2, CCW},   {{-2, 4, -2}, 4, CCW},
+      {{-4, 4, 2}, 2, CW},   {{-4, 3, 1}, 9, CW},   {{-2, 5, -3}, 10, CW},  {{-1, 5, -4}, 15, CW},
+      {{-1, 6, -5}, 10, CCW}, {{-5, 4, 3}, 0, CCW}, {{-2, 3, -1}, 0, CCW},  {{-1, 2, -1}, 1, CW},
   };
 }
 
@@ -115,7 +116,7 @@ const std::vector<Builtin>& table() {
       {{"tetra-deca", "6 + 3 + 1 tetrahedron, 3 layers"}, tetra_deca},
       {{"tetra-hexadeca", "four tetra-quads at the corners of a double-size tetrahedron, 4 layers"}, tetra_hexadeca},
       {{"array-4x4", "4x4 rhombus in one layer"}, array_4x4},
-      {{"omni-12", "6DOF 12-module, 3 layers: the best Program V.1 configuration found (largest torque ball, wake-free)"},
+      {{"omni-12", "6DOF 12-module, 2 layers: the best Program V.1 configuration found (largest torque ball, wake-free)"},
        omni_12},
   };
   return t;

@@ -19,7 +19,7 @@ TEST(CliInfo, DoneWhenTableOfIssue) {
   };
   for (const Row& r : {Row{"quadrotor", 4, 1}, Row{"hexarotor", 4, 1}, Row{"hexarotor-6dof", 6, 1},
                        Row{"tetra-quad", 4, 2}, Row{"tetra-deca", 4, 3}, Row{"tetra-hexadeca", 4, 4},
-                       Row{"array-4x4", 4, 1}, Row{"omni-12", 6, 3}}) {
+                       Row{"array-4x4", 4, 1}, Row{"omni-12", 6, 2}}) {
     const auto res = run_cli(std::string("info ") + r.name + " --json");
     ASSERT_EQ(res.exit_code, 0) << r.name << ": " << res.err;
     const auto j = nlohmann::json::parse(res.out);

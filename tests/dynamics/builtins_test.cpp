@@ -27,7 +27,7 @@ TEST_P(Builtins, MatchDescription) {
   EXPECT_TRUE(hover_feasibility(c).feasible);
   // Balanced spins (equal CW and CCW, or as close as n allows) where yaw comes from drag alone:
   // the under-actuated built-ins. A 6DOF vehicle balances drag through its allocation, and the
-  // optimised omni-12 (Program V.1) chose 11 CW / 1 CCW.
+  // optimised omni-12 (Program V.1) chose 5 CW / 7 CCW.
   int sum = 0;
   for (int i = 0; i < c.size(); ++i) sum += static_cast<int>(c.spin(i));
   if (e.dof < 6) {
@@ -50,7 +50,7 @@ INSTANTIATE_TEST_SUITE_P(DesignTable, Builtins,
                                            BuiltinExpectation{"tetra-deca", 10, 3, 4},
                                            BuiltinExpectation{"tetra-hexadeca", 16, 4, 4},
                                            BuiltinExpectation{"array-4x4", 16, 1, 4},
-                                           BuiltinExpectation{"omni-12", 12, 3, 6}),
+                                           BuiltinExpectation{"omni-12", 12, 2, 6}),
                          [](const auto& info) {
                            std::string s = info.param.name;
                            for (auto& ch : s)
