@@ -13,6 +13,7 @@
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
+#include "dodeca/optimize/mip.hpp"
 
 namespace {
 
@@ -114,6 +115,37 @@ TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   // ctest runs other solvers beside it) is not interruptible, every LP after it gets the
   // deadline. A hang would take minutes; the slack only absorbs machine load.
   EXPECT_LT(wall, 3.0 + kNoHangSlackSeconds);
+}
+
+TEST(OptimizeCli, MipMaxHoverDeflection) {
+  // The structural constraint of eqs. (40)-(44): 4 modules, 4DOF, λ = 1 mm. The warm start (the
+  // rhombus, 0.35 mm) is placed and kept; the JSON carries the deflection recomputed by the
+  // structure library, which equals an independent recomputation from the written file and is
+  // within λ, and the model's own value agrees.
+  const auto out = std::filesystem::temp_directory_path() / "dodeca_opt_deflection.json";
+  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection 1e-3 --time-limit 8 "
+                         "--warm-start 2 --json --quiet -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("hover_deflection_m")) << r.out;
+  const double d = j["hover_deflection_m"].get<double>();
+  EXPECT_LE(d, 1e-3 * (1.0 + 1e-6));
+  EXPECT_NEAR(j["model_hover_deflection_m"].get<double>(), d, 1e-6 * d);
+  EXPECT_TRUE(j["warm_start"]["used"].get<bool>()) << j["warm_start"].dump();
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  const dodeca::Configuration c = dodeca::load_config_file(out.string());
+  EXPECT_NEAR(dodeca::optimize::uniform_hover_deflection(c.modules(), c.params()), d, 1e-9 * d);
+  std::filesystem::remove(out);
+  // Bad input: only --method mip models it; negative values are refused.
+  auto b = run_cli("optimize --modules 4 --dof 4 --method search --max-hover-deflection 1e-3");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("--max-hover-deflection: the structural constraint (eqs. 40-44) is supported by --method mip only"),
+            std::string::npos)
+      << b.err;
+  b = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection -1");
+  EXPECT_EQ(b.exit_code, 2);
+  EXPECT_NE(b.err.find("--max-hover-deflection: must be finite and >= 0 metres (0: off), got -1"), std::string::npos)
+      << b.err;
 }
 
 TEST(OptimizeCli, InfeasibleRequestsExitThree) {

@@ -40,6 +40,7 @@ struct OptimizeCli {
   double s = 1.0;
   int graph_radius = 1;
   double warm_start = -1.0;  ///< seconds of search before the MIP (−1: kWarmStartShare of the limit)
+  double max_hover_deflection = 0.0;  ///< λ of eqs. (40)–(44), metres (0: off; MIP only)
   std::string output;
   bool json = false;
   bool quiet = false;
@@ -105,6 +106,10 @@ void run(const OptimizeCli& o, ExitCode* code) {
   const optimize::Objective objective = optimize::objective_from_string(o.objective);
   if (o.method != "search" && o.method != "mip")
     throw InputError("--method: expected mip or search, got '" + o.method + "'");
+  if (!(std::isfinite(o.max_hover_deflection) && o.max_hover_deflection >= 0.0))
+    throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " + plain(o.max_hover_deflection));
+  if (o.max_hover_deflection > 0.0 && o.method != "mip")
+    throw InputError("--max-hover-deflection: the structural constraint (eqs. 40-44) is supported by --method mip only");
   if (o.modules < 1 || o.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(o.modules));
   if (!(o.time_limit > 0.0) || !std::isfinite(o.time_limit))
     throw InputError("--time-limit: must be finite and > 0, got " + std::to_string(o.time_limit));
@@ -121,6 +126,7 @@ void run(const OptimizeCli& o, ExitCode* code) {
   std::vector<ModuleSpec> best;
   optimize::Score sc;
   double bound = std::nan(""), gap = std::nan(""), seconds = 0.0;
+  double hover_deflection = std::nan("");  ///< recomputed ‖K⁺c‖ (m), with --max-hover-deflection
   nlohmann::json extra = nlohmann::json::object();
   // The search's options from the command line (the MIP's warm start changes hover and limit).
   auto search_options = [&](const optimize::Constraints& constraints, double time_limit) {
@@ -160,6 +166,7 @@ void run(const OptimizeCli& o, ExitCode* code) {
     mo.time_limit = o.time_limit;
     mo.threads = o.threads;
     mo.graph_radius = o.graph_radius;
+    mo.max_hover_deflection = o.max_hover_deflection;
     if (std::string w = mo.validate(); !w.empty()) throw InputError(w);
     if (!std::isfinite(o.warm_start) || (o.warm_start < 0.0 && o.warm_start != -1.0))
       throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(o.warm_start));
@@ -215,6 +222,13 @@ void run(const OptimizeCli& o, ExitCode* code) {
     extra["cone_cuts"] = r.cuts_added;
     extra["model_value"] = num(r.model_value);
     extra["hover_input"] = "uniform";
+    if (r.has_hover_deflection) {
+      // ‖K⁺c‖₂ of eqs. (43)–(44) recomputed by the structure library on the result's own frame.
+      extra["hover_deflection_m"] = num(r.hover_deflection);
+      extra["model_hover_deflection_m"] = num(r.model_hover_deflection);
+      extra["max_hover_deflection_m"] = o.max_hover_deflection;
+      hover_deflection = r.hover_deflection;
+    }
     if (status == SolveStatus::kInfeasible) throw InfeasibleError("optimize --method mip: " + r.message);
   }
   if (best.empty()) throw SolverError("optimize: " + message);
@@ -257,6 +271,10 @@ void run(const OptimizeCli& o, ExitCode* code) {
                std::isfinite(gap) ? fmt(100.0 * gap, 3) + "%" : "-", fmt(seconds, 2), fmt(v.value, 6),
                agrees ? "yes" : "NO"});
     std::cout << t.str() << "\n";
+    if (o.max_hover_deflection > 0.0)
+      std::cout << "hover deflection ||K+ c||_2 (structure library): "
+                << (std::isfinite(hover_deflection) ? plain(hover_deflection) + " m" : std::string("-"))
+                << " (limit " << plain(o.max_hover_deflection) << " m)\n\n";
     Table m({"#", "lattice", "rotor", "tilt_deg", "spin"});
     for (int i = 0; i < c.size(); ++i) {
       const auto& s = c.modules()[static_cast<std::size_t>(i)];
@@ -305,6 +323,10 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--warm-start", o->warm_start,
                   "MIP: seconds of the search (uniform hover input, same constraints) run first; its best is "
                   "Cbc's first incumbent; counted in --time-limit (default 25% of it, 0: off)");
+  cmd->add_option("--max-hover-deflection", o->max_hover_deflection,
+                  "MIP only: structural constraint of eqs. (40)-(44), ||K+ c||_2 <= M metres with K the frame "
+                  "stiffness and c the hover load at the uniform hover input (module loads on the 20 vertex joints); "
+                  "the result's deflection is recomputed by the structure library (default 0: off)");
   cmd->add_option("-o,--output", o->output, "write the best configuration (configuration file format)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
