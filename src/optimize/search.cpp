@@ -76,16 +76,9 @@ struct Move {
 /// of i once j is removed; or the rest, whichever is smaller) moves by one lattice offset with
 /// its rotors and spins. An arm of a tree-like vehicle gets longer, shorter or turns in one step,
 /// keeping the rotor pattern that made it good; single-module relocations would have to pass
-/// through many poor intermediate states for the same change. False if the shifted part
-/// overlaps the rest or the result is disconnected.
-bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
+/// through many poor intermediate states for the same change.
+std::vector<char> branch_of(const std::vector<ModuleSpec>& c, std::size_t i, std::size_t j) {
   const std::size_t n = c.size();
-  const std::size_t i = rng.below(n);
-  std::vector<std::size_t> nb;
-  for (std::size_t k = 0; k < n; ++k)
-    if (k != i && geometry::are_neighbours(c[i].lattice, c[k].lattice)) nb.push_back(k);
-  if (nb.empty()) return false;
-  const std::size_t j = nb[rng.below(nb.size())];
   std::vector<char> moved(n, 0);
   std::vector<std::size_t> stack{i};
   moved[i] = 1;
@@ -102,14 +95,18 @@ bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
   }
   if (2 * count > n)  // the complement is the same change up to a translation of the whole
     for (auto& f : moved) f = !f;
+  return moved;
+}
+
+/// The modules of `moved` shifted by d; false if they overlap the rest or the result is
+/// disconnected.
+bool shift(std::vector<ModuleSpec>& c, const std::vector<char>& moved, const LatticePoint& d) {
   std::set<LatticePoint> rest;
-  for (std::size_t k = 0; k < n; ++k)
+  for (std::size_t k = 0; k < c.size(); ++k)
     if (!moved[k]) rest.insert(c[k].lattice);
-  const auto& offsets = geometry::neighbour_offsets();
-  const LatticePoint d = offsets[rng.below(offsets.size())];
   std::vector<LatticePoint> pts;
-  pts.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
+  pts.reserve(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
     if (moved[k]) {
       c[k].lattice = geometry::operator+(c[k].lattice, d);
       if (rest.count(c[k].lattice)) return false;
@@ -117,6 +114,24 @@ bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
     pts.push_back(c[k].lattice);
   }
   return is_connected(pts);
+}
+
+/// Neighbours of module i in the vehicle (ascending).
+std::vector<std::size_t> neighbours_of(const std::vector<ModuleSpec>& c, std::size_t i) {
+  std::vector<std::size_t> nb;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (k != i && geometry::are_neighbours(c[i].lattice, c[k].lattice)) nb.push_back(k);
+  return nb;
+}
+
+/// A random branch shift (module, neighbour, offset drawn uniformly).
+bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
+  const std::size_t i = rng.below(c.size());
+  const std::vector<std::size_t> nb = neighbours_of(c, i);
+  if (nb.empty()) return false;
+  const std::size_t j = nb[rng.below(nb.size())];
+  const auto& offsets = geometry::neighbour_offsets();
+  return shift(c, branch_of(c, i, j), offsets[rng.below(offsets.size())]);
 }
 
 std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vector<int>& allowed, Rng& rng) {
@@ -478,9 +493,10 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     return out;
   }
   const auto& r = results[static_cast<std::size_t>(best)];
-  // Deterministic polish: steepest ascent over every single move (rotor, spin, relocation) of the
-  // best configuration, repeated while it improves, within a budget of `iterations` candidates
-  // (large n: one round costs n × (rotors + frontier sites) scores) and the time limit.
+  // Deterministic polish: steepest ascent over every single move (rotor, spin, relocation, branch
+  // shift) of the best configuration, repeated while it improves, within a budget of `iterations`
+  // candidates (large n: one round costs n × (rotors + frontier sites + 12 × neighbours) scores)
+  // and the time limit.
   std::vector<ModuleSpec> cur = r.best;
   Score cur_s = r.score;
   double ttb = r.time_to_best;
@@ -521,6 +537,14 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
           consider(mm);
         }
       }
+      if (n > 2)
+        for (std::size_t j : neighbours_of(cur, i)) {
+          const std::vector<char> moved = branch_of(cur, i, j);
+          for (const auto& d : geometry::neighbour_offsets()) {
+            auto mm = cur;
+            if (shift(mm, moved, d)) consider(mm);
+          }
+        }
     }
     if (!best_n.empty()) {
       cur = best_n;
