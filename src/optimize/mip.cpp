@@ -76,6 +76,9 @@ constexpr double kDeflectionAgreement = 1e-6;
 /// Clp scaling mode with the structural rows: 1 = equilibrium (the default, 3 = automatic,
 /// picked geometric scaling and took 2–3× longer on the ring-of-six test, measured).
 constexpr int kStructuralScaling = 1;
+/// Entries of k_D below this times its largest are round-off (the smallest genuine ones, the
+/// rotational terms, are ~1e-6 of the largest).
+constexpr double kStiffnessRoundoff = 1e-12;
 /// DOFs per joint and per module (20 vertex joints).
 constexpr int kJointDofs = 6;
 constexpr int kModuleDofs = kJointDofs * geometry::kNumVertices;
@@ -642,6 +645,11 @@ ExtendedJointList extended_joint_list(const std::vector<LatticePoint>& sites, co
         ext.module_stiffness(kJointDofs * e[static_cast<std::size_t>(r / 6)] + r % 6,
                              kJointDofs * e[static_cast<std::size_t>(c / 6)] + c % 6) += k(r, c);
   }
+  // Entries at round-off level (Tᵀ k T of the rotated members leaves ~1e-16 relative residue where
+  // the exact value is 0: 200 of 2344 non-zeros) are zeroed: they would enter the LP as
+  // meaningless tiny coefficients.
+  const double floor = kStiffnessRoundoff * ext.module_stiffness.cwiseAbs().maxCoeff();
+  ext.module_stiffness = ext.module_stiffness.unaryExpr([floor](double v) { return std::abs(v) < floor ? 0.0 : v; });
   return ext;
 }
 
@@ -962,10 +970,21 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       obj.push_back(0.0);
     }
     const bool copies = o.deflection_copies;
+    std::vector<std::vector<int>> joint_sites(static_cast<std::size_t>(st->nj));
+    for (int sidx = 0; sidx < L.N; ++sidx)
+      for (int j : st->ext.site_joints[static_cast<std::size_t>(sidx)]) joint_sites[static_cast<std::size_t>(j)].push_back(sidx);
+    // With copies, a joint of a single site x needs none: ŵ_j vanishes unless χ_x = 1 (the rows
+    // |ŵ_j| ≤ Σ_{s ∋ j} χ_s below), so χ_x ŵ_j = ŵ_j. Only the joints shared by neighbouring sites
+    // (the connection joints) get copies.
+    auto own_joint = [&](int sidx, int l) {
+      const int j = st->ext.site_joints[static_cast<std::size_t>(sidx)][static_cast<std::size_t>(l / kJointDofs)];
+      return copies && joint_sites[static_cast<std::size_t>(j)].size() == 1;
+    };
     for (int sidx = 0; sidx < L.N; ++sidx)
       for (int l = 0; l < kModuleDofs && st->y0[static_cast<std::size_t>(sidx)] >= 0; ++l) {
-        collb.push_back(copies ? -1.0 : -Mhat(l));
-        colub.push_back(copies ? 1.0 : Mhat(l));
+        const double bound = own_joint(sidx, l) ? 0.0 : copies ? 1.0 : Mhat(l);  // unused copies fixed at 0
+        collb.push_back(-bound);
+        colub.push_back(bound);
         obj.push_back(0.0);
       }
     A.setDimensions(static_cast<int>(rlb.size()), static_cast<int>(collb.size()));
@@ -977,6 +996,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       if (st->y0[static_cast<std::size_t>(sidx)] < 0) continue;
       const auto& J = st->ext.site_joints[static_cast<std::size_t>(sidx)];
       for (int l = 0; l < kModuleDofs; ++l) {
+        if (own_joint(sidx, l)) continue;
         const int jw = st->wv(J[static_cast<std::size_t>(l / kJointDofs)], l % kJointDofs);
         row({{st->y(sidx, l), 1.0}, {jw, -1.0}, {L.chi(sidx), 1.0}}, -kInf, 1.0);
         row({{st->y(sidx, l), 1.0}, {jw, -1.0}, {L.chi(sidx), -1.0}}, -1.0, kInf);
@@ -1016,7 +1036,10 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
             t.push_back({st->y(sidx, l), 1.0});
           } else if (st->y0[static_cast<std::size_t>(sidx)] >= 0) {
             for (int b = 0; b < kModuleDofs; ++b)
-              if (kh(l, b) != 0.0) t.push_back({st->y(sidx, b), kh(l, b)});
+              if (kh(l, b) != 0.0)
+                t.push_back({own_joint(sidx, b) ? st->wv(J[static_cast<std::size_t>(b / kJointDofs)], b % kJointDofs)
+                                                : st->y(sidx, b),
+                             kh(l, b)});
           } else {
             for (int b = 0; b < kModuleDofs; ++b)
               if (kh(l, b) != 0.0) t.push_back({st->wv(J[static_cast<std::size_t>(b / kJointDofs)], b % kJointDofs), kh(l, b)});
@@ -1043,9 +1066,6 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     // joints, Σ_j s_j = 0 and Σ_j (p_j × s_j + r_j) = 0 (the empty joints add nothing). At an
     // integral point ŵ is then unique, ŵ = K⁺c/λ, so the LP's ŵ is the exact one and tangent
     // cuts at fractional points do not chase null-space components.
-    std::vector<std::vector<int>> joint_sites(static_cast<std::size_t>(st->nj));
-    for (int sidx = 0; sidx < L.N; ++sidx)
-      for (int j : st->ext.site_joints[static_cast<std::size_t>(sidx)]) joint_sites[static_cast<std::size_t>(j)].push_back(sidx);
     for (int j = 0; j < st->nj; ++j) {
       bool always = false;
       for (int sidx : joint_sites[static_cast<std::size_t>(j)]) always = always || st->y0[static_cast<std::size_t>(sidx)] < 0;
