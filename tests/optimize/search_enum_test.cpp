@@ -113,6 +113,35 @@ TEST(Search, ReproducibleAndRechecked) {
   expect_rechecked(a, s.constraints);
 }
 
+// With the exploration phase active (4 starts of 1000 iterations each) and branch shifts among
+// the moves: the same options give the same vehicle, valid (connected, distinct sites, 6DOF,
+// wake-free) and re-checked outside the search; without exploration the run differs.
+TEST(Search, ExplorationIsReproducibleAndRechecked) {
+  SearchOptions s;
+  s.modules = 8;
+  s.constraints.dof = 6;
+  s.iterations = 10000;
+  s.explore_starts = 4;
+  s.explore_share = 0.4;
+  s.seed = 5;
+  const SearchResult a = search(s), b = search(s);
+  ASSERT_EQ(a.status, SolveStatus::kFeasible) << a.message;
+  ASSERT_EQ(a.best.size(), 8u);
+  for (std::size_t i = 0; i < a.best.size(); ++i) {
+    EXPECT_EQ(a.best[i].lattice, b.best[i].lattice);
+    EXPECT_EQ(a.best[i].rotor, b.best[i].rotor);
+    EXPECT_EQ(a.best[i].spin, b.best[i].spin);
+  }
+  EXPECT_EQ(a.score.value, b.score.value);
+  expect_rechecked(a, s.constraints);
+  SearchOptions single = s;
+  single.explore_starts = 1;  // no exploration: one start, all iterations in the restarts
+  const SearchResult c = search(single);
+  ASSERT_EQ(c.status, SolveStatus::kFeasible) << c.message;
+  expect_rechecked(c, s.constraints);
+  EXPECT_NE(a.evaluations, c.evaluations);  // the phase ran (it grows and repairs extra starts)
+}
+
 TEST(Search, LargeVehicleFindsAValidStart) {
   // n = 45: a random multi-layer start has dozens of modules in wakes; the walk re-aims the
   // offending rotors, or restarts flat with vertical rotors and tilts them until 6DOF.
