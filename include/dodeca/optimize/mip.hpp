@@ -22,6 +22,9 @@
 ///    at the start, then tangent cuts from a CglCutGenerator inside the one branch and bound
 ///    (solver type 4 with mustCallAgain: integral nodes are re-solved with their cuts; candidate
 ///    incumbents outside a cone are killed and cut off globally);
+///  - optional structural constraint eqs. (40)–(44) (`max_hover_deflection` λ): K w = c over the
+///    extended joint list J_V with K = Σ χ_x k_x, c the hover load at ū, ‖w‖ ≤ λ by tangent cuts,
+///    decided exactly at integral points by the cut at K⁺c (docs/optimize.md);
 ///  - an optional warm start (`start`), placed with a module at the root.
 ///  - symmetry breaking for the 120° rotation about z: Σ i χ ≥ Σ j χ, Σ i χ ≥ Σ k χ.
 /// Restrictions (stated in docs/optimize.md): the torque objective only; u^h uniform; DOF 6 (H = I) or 4 (H the projector on f_z and torques, which
