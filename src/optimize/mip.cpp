@@ -704,6 +704,26 @@ double uniform_hover_deflection(const std::vector<ModuleSpec>& modules, const Mo
   return fa->displacements(P).norm();
 }
 
+namespace {
+/// ‖K⁺c‖ (m) by the model's data (J_V, k_D) for a placement (module per site or none) at its
+/// uniform hover input ū = n m g/(k_th Σ η_z). NaN for a mechanism or Σ η_z ≤ 0.
+double placement_deflection(const ExtendedJointList& ext, const std::vector<std::optional<ModuleSpec>>& placement,
+                            const ModuleParams& params) {
+  const auto& H = geometry::rotor_directions();
+  std::vector<int> occupied;
+  double sum_z = 0.0;
+  for (std::size_t s = 0; s < placement.size(); ++s)
+    if (placement[s]) {
+      occupied.push_back(static_cast<int>(s));
+      sum_z += H.at(static_cast<std::size_t>(placement[s]->rotor)).eta.z();
+    }
+  if (!(sum_z > 0.0)) return std::nan("");
+  const double ubar = static_cast<double>(occupied.size()) * params.mass_kg * kGravity / (params.thrust_coefficient_n * sum_z);
+  const VectorX v = model_displacement(ext, occupied, hover_load(ext, placement, params, ubar));
+  return v.size() ? v.norm() : std::nan("");
+}
+}  // namespace
+
 std::vector<LatticePoint> graph_sites(int k) {
   std::set<LatticePoint> V{{0, 0, 0}};
   std::vector<LatticePoint> frontier{{0, 0, 0}};
@@ -1242,7 +1262,15 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       lp.initialSolve();
       // Structural constraint at the start's binaries: decided exactly by ‖ŵ*‖ (exact_w).
       double start_deflection_excess = 0.0;
-      if (L.st && lp.isProvenOptimal()) start_deflection_excess = structural_violation(L, lp.getColSolution());
+      if (L.st) {  // from the placement itself (the LP may be infeasible for it: box |ŵ| ≤ 1)
+        std::vector<std::optional<ModuleSpec>> at_sites(static_cast<std::size_t>(L.N));
+        for (int s = 0; s < L.N; ++s)
+          if (const int k_on = placement.option[static_cast<std::size_t>(s)]; k_on >= 0)
+            at_sites[static_cast<std::size_t>(s)] = ModuleSpec{sites[static_cast<std::size_t>(s)], opts[static_cast<std::size_t>(k_on)].rotor,
+                                                              opts[static_cast<std::size_t>(k_on)].spin};
+        const double d = placement_deflection(L.st->ext, at_sites, params);
+        start_deflection_excess = std::isfinite(d) ? d / L.st->lambda - 1.0 : kInf;
+      }
       ConeCuts at(L, umin, umax, o.cone_violation);
       std::vector<OsiRowCut> kept;
       for (int round = 0; round < kStartCutRounds && lp.isProvenOptimal() && start_deflection_excess <= o.deflection_violation; ++round) {
@@ -1426,18 +1454,9 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     std::map<LatticePoint, int> site_index;
     for (int s2 = 0; s2 < L.N; ++s2) site_index[sites[static_cast<std::size_t>(s2)]] = s2;
     std::vector<std::optional<ModuleSpec>> placement(static_cast<std::size_t>(L.N));
-    std::vector<int> occupied;
-    double sum_z = 0.0;
-    for (const auto& x : out.best) {
-      const int s2 = site_index.at(x.lattice);
-      placement[static_cast<std::size_t>(s2)] = x;
-      occupied.push_back(s2);
-      sum_z += H[static_cast<std::size_t>(x.rotor)].eta.z();
-    }
-    const double ubar_best = n * params.mass_kg * kGravity / (kth * sum_z);
-    const VectorX v = model_displacement(L.st->ext, occupied, hover_load(L.st->ext, placement, params, ubar_best));
+    for (const auto& x : out.best) placement[static_cast<std::size_t>(site_index.at(x.lattice))] = x;
     out.has_hover_deflection = true;
-    out.model_hover_deflection = v.size() ? v.norm() : std::nan("");
+    out.model_hover_deflection = placement_deflection(L.st->ext, placement, params);
     out.hover_deflection = uniform_hover_deflection(out.best, params);
     const double lam = L.st->lambda;
     if (!std::isfinite(out.hover_deflection) || !std::isfinite(out.model_hover_deflection)) {

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "dodeca/config/builtins.hpp"
@@ -438,6 +439,19 @@ TEST(MipStructure, RhombusBelowEveryDeflectionIsInfeasible) {
   EXPECT_NEAR(r.hover_deflection, d_min, 1e-9 * d_min);
   EXPECT_NEAR(r.model_hover_deflection, r.hover_deflection, 1e-6 * r.hover_deflection);
   EXPECT_NEAR(r.score.value, v_stiff, kSameOptimum * v_stiff);
+  // Warm starts: the optimum is kept as a start under the same λ, and skipped (with its
+  // deflection in the message) when λ is below its deflection.
+  m.start = r.best;
+  const MipResult kept = solve_mip(m);
+  EXPECT_TRUE(kept.start_used) << kept.start_message;
+  EXPECT_EQ(kept.status, SolveStatus::kOptimal) << kept.message;
+  m.max_hover_deflection = 0.5 * d_min;
+  const MipResult skipped = solve_mip(m);
+  EXPECT_FALSE(skipped.start_used);
+  std::ostringstream why;
+  why << "start: its hover deflection " << d_min << " m exceeds max_hover_deflection " << 0.5 * d_min << " m";
+  EXPECT_EQ(skipped.start_message, why.str());
+  EXPECT_EQ(skipped.status, SolveStatus::kInfeasible) << skipped.message;
 }
 
 TEST(MipStructure, BadDeflectionBound) {
