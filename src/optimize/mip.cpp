@@ -90,17 +90,18 @@ struct Option {
 };
 
 /// The structural constraint eqs. (40)–(44) in the model. Scaling (docs/optimize.md): the
-/// displacement is ŵ = w/λ (so ‖ŵ‖ ≤ 1, box |ŵ_j| ≤ 1), the big-M products (joint forces of one
-/// module) are ŷ = y/c_ref with c_ref = m g/20 the weight share of a joint, so the balance rows
-/// Σ_x ŷ_{x,d} = c_d/c_ref are O(1) and the rows ŷ_{x,d} − (λ/c_ref)(k_x ŵ)_d carry the
-/// stiffness (λ k/c_ref: about 1e-2 .. 1e4 at λ = 2 mm).
+/// displacement is ŵ = w/λ (so ‖ŵ‖ ≤ 1, box |ŵ_j| ≤ 1) and loads are in units of c_ref = m g/20
+/// (a joint's weight share), so the balance rows (λ/c_ref) Σ_x (k_x ŵ_x)_d = c_d/c_ref have O(1)
+/// load terms and stiffness terms λ k/c_ref (about 1e-2 .. 2e4 at λ = 2 mm). The per-site columns
+/// ("ŷ") are the copies ŵ_x of ŵ on site x's joints with `deflection_copies` (box 1), otherwise the
+/// products y_{x,d}/c_ref = χ_x (λ/c_ref)(k_x ŵ)_d (box M̂).
 struct Structural {
   double lambda = 0.0;   ///< λ (m)
-  double load_ref = 1.0;  ///< c_ref (N): scale of the joint loads and of ŷ
+  double load_ref = 1.0;  ///< c_ref (N): scale of the joint loads
   int nj = 0;            ///< |J_V|
   int wv0 = 0;           ///< first column of ŵ (6 nj)
-  /// First ŷ column of each site (120 columns), −1 for a site that is always occupied (the root,
-  /// or every site with fixed positions): there χ_x = 1 and (k_x ŵ) enters the balance rows directly.
+  /// First per-site column of each site (120 columns), −1 for a site that is always occupied (the
+  /// root, or every site with fixed positions): there χ_x = 1 and k_x ŵ enters the balance rows directly.
   std::vector<int> y0;
   ExtendedJointList ext;
   std::vector<Vector3> eta;  ///< rotor direction of each option
@@ -958,7 +959,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // Structural constraint, eqs. (40)–(44) (docs/optimize.md, "Structural constraint"): K w = c
   // with K = Σ χ_x k_x (eq. 42) over the extended joint list J_V (eq. 41), products χ_x (k_x w)
   // linearised by big-M, ‖w‖ ≤ λ by tangent cuts (ConeCuts::structural_cut). Scaled: ŵ = w/λ,
-  // ŷ = y/c_ref.
+  // loads / c_ref (see Structural).
   if (o.max_hover_deflection > 0.0) {
     auto st = std::make_shared<Structural>();
     st->lambda = o.max_hover_deflection;
