@@ -6,6 +6,7 @@
 #include <set>
 
 #include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
 
 namespace dodeca::optimize {
 
@@ -64,22 +65,44 @@ std::string EnumerationOptions::validate() const {
   return score.validate();
 }
 
+namespace {
+
+/// The 120° reduction is exact only when the constraints are invariant under the rotation too:
+/// the allowed rotor set must map to itself, and a minimum authority along x or y (which the
+/// rotation mixes) breaks it. H, the lattice, the objectives, wake, layers, hover and the hover
+/// deflection are invariant.
+bool rotation_invariant(const Constraints& c, const std::vector<int>& allowed) {
+  const Matrix3 Rz = Eigen::AngleAxisd(2.0 * M_PI / 3.0, Vector3::UnitZ()).toRotationMatrix();
+  const std::set<int> set(allowed.begin(), allowed.end());
+  for (int r : allowed)
+    if (!set.count(geometry::nearest_direction(Rz * geometry::rotor_directions()[static_cast<std::size_t>(r)].eta)))
+      return false;
+  using allocation::Subspace;
+  for (const auto& m : c.min_authority)
+    if (m.axis == Subspace::kFx || m.axis == Subspace::kFy || m.axis == Subspace::kTx || m.axis == Subspace::kTy)
+      return false;
+  return true;
+}
+
+}  // namespace
+
 EnumerationResult enumerate(const EnumerationOptions& o, const ModuleParams& params) {
   if (std::string why = o.validate(); !why.empty()) throw InputError(why);
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<int> allowed = o.constraints.allowed_rotors.empty() ? upward_rotors() : o.constraints.allowed_rotors;
   std::vector<std::vector<LatticePoint>> animals;
+  EnumerationResult res;
   if (o.positions) {
     animals.push_back(*o.positions);
   } else {
-    animals = lattice_animals(o.modules, o.reduce_rotation);
+    res.rotation_reduced = o.reduce_rotation && rotation_invariant(o.constraints, allowed);
+    animals = lattice_animals(o.modules, res.rotation_reduced);
   }
   const int n = o.modules;
   const double per = std::pow(static_cast<double>(allowed.size()), n) * std::pow(2.0, n - (o.fix_first_spin ? 1 : 0));
   if (per * static_cast<double>(animals.size()) > static_cast<double>(o.max_candidates))
     throw InputError("enumerate: " + std::to_string(static_cast<long long>(per * static_cast<double>(animals.size()))) +
                      " candidates exceed max_candidates = " + std::to_string(o.max_candidates));
-  EnumerationResult res;
   res.animals = static_cast<long long>(animals.size());
   Constraints no_wake = o.constraints;
   no_wake.wake = false;  // checked once per (positions, rotors) below

@@ -13,6 +13,7 @@
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/structure/indicators.hpp"
+#include "dodeca/structure/load_cases.hpp"
 #include "dodeca/tolerances.hpp"
 
 namespace dodeca::optimize {
@@ -31,6 +32,8 @@ constexpr double kPowerExponent = 1.5;
 constexpr double kUniformHoverWeight = 10.0;
 /// Violation of a candidate that is not a connected set of distinct lattice points.
 constexpr double kInvalidViolation = 1e6;
+/// Violation of a frame that is a mechanism (no finite deflection), as a missing hover.
+constexpr double kMechanismViolation = 3.0;
 
 Score infeasible(std::string why, int dof = 0) {
   Score s;
@@ -171,6 +174,22 @@ Score finish(Objective o, double value, double upper, int dof, bool exact) {
   return s;
 }
 
+/// The structural constraint (eqs. 40–44) on a scored candidate: only when it is otherwise
+/// feasible and not cut off (the frame factorisation costs more than most Lawson solves).
+Score check_deflection(Score s, const std::vector<ModuleSpec>& modules, const ModuleParams& params,
+                       const Constraints& constraints, const allocation::PreparedProblem& p) {
+  if (!(constraints.max_hover_deflection_m > 0.0) || !s.feasible || s.cut_off) return s;
+  const double d = hover_deflection(Configuration::create("candidate", modules, params), p.u_h);
+  if (std::isfinite(d) && d <= constraints.max_hover_deflection_m) return s;
+  std::ostringstream m;
+  m << "hover deflection " << d << " m > max_hover_deflection " << constraints.max_hover_deflection_m << " m";
+  return infeasible(m.str(), p.rank);
+}
+
+Score evaluate_objective(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                         const ScoreOptions& options, bool surrogate, LawsonHint* hint,
+                         const allocation::PreparedProblem& p);
+
 Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
                const Constraints& constraints, const ScoreOptions& options, bool surrogate, LawsonHint* hint) {
   if (std::string why = constraints.validate(); !why.empty()) throw InputError(why);
@@ -178,6 +197,13 @@ Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& param
   allocation::PreparedProblem p;
   Score out;
   if (!common_checks(modules, params, constraints, p, out)) return out;
+  return check_deflection(evaluate_objective(modules, params, objective, options, surrogate, hint, p), modules, params,
+                          constraints, p);
+}
+
+Score evaluate_objective(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                         const ScoreOptions& options, bool surrogate, LawsonHint* hint,
+                         const allocation::PreparedProblem& p) {
   switch (objective) {
     case Objective::kTorque:
     case Objective::kThrust:
@@ -270,6 +296,11 @@ const std::vector<int>& upward_rotors() {
 std::string Constraints::validate() const {
   if (dof < 4 || dof > 6) return "--dof: expected 4, 5 or 6, got " + std::to_string(dof);
   if (max_layers < 0) return "--layers: must be >= 1, got " + std::to_string(max_layers);
+  if (!(std::isfinite(max_hover_deflection_m) && max_hover_deflection_m >= 0.0)) {
+    std::ostringstream m;
+    m << "--max-hover-deflection: must be finite and >= 0 (metres, 0 = off), got " << max_hover_deflection_m;
+    return m.str();
+  }
   if (!(wake_disc_radius_m > 0.0) || !std::isfinite(wake_disc_radius_m))
     return "wake_disc_radius_m: must be finite and > 0";
   for (const auto& a : min_authority)
@@ -502,6 +533,10 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
   }
   try {
     const auto p = allocation::prepare(ap);
+    if (c.max_hover_deflection_m > 0.0) {
+      const double d = hover_deflection(Configuration::create("candidate", modules, params), p.u_h);
+      v += std::isfinite(d) ? std::max(0.0, d / c.max_hover_deflection_m - 1.0) : kMechanismViolation;
+    }
     if (!c.min_authority.empty()) {
       const AllocationMatrix C = allocation::pseudo_inverse(p.M_tt);
       for (const auto& ma : c.min_authority) {
@@ -513,6 +548,13 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
     v += 3.0;
   }
   return v;
+}
+
+double hover_deflection(const Configuration& config, const VectorX& u) {
+  if (u.size() != config.size()) return std::nan("");
+  const auto fa = structure::make_frame_analysis(config);
+  if (!fa->ok()) return std::nan("");
+  return fa->displacements(structure::module_joint_loads(config, fa->frame(), u)).norm();
 }
 
 std::string infeasibility_reason(int n, const Constraints& c, const ModuleParams& p) {

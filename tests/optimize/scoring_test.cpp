@@ -277,3 +277,69 @@ TEST(Scoring, ViolationMeasuresTheUniformHoverResidual) {
 
 }  // namespace
 }  // namespace dodeca::optimize
+
+#include "dodeca/structure/dense_reference.hpp"
+#include "dodeca/structure/frame.hpp"
+#include "dodeca/structure/indicators.hpp"
+
+namespace dodeca::optimize {
+namespace {
+
+/// ‖K⁺c‖ by a second route: K assembled by the FrameAnalysis but inverted densely
+/// (eigendecomposition), and the hover load c written out here from its definition (thrust, rotor
+/// drag and weight of each module in 20 equal shares at its vertex joints).
+double dense_hover_deflection(const Configuration& c, const VectorX& u) {
+  const auto fa = structure::make_frame_analysis(c);
+  const structure::Frame& f = fa->frame();
+  VectorX P = VectorX::Zero(6 * f.num_joints());
+  const ModuleParams& m = c.params();
+  for (int i = 0; i < c.size(); ++i) {
+    const Vector3 force = m.thrust_coefficient_n * u(i) * c.rotor(i) - m.mass_kg * kGravity * Vector3::UnitZ();
+    const Vector3 moment = m.torque_coefficient_nm * c.spin(i) * u(i) * c.rotor(i);
+    for (int j : f.module_joints[static_cast<std::size_t>(i)]) {
+      P.segment<3>(6 * j) += force / 20.0;
+      P.segment<3>(6 * j + 3) += moment / 20.0;
+    }
+  }
+  const MatrixX Kp = structure::dense_pseudo_inverse(MatrixX(fa->stiffness()));
+  return (Kp * P).norm();
+}
+
+TEST(Scoring, HoverDeflectionMatchesADensePseudoInverse) {
+  for (const char* name : {"quadrotor", "tetra-quad", "hexarotor-6dof"}) {
+    const Configuration c = builtin(name);
+    const VectorX u = summarize(c).hover_input_pinv;
+    const double d = hover_deflection(c, u);
+    ASSERT_TRUE(std::isfinite(d)) << name;
+    EXPECT_GT(d, 0.0) << name;
+    EXPECT_NEAR(d, dense_hover_deflection(c, u), 1e-8 * d) << name;
+    // Lattice translation and the 120° rotation about z move the frame rigidly: same deflection.
+    EXPECT_NEAR(hover_deflection(c.translated({2, -1, 3}), u), d, 1e-9 * d) << name;
+    EXPECT_NEAR(hover_deflection(c.rotated_120(), u), d, 1e-9 * d) << name;
+  }
+  EXPECT_TRUE(std::isnan(hover_deflection(builtin("quadrotor"), VectorX::Zero(3))));
+}
+
+TEST(Scoring, MaxHoverDeflectionIsAConstraint) {
+  // Under its hover load the hexarotor ring deflects more than the 4x4 array (0.87 against
+  // 0.56 mm): with a bound between the two the ring is infeasible, and the reason and the
+  // violation measure name the deflection.
+  const Configuration ring = builtin("hexarotor"), array = builtin("array-4x4");
+  const double d_ring = hover_deflection(ring, summarize(ring).hover_input_pinv);
+  const double d_array = hover_deflection(array, summarize(array).hover_input_pinv);
+  ASSERT_LT(d_array, d_ring);
+  Constraints k = any_constraints(4);
+  k.max_hover_deflection_m = std::sqrt(d_ring * d_array);
+  const Score a = score(array.modules(), array.params(), Objective::kTorque, k);
+  EXPECT_TRUE(a.feasible) << a.reason;
+  EXPECT_EQ(violation_measure(array.modules(), array.params(), k), 0.0);
+  const Score b = score(ring.modules(), ring.params(), Objective::kTorque, k);
+  EXPECT_FALSE(b.feasible);
+  EXPECT_EQ(b.reason.rfind("hover deflection ", 0), 0u) << b.reason;
+  EXPECT_NEAR(violation_measure(ring.modules(), ring.params(), k), d_ring / k.max_hover_deflection_m - 1.0, 1e-9);
+  k.max_hover_deflection_m = -1.0;
+  EXPECT_EQ(k.validate(), "--max-hover-deflection: must be finite and >= 0 (metres, 0 = off), got -1");
+}
+
+}  // namespace
+}  // namespace dodeca::optimize

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dodeca/config/builtins.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/search.hpp"
@@ -39,15 +40,20 @@ TEST(Enumeration, FccAnimalCounts) {
 }
 
 TEST(Enumeration, RotationReductionKeepsTheOptimum) {
+  // Rotors: up and the three 41.8° ones, a set the 120° rotation maps to itself.
   EnumerationOptions o;
   o.modules = 4;
   o.constraints.dof = 4;
-  o.constraints.allowed_rotors = two_rotors();
+  o.constraints.allowed_rotors = {geometry::up_direction()};
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_group == 1) o.constraints.allowed_rotors.push_back(d.index);
+  ASSERT_EQ(o.constraints.allowed_rotors.size(), 4u);
   o.reduce_rotation = false;
   const EnumerationResult full = enumerate(o);
   o.reduce_rotation = true;
   const EnumerationResult red = enumerate(o);
   ASSERT_TRUE(full.found && red.found);
+  EXPECT_TRUE(red.rotation_reduced);
   EXPECT_LT(red.candidates, full.candidates);
   EXPECT_NEAR(red.score.value, full.score.value, kSameOptimum * full.score.value);
 }
@@ -81,6 +87,36 @@ TEST(Search, FindsTheEnumeratedOptimumForFourModules) {
   s.seed = 7;
   const SearchResult sr = search(s);
   ASSERT_TRUE(sr.score.feasible);
+  EXPECT_NEAR(sr.score.value, en.score.value, kSameOptimum * en.score.value);
+}
+
+// The structural constraint (eqs. 40–44, hover load): with the bound just below the hover
+// deflection of the unconstrained optimum, the search finds the enumeration's constrained optimum.
+// 5 modules, 5DOF, vertical or one 41.8° rotor: 1.67 M candidates, 129 feasible; the free optimum
+// (0.79 N m) deflects 28 mm, and 58 configurations stay within 0.99 of that.
+TEST(Search, MaxHoverDeflectionMatchesTheEnumeration) {
+  EnumerationOptions e;
+  e.modules = 5;
+  e.constraints.dof = 5;
+  e.constraints.allowed_rotors = two_rotors();
+  const EnumerationResult free = enumerate(e);
+  ASSERT_TRUE(free.found);
+  const Configuration best = Configuration::create("best", free.best, ModuleParams{});
+  const double d = hover_deflection(best, summarize(best).hover_input_pinv);
+  e.constraints.max_hover_deflection_m = 0.99 * d;
+  const EnumerationResult en = enumerate(e);
+  ASSERT_TRUE(en.found);
+  EXPECT_LT(en.score.value, free.score.value);
+  const Configuration cb = Configuration::create("constrained", en.best, ModuleParams{});
+  EXPECT_LE(hover_deflection(cb, summarize(cb).hover_input_pinv), e.constraints.max_hover_deflection_m);
+  SearchOptions s;
+  s.modules = 5;
+  s.constraints = e.constraints;
+  s.threads = 2;
+  s.iterations = 3000;
+  s.seed = 7;
+  const SearchResult sr = search(s);
+  ASSERT_TRUE(sr.score.feasible) << sr.message;
   EXPECT_NEAR(sr.score.value, en.score.value, kSameOptimum * en.score.value);
 }
 
@@ -167,6 +203,37 @@ TEST(Search, InfeasibleRequests) {
   SearchOptions s;
   s.threads = 0;
   EXPECT_THROW((void)search(s), InputError);
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
+
+namespace dodeca::optimize {
+namespace {
+
+// The 120° reduction is exact only for rotation-invariant constraints: with the allowed rotors
+// {up, one 41.8° rotor} (not mapped to themselves) the enumeration must visit every animal, and
+// gives the same optimum as with reduce_rotation = false; with all upward rotors it reduces.
+TEST(Enumeration, RotationReductionOnlyForInvariantConstraints) {
+  EnumerationOptions e;
+  e.modules = 5;
+  e.constraints.dof = 5;
+  e.constraints.allowed_rotors = two_rotors();
+  const EnumerationResult a = enumerate(e);
+  EXPECT_FALSE(a.rotation_reduced);
+  EnumerationOptions full = e;
+  full.reduce_rotation = false;
+  const EnumerationResult b = enumerate(full);
+  EXPECT_EQ(a.animals, b.animals);
+  ASSERT_TRUE(a.found && b.found);
+  EXPECT_EQ(a.score.value, b.score.value);
+  EXPECT_EQ(a.feasible, b.feasible);
+  EnumerationOptions inv;
+  inv.modules = 3;
+  inv.constraints.dof = 4;  // only checks the reduction flag; rank 4 needs 4 modules
+  EXPECT_TRUE(enumerate(inv).rotation_reduced);
+  inv.constraints.min_authority.push_back({allocation::Subspace::kTx, 0.1});
+  EXPECT_FALSE(enumerate(inv).rotation_reduced);
 }
 
 }  // namespace

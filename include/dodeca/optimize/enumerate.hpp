@@ -37,7 +37,10 @@ struct EnumerationOptions {
   ScoreOptions score;
   /// Fixed positions (all occupied) instead of all animals.
   std::optional<std::vector<LatticePoint>> positions;
-  bool reduce_rotation = true;   ///< one animal per 120°-rotation orbit (ignored with `positions`)
+  /// One animal per 120°-rotation orbit (ignored with `positions`, and not applied when the
+  /// constraints are not rotation invariant: allowed rotors not mapped to themselves, or a minimum
+  /// authority along x or y).
+  bool reduce_rotation = true;
   bool fix_first_spin = false;   ///< module 0 spins CW (only valid for spin-independent objectives)
   long long max_candidates = 50'000'000;  ///< refuse larger enumerations
   [[nodiscard]] std::string validate() const;
@@ -45,6 +48,7 @@ struct EnumerationOptions {
 
 struct EnumerationResult {
   long long animals = 0;
+  bool rotation_reduced = false;  ///< one animal per rotation orbit was enumerated
   long long candidates = 0;      ///< (positions, rotors, spins) triples examined
   long long feasible = 0;        ///< candidates satisfying every constraint
   bool found = false;

@@ -66,6 +66,9 @@ struct Constraints {
   std::vector<int> allowed_rotors;
   /// Hover input of the authority objectives (kUniform is the restriction of the MIP model).
   HoverMode hover = HoverMode::kMinNorm;
+  /// Structural constraint of eqs. (40)–(44) with c the hover load: ‖K⁺ c‖₂ ≤ this (metres and
+  /// radians, all 6 DOF of every joint, as `hover_deflection`); 0 = off.
+  double max_hover_deflection_m = 0.0;
   /// Reason the constraints are invalid, or empty.
   [[nodiscard]] std::string validate() const;
 };
@@ -146,7 +149,8 @@ struct Score {
   bool cut_off = false;
   /// Constraint violation of an infeasible candidate (0 if feasible), used by the search to walk
   /// towards feasibility: wake pairs + 2 |DOF deficit| + 3 (no hover) + excess layers + relative
-  /// authority shortfalls + (HoverMode::kUniform) 10 × the uniform-hover wrench residual / weight.
+  /// authority shortfalls + (HoverMode::kUniform) 10 × the uniform-hover wrench residual / weight
+  /// + the relative excess of the hover deflection over `max_hover_deflection_m`.
   double violation = 0.0;
 };
 
@@ -165,6 +169,13 @@ struct Score {
 /// otherwise). `stop_below` is in objective units (the radius).
 [[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
                           const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint);
+
+/// ‖K⁺ c‖₂ of eq. (40)–(44): the deflection of the free frame (all 6 DOF of every joint) under
+/// the hover load c of the modules at input u (their thrust k_th u_i η_i, rotor drag torque and
+/// weight at their 20 vertex joints, `structure::module_joint_loads`), by the structure library's
+/// sparse K⁺ solver. The scored candidates use u = the programs' u^h (M_tt⁺ t^h, or ū·1 for
+/// HoverMode::kUniform as in the MIP). NaN if the frame is a mechanism or u has the wrong size.
+[[nodiscard]] double hover_deflection(const Configuration& config, const VectorX& u);
 
 /// Cheap surrogate of `score` for pre-screening: identical constraints, authority objectives
 /// evaluated with the Moore–Penrose allocation (a lower bound of the Program III.3 value).
