@@ -533,7 +533,8 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
   }
   try {
     const auto p = allocation::prepare(ap);
-    if (c.max_hover_deflection_m > 0.0) {
+    // Lexicographic: the frame factorisation is only paid once every other constraint holds.
+    if (c.max_hover_deflection_m > 0.0 && v == 0.0) {
       const double d = hover_deflection(Configuration::create("candidate", modules, params), p.u_h);
       v += std::isfinite(d) ? std::max(0.0, d / c.max_hover_deflection_m - 1.0) : kMechanismViolation;
     }

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "cli_runner.hpp"
@@ -117,6 +118,33 @@ TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   EXPECT_LT(wall, 3.0 + kNoHangSlackSeconds);
 }
 
+TEST(OptimizeCli, SearchMaxHoverDeflection) {
+  // The search with the structural constraint: bound the hover deflection at 0.9 of what the
+  // unconstrained search's vehicle (same seed) deflects; the result keeps within it, and the JSON
+  // value equals a recomputation from the written file at its min-norm hover input.
+  const auto out = std::filesystem::temp_directory_path() / "dodeca_opt_search_deflection.json";
+  const std::string common = "optimize --modules 5 --dof 5 --iterations 3000 --seed 3 --json --quiet -o " + out.string();
+  const auto free_run = run_cli(common);
+  ASSERT_EQ(free_run.exit_code, 0) << free_run.err;
+  const dodeca::Configuration f = dodeca::load_config_file(out.string());
+  const double d_free = dodeca::optimize::hover_deflection(f, dodeca::summarize(f).hover_input_pinv);
+  const double lambda = 0.9 * d_free;
+  std::ostringstream arg;
+  arg.precision(17);
+  arg << " --max-hover-deflection " << lambda;
+  const auto r = run_cli(common + arg.str());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("hover_deflection_m")) << r.out;
+  const double d = j["hover_deflection_m"].get<double>();
+  EXPECT_LE(d, lambda);
+  EXPECT_DOUBLE_EQ(j["max_hover_deflection_m"].get<double>(), lambda);
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  const dodeca::Configuration c = dodeca::load_config_file(out.string());
+  EXPECT_NEAR(dodeca::optimize::hover_deflection(c, dodeca::summarize(c).hover_input_pinv), d, 1e-9 * d);
+  std::filesystem::remove(out);
+}
+
 TEST(OptimizeCli, MipMaxHoverDeflection) {
   // The structural constraint of eqs. (40)-(44): 4 modules, 4DOF, λ = 1 mm. The warm start (the
   // rhombus, 0.35 mm) is placed and kept; the JSON carries the deflection recomputed by the
@@ -136,13 +164,8 @@ TEST(OptimizeCli, MipMaxHoverDeflection) {
   const dodeca::Configuration c = dodeca::load_config_file(out.string());
   EXPECT_NEAR(dodeca::optimize::uniform_hover_deflection(c.modules(), c.params()), d, 1e-9 * d);
   std::filesystem::remove(out);
-  // Bad input: only --method mip models it; negative values are refused.
-  auto b = run_cli("optimize --modules 4 --dof 4 --method search --max-hover-deflection 1e-3");
-  EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--max-hover-deflection: the structural constraint (eqs. 40-44) is supported by --method mip only"),
-            std::string::npos)
-      << b.err;
-  b = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection -1");
+  // Bad input: negative values are refused.
+  auto b = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection -1");
   EXPECT_EQ(b.exit_code, 2);
   EXPECT_NE(b.err.find("--max-hover-deflection: must be finite and >= 0 metres (0: off), got -1"), std::string::npos)
       << b.err;

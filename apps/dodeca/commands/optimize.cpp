@@ -8,6 +8,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/optimize/mip.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/status.hpp"
@@ -40,7 +41,7 @@ struct OptimizeCli {
   double s = 1.0;
   int graph_radius = 1;
   double warm_start = -1.0;  ///< seconds of search before the MIP (−1: kWarmStartShare of the limit)
-  double max_hover_deflection = 0.0;  ///< λ of eqs. (40)–(44), metres (0: off; MIP only)
+  double max_hover_deflection = 0.0;  ///< λ of eqs. (40)–(44), metres (0: off)
   std::string output;
   bool json = false;
   bool quiet = false;
@@ -108,8 +109,6 @@ void run(const OptimizeCli& o, ExitCode* code) {
     throw InputError("--method: expected mip or search, got '" + o.method + "'");
   if (!(std::isfinite(o.max_hover_deflection) && o.max_hover_deflection >= 0.0))
     throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " + plain(o.max_hover_deflection));
-  if (o.max_hover_deflection > 0.0 && o.method != "mip")
-    throw InputError("--max-hover-deflection: the structural constraint (eqs. 40-44) is supported by --method mip only");
   if (o.modules < 1 || o.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(o.modules));
   if (!(o.time_limit > 0.0) || !std::isfinite(o.time_limit))
     throw InputError("--time-limit: must be finite and > 0, got " + std::to_string(o.time_limit));
@@ -139,6 +138,7 @@ void run(const OptimizeCli& o, ExitCode* code) {
     sopt.seed = o.seed;
     sopt.iterations = o.iterations;
     sopt.time_limit = time_limit;
+    sopt.constraints.max_hover_deflection_m = o.max_hover_deflection;
     if (std::string w = sopt.validate(); !w.empty()) throw InputError(w);
     return sopt;
   };
@@ -153,6 +153,15 @@ void run(const OptimizeCli& o, ExitCode* code) {
     if (sc.feasible && optimize::is_maximised(objective) && std::isfinite(sc.upper)) extra["value_upper_bound"] = sc.upper;
     extra["evaluations"] = r.evaluations;
     extra["time_to_best_s"] = r.time_to_best;
+    if (o.max_hover_deflection > 0.0 && !best.empty()) {
+      // Recomputed at the hover input the search scored with (min-norm, or uniform).
+      const Configuration cb = Configuration::create("best", best, params);
+      hover_deflection = k.hover == optimize::HoverMode::kUniform
+                             ? optimize::uniform_hover_deflection(best, params)
+                             : optimize::hover_deflection(cb, summarize(cb).hover_input_pinv);
+      extra["hover_deflection_m"] = num(hover_deflection);
+      extra["max_hover_deflection_m"] = o.max_hover_deflection;
+    }
     if (status == SolveStatus::kInfeasible) {
       throw InfeasibleError("optimize: no valid configuration found: " + r.message +
                             " (the heuristic search cannot prove infeasibility; try --method mip)");
@@ -324,9 +333,10 @@ void setup(CLI::App& app, ExitCode* code) {
                   "MIP: seconds of the search (uniform hover input, same constraints) run first; its best is "
                   "Cbc's first incumbent; counted in --time-limit (default 25% of it, 0: off)");
   cmd->add_option("--max-hover-deflection", o->max_hover_deflection,
-                  "MIP only: structural constraint of eqs. (40)-(44), ||K+ c||_2 <= M metres with K the frame "
-                  "stiffness and c the hover load at the uniform hover input (module loads on the 20 vertex joints); "
-                  "the result's deflection is recomputed by the structure library (default 0: off)");
+                  "structural constraint of eqs. (40)-(44), ||K+ c||_2 <= M metres (all 6 DOF of every joint) with K the "
+                  "frame stiffness and c the hover load (module thrust, drag torque and weight on the 20 vertex joints) "
+                  "at the uniform hover input (mip) or the programs' hover input (search: min-norm, or uniform with "
+                  "--hover-input uniform); the result's deflection is recomputed by the structure library (default 0: off)");
   cmd->add_option("-o,--output", o->output, "write the best configuration (configuration file format)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");
