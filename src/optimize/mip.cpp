@@ -108,6 +108,7 @@ struct Structural {
   std::vector<double> eps;   ///< spin sign of each option
   double k_th = 0.0, k_to = 0.0, weight = 0.0;  ///< weight = m g of one module
   double tol = 0.0, fractional_tol = 0.0;
+  bool fixed_placement = false;  ///< every site always occupied (K constant)
   int wv(int j, int c) const { return wv0 + kJointDofs * j + c; }
   int y(int s, int l) const { return y0[static_cast<std::size_t>(s)] + l; }
 };
@@ -250,6 +251,11 @@ class ConeCuts : public CglCutGenerator {
       a = exact_w(L_, x);
       if (a.size() == 0) return;  // a mechanism: not a configuration of this model (connected)
     } else {
+      // Only with a fixed placement: there ŵ is unique at every LP point (K constant) and the cuts
+      // converge; with free sites the fractional ŵ ranges over a polytope and tangent cuts at its
+      // vertices do not (measured on 4 of 5 sites: 4205 cuts, no incumbent in 30 s; without them
+      // optimal in 10 s).
+      if (!st.fixed_placement) return;
       a = Eigen::Map<const VectorX>(x + st.wv0, kJointDofs * st.nj);
     }
     const double nrm = a.norm();
@@ -982,6 +988,7 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
       st->y0.push_back(always ? -1 : next_col);
       if (!always) next_col += kModuleDofs;
     }
+    st->fixed_placement = std::all_of(st->y0.begin(), st->y0.end(), [](int c0) { return c0 < 0; });
     const MatrixX kh = st->ext.module_stiffness * (st->lambda / st->load_ref);
     // M̂_l = Σ_j |k̂_D[l, j]| = λ Σ_j |k_D[l, j]|/c_ref (valid since |ŵ_j| ≤ ‖ŵ‖ ≤ 1).
     const VectorX Mhat = kh.cwiseAbs().rowwise().sum();

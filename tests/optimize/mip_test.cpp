@@ -454,6 +454,49 @@ TEST(MipStructure, RhombusBelowEveryDeflectionIsInfeasible) {
   EXPECT_EQ(skipped.status, SolveStatus::kInfeasible) << skipped.message;
 }
 
+TEST(MipStructure, FourOfFiveFreeSitesBelowEveryDeflectionIsInfeasible) {
+  // Free positions (the big-M copies of ŵ, K = Σ χ_x k_x varies with the placement): the rhombus
+  // sites plus one more in-layer neighbour of the root, 4 modules, 4DOF, vertical rotors. The
+  // enumeration over the 4 placements containing the root and all spins gives every feasible
+  // configuration's deflection; with λ below all of them Cbc proves the model infeasible (every
+  // integral node is cut by the exact tangent at K⁺c).
+  const Configuration quad = builtin("quadrotor");
+  std::vector<LatticePoint> sites;
+  for (const auto& x : quad.modules()) sites.push_back(x.lattice);
+  sites.push_back({-1, 1, 0});
+  Constraints k;
+  k.dof = 4;
+  k.hover = HoverMode::kUniform;
+  k.allowed_rotors = {geometry::up_direction()};
+  const auto root = static_cast<std::size_t>(std::find(sites.begin(), sites.end(), LatticePoint{0, 0, 0}) - sites.begin());
+  ASSERT_LT(root, sites.size());
+  double d_min = std::numeric_limits<double>::infinity();
+  std::size_t feasible = 0;
+  for (std::size_t skip = 0; skip < sites.size(); ++skip) {
+    if (skip == root) continue;
+    std::vector<LatticePoint> pos;
+    for (std::size_t i = 0; i < sites.size(); ++i)
+      if (i != skip) pos.push_back(sites[i]);
+    for (const auto& c : fixed_position_candidates(pos, k.allowed_rotors, k)) {
+      d_min = std::min(d_min, c.deflection);
+      ++feasible;
+    }
+  }
+  ASSERT_GT(feasible, 0u);
+  MipOptions m;
+  m.modules = 4;
+  m.sites = sites;
+  m.constraints = k;
+  m.time_limit = 60;
+  m.max_hover_deflection = 0.5 * d_min;
+  const MipResult r = solve_mip(m);
+  std::printf("%zu feasible, least deflection %.6e m; lambda %.3e: %s %.2f s nodes %lld cuts %d rows %d cols %d\n",
+              feasible, d_min, m.max_hover_deflection, to_string(r.status), r.seconds, r.nodes, r.cuts_added, r.rows,
+              r.columns);
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.message;
+  EXPECT_FALSE(r.found);
+}
+
 TEST(MipStructure, BadDeflectionBound) {
   MipOptions m;
   m.modules = 4;

@@ -84,8 +84,8 @@ struct MipOptions {
   /// 43–44) with big-M products χ_x k_x w and tangent cuts for the cone (docs/optimize.md).
   double max_hover_deflection = 0.0;
   /// Cut generator, structural cone ‖ŵ‖ ≤ 1 (ŵ = w/λ): cut at integral points when the exact
-  /// ‖K⁺c‖/λ exceeds 1 by more than this, at fractional ones when the LP's ‖ŵ‖ exceeds 1 by more
-  /// than `fractional_deflection_violation`.
+  /// ‖K⁺c‖/λ exceeds 1 by more than this, at fractional ones (only with every site occupied, where
+  /// ŵ is unique) when the LP's ‖ŵ‖ exceeds 1 by more than `fractional_deflection_violation`.
   double deflection_violation = 1e-7;
   double fractional_deflection_violation = 1e-3;
   /// Linearise χ_x (k_x w) as k_x (χ_x w) with per-site copies of w on x's joints (big-M λ)
