@@ -19,6 +19,12 @@ inline constexpr double kRotorMatchDeg = 0.5;
 /// the magnitude of the data (N, N m).
 inline constexpr double kLpFeasibility = 1e-7;
 
+/// A hover input within this fraction of the input range of a bound counts as on the bound
+/// (Programs III.2–III.4 need u^h strictly inside). u^h = M_tt⁺ t^h is exact only to round-off:
+/// a module that takes no part in hover comes out at ±1e-16, and its sign would otherwise decide
+/// feasibility, with an authority of that size (and differently after a translation).
+inline constexpr double kHoverMargin = 1e-9;
+
 /// Check of an orthogonal rotation matrix (R^T R = I, det R = 1).
 inline constexpr double kRotation = 1e-12;
 

@@ -123,7 +123,7 @@ TEST(OptimizeCli, SearchMaxHoverDeflection) {
   // unconstrained search's vehicle (same seed) deflects; the result keeps within it, and the JSON
   // value equals a recomputation from the written file at its min-norm hover input.
   const auto out = std::filesystem::temp_directory_path() / "dodeca_opt_search_deflection.json";
-  const std::string common = "optimize --modules 5 --dof 5 --iterations 3000 --seed 3 --json --quiet -o " + out.string();
+  const std::string common = "optimize --modules 5 --dof 4 --iterations 3000 --seed 3 --json --quiet -o " + out.string();
   const auto free_run = run_cli(common);
   ASSERT_EQ(free_run.exit_code, 0) << free_run.err;
   const dodeca::Configuration f = dodeca::load_config_file(out.string());

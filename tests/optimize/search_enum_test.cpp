@@ -90,39 +90,40 @@ TEST(Search, FindsTheEnumeratedOptimumForFourModules) {
   EXPECT_NEAR(sr.score.value, en.score.value, kSameOptimum * en.score.value);
 }
 
-// The structural constraint (eqs. 40–44, hover load): with the bound just below the hover
-// deflection of the unconstrained optimum, the search reaches the enumeration's constrained
-// optimum. 5 modules, 5DOF, vertical or one 41.8° rotor (1.67 M candidates): the free optimum
-// deflects 22.2 mm; the constrained one is a different vehicle. The feasible set is sparse, so a
-// single short run may end in a poorer basin: every run must satisfy the bound and stay below
-// the enumerated optimum (a bound on any search), and the best of four seeds must reach it.
+// The structural constraint (eqs. 40–44, hover load): with the bound at 0.9 of the hover
+// deflection of the unconstrained search's vehicle, the search reaches the enumeration's
+// constrained optimum. 5 modules, 4DOF, vertical or one 41.8° rotor (5.0 M candidates, ≈ 9 s):
+// the free optimum 1.3257 N m has ties deflecting 2.95–3.19 mm, all above the bound; the
+// constrained optimum (0.9629 N m) is a different vehicle. The feasible set is sparse, so one short run may end in a
+// poorer basin: every run must keep the bound and stay at or below the enumerated optimum (which
+// bounds any search), and the best of four seeds must reach it.
 TEST(Search, MaxHoverDeflectionMatchesTheEnumeration) {
+  SearchOptions s;
+  s.modules = 5;
+  s.constraints.dof = 4;
+  s.constraints.allowed_rotors = two_rotors();
+  s.threads = 2;
+  s.iterations = 10000;
+  s.seed = 1;
+  const SearchResult free = search(s);
+  ASSERT_TRUE(free.score.feasible) << free.message;
+  const Configuration fc = Configuration::create("free", free.best, ModuleParams{});
+  s.constraints.max_hover_deflection_m = 0.9 * hover_deflection(fc, summarize(fc).hover_input_pinv);
   EnumerationOptions e;
   e.modules = 5;
-  e.constraints.dof = 5;
-  e.constraints.allowed_rotors = two_rotors();
-  const EnumerationResult free = enumerate(e);
-  ASSERT_TRUE(free.found);
-  const Configuration best = Configuration::create("best", free.best, ModuleParams{});
-  const double d = hover_deflection(best, summarize(best).hover_input_pinv);
-  e.constraints.max_hover_deflection_m = 0.99 * d;
+  e.constraints = s.constraints;
   const EnumerationResult en = enumerate(e);
   ASSERT_TRUE(en.found);
   EXPECT_LT(en.score.value, free.score.value);
   const Configuration cb = Configuration::create("constrained", en.best, ModuleParams{});
-  EXPECT_LE(hover_deflection(cb, summarize(cb).hover_input_pinv), e.constraints.max_hover_deflection_m);
+  EXPECT_LE(hover_deflection(cb, summarize(cb).hover_input_pinv), s.constraints.max_hover_deflection_m);
   double best_found = 0.0;
   for (unsigned long long seed = 1; seed <= 4; ++seed) {
-    SearchOptions s;
-    s.modules = 5;
-    s.constraints = e.constraints;
-    s.threads = 2;
-    s.iterations = 10000;
     s.seed = seed;
     const SearchResult sr = search(s);
     if (!sr.score.feasible) continue;
     const Configuration c = Configuration::create("found", sr.best, ModuleParams{});
-    EXPECT_LE(hover_deflection(c, summarize(c).hover_input_pinv), e.constraints.max_hover_deflection_m);
+    EXPECT_LE(hover_deflection(c, summarize(c).hover_input_pinv), s.constraints.max_hover_deflection_m);
     EXPECT_LE(sr.score.value, en.score.value * (1.0 + kSameOptimum)) << "seed " << seed;
     best_found = std::max(best_found, sr.score.value);
   }
@@ -225,8 +226,8 @@ namespace {
 // gives the same optimum as with reduce_rotation = false; with all upward rotors it reduces.
 TEST(Enumeration, RotationReductionOnlyForInvariantConstraints) {
   EnumerationOptions e;
-  e.modules = 5;
-  e.constraints.dof = 5;
+  e.modules = 4;
+  e.constraints.dof = 4;
   e.constraints.allowed_rotors = two_rotors();
   const EnumerationResult a = enumerate(e);
   EXPECT_FALSE(a.rotation_reduced);

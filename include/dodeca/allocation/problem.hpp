@@ -38,7 +38,8 @@ struct AllocationProblem {
 ///
 /// Invariants: K is 6 × rank with orthonormal columns spanning range(M_tt), H = K Kᵀ,
 /// M_tt u_h = t_h to tol::kLpFeasibility (relative), u_min < u_h < u_max componentwise, and
-/// margin(j) = min(u_max − u_h(j), u_h(j) − u_min) > 0: the distance of module j's hover input to
+/// margin(j) = min(u_max − u_h(j), u_h(j) − u_min) > tol::kHoverMargin (u_max − u_min): the
+/// distance of module j's hover input to
 /// the nearer bound, i.e. b_i − A_i u^h of Program III.2 for the binding one of its two rows.
 struct PreparedProblem {
   ActuationMatrix M_tt;
