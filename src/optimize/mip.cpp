@@ -705,10 +705,7 @@ double uniform_hover_deflection(const std::vector<ModuleSpec>& modules, const Mo
   for (int i = 0; i < config.size(); ++i) sum_z += config.rotor(i).z();
   if (!(sum_z > 0.0)) return std::nan("");
   const double ubar = config.size() * params.mass_kg * kGravity / (params.thrust_coefficient_n * sum_z);
-  const auto fa = structure::make_frame_analysis(config);
-  if (!fa->ok()) return std::nan("");
-  const VectorX P = structure::module_joint_loads(config, fa->frame(), VectorX::Constant(config.size(), ubar));
-  return fa->displacements(P).norm();
+  return hover_deflection(config, VectorX::Constant(config.size(), ubar));
 }
 
 namespace {
