@@ -534,10 +534,12 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
   }
   try {
     const auto p = allocation::prepare(ap);
-    // Lexicographic: the frame factorisation is only paid once every other constraint holds.
+    // Lexicographic: the frame factorisation is only paid once every other constraint holds, and
+    // the deflection term 1 − λ/d stays below 1, under a wake pair, a DOF deficit or no hover, so
+    // the repair walk never trades a too-soft frame for a broken vehicle.
     if (c.max_hover_deflection_m > 0.0 && v == 0.0) {
       const double d = hover_deflection(Configuration::create("candidate", modules, params), p.u_h);
-      v += std::isfinite(d) ? std::max(0.0, d / c.max_hover_deflection_m - 1.0) : kMechanismViolation;
+      v += std::isfinite(d) ? std::max(0.0, 1.0 - c.max_hover_deflection_m / d) : kMechanismViolation;
     }
     if (!c.min_authority.empty()) {
       const AllocationMatrix C = allocation::pseudo_inverse(p.M_tt);

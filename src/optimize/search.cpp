@@ -5,6 +5,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <set>
@@ -200,6 +201,7 @@ struct ChainResult {
   Score score;
   double time_to_best = 0.0;
   bool hit_limit = false;
+  std::string start_failure;  ///< why the least violating start of the repair walks was infeasible
 };
 
 double elapsed(const Shared& sh) {
@@ -306,8 +308,16 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     };
     // Constraint violations of a start are walked down by the annealing moves (infeasible
     // candidates ranked by violation_measure) until it is feasible; false if that fails.
+    // The least violating state the repair walks reached, for the message when none succeeds.
+    double least_violation = std::numeric_limits<double>::infinity();
+    auto note_violation = [&](const Score& sc) {
+      if (sc.feasible || sc.violation >= least_violation) return;
+      least_violation = sc.violation;
+      res.start_failure = sc.reason;
+    };
     auto repair = [&](std::vector<ModuleSpec>& cur, Score& cur_s, long long attempts) {
       if (!cur_s.feasible) cur_s.violation = violation_measure(cur, params, options.constraints);
+      note_violation(cur_s);
       std::vector<std::array<int, 2>> wakes;
       if (options.constraints.wake) wakes = wake_violations(cur, params, options.constraints.wake_disc_radius_m);
       for (long long a = 0; !cur_s.feasible && a < attempts; ++a) {
@@ -331,6 +341,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
         if (dv <= 0.0 || rng.unit() < std::exp(-dv / kRepairTemperature)) {
           cur = std::move(cand);
           cur_s = sc;
+          note_violation(cur_s);
           if (options.constraints.wake) wakes = wake_violations(cur, params, options.constraints.wake_disc_radius_m);
         }
       }
@@ -487,8 +498,10 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   if (best < 0) {
     out.status = any_limit ? SolveStatus::kLimit : SolveStatus::kInfeasible;
     out.message = any_limit ? "time limit reached before any valid configuration was found"
-                            : "no valid configuration found (" + std::to_string(options.start_attempts) +
-                                  " random starts per chain violate the constraints)";
+                            : "no valid configuration found: the repair walk of every chain (" +
+                                  std::to_string(options.start_attempts) +
+                                  " candidates each) left a constraint violated; chain 0 came closest with: " +
+                                  results.front().start_failure;
     out.seconds = elapsed(sh);
     return out;
   }

@@ -143,6 +143,13 @@ TEST(OptimizeCli, SearchMaxHoverDeflection) {
   const dodeca::Configuration c = dodeca::load_config_file(out.string());
   EXPECT_NEAR(dodeca::optimize::hover_deflection(c, dodeca::summarize(c).hover_input_pinv), d, 1e-9 * d);
   std::filesystem::remove(out);
+  // A bound no vehicle meets (1 µm): exit 3 in well under a second, naming the constraint.
+  const auto none = run_cli("optimize --modules 4 --dof 4 --max-hover-deflection 1e-6 --quiet");
+  EXPECT_EQ(none.exit_code, 3) << none.err;
+  EXPECT_NE(none.err.find("no valid configuration found: the repair walk of every chain"), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("came closest with: "), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("hover deflection "), std::string::npos) << none.err;
+  EXPECT_NE(none.err.find("> max_hover_deflection 1e-06 m"), std::string::npos) << none.err;
 }
 
 TEST(OptimizeCli, MipMaxHoverDeflection) {

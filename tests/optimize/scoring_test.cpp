@@ -336,7 +336,7 @@ TEST(Scoring, MaxHoverDeflectionIsAConstraint) {
   const Score b = score(ring.modules(), ring.params(), Objective::kTorque, k);
   EXPECT_FALSE(b.feasible);
   EXPECT_EQ(b.reason.rfind("hover deflection ", 0), 0u) << b.reason;
-  EXPECT_NEAR(violation_measure(ring.modules(), ring.params(), k), d_ring / k.max_hover_deflection_m - 1.0, 1e-9);
+  EXPECT_NEAR(violation_measure(ring.modules(), ring.params(), k), 1.0 - k.max_hover_deflection_m / d_ring, 1e-9);
   k.max_hover_deflection_m = -1.0;
   EXPECT_EQ(k.validate(), "--max-hover-deflection: must be finite and >= 0 (metres, 0 = off), got -1");
 }

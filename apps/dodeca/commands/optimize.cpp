@@ -163,7 +163,7 @@ void run(const OptimizeCli& o, ExitCode* code) {
       extra["max_hover_deflection_m"] = o.max_hover_deflection;
     }
     if (status == SolveStatus::kInfeasible) {
-      throw InfeasibleError("optimize: no valid configuration found: " + r.message +
+      throw InfeasibleError("optimize: " + r.message +
                             " (the heuristic search cannot prove infeasibility; try --method mip)");
     }
   } else {

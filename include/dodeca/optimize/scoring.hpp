@@ -150,8 +150,8 @@ struct Score {
   /// Constraint violation of an infeasible candidate (0 if feasible), used by the search to walk
   /// towards feasibility: wake pairs + 2 |DOF deficit| + 3 (no hover) + excess layers + relative
   /// authority shortfalls + (HoverMode::kUniform) 10 × the uniform-hover wrench residual / weight
-  /// + the relative excess of the hover deflection over `max_hover_deflection_m` (counted only when
-  /// every other constraint holds).
+  /// + 1 − λ/d for a hover deflection d above λ = `max_hover_deflection_m` (below 1; counted only
+  /// when every other constraint holds).
   double violation = 0.0;
 };
 
