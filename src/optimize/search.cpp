@@ -35,6 +35,8 @@ constexpr long long kCheckEvery = 32;
 constexpr double kProgressPeriod = 0.5;
 /// Temperature (in violation units) of the feasibility-repair walk.
 constexpr double kRepairTemperature = 0.3;
+/// Floor of the violation that scales the repair temperature below one unit.
+constexpr double kMinRepairScale = 1e-3;
 /// Relative improvement a polish move must bring.
 constexpr double kPolishMinGain = 1e-9;
 /// Smallest uniform draw of the Metropolis test (keeps log finite).
@@ -338,7 +340,11 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
         Score sc = eval(cand, nullptr);
         if (!sc.feasible) sc.violation = violation_measure(cand, params, options.constraints);
         const double dv = sc.feasible ? -1e300 : sc.violation - cur_s.violation;
-        if (dv <= 0.0 || rng.unit() < std::exp(-dv / kRepairTemperature)) {
+        // Below one violation unit only fractional terms remain (a relative authority shortfall,
+        // the deflection term 1 − λ/d): the temperature scales with them, or the walk would not
+        // feel their gradient.
+        const double temperature = kRepairTemperature * std::min(1.0, std::max(cur_s.violation, kMinRepairScale));
+        if (dv <= 0.0 || rng.unit() < std::exp(-dv / temperature)) {
           cur = std::move(cand);
           cur_s = sc;
           note_violation(cur_s);
