@@ -122,11 +122,10 @@ Configuration Configuration::translated(const LatticePoint& d) const {
 
 Configuration Configuration::rotated_120() const {
   // The 120° rotation about +z belongs to S^D, so it maps H to H and the lattice to itself.
-  const Matrix3 Rz = Eigen::AngleAxisd(2.0 * M_PI / 3.0, Vector3::UnitZ()).toRotationMatrix();
   auto mods = modules_;
   for (auto& m : mods) {
     m.lattice = geometry::rotate_120_about_z(m.lattice);
-    m.rotor = geometry::nearest_direction(Rz * geometry::rotor_directions()[static_cast<std::size_t>(m.rotor)].eta);
+    m.rotor = geometry::rotate_rotor_120_about_z(m.rotor);
   }
   return create(name_, std::move(mods), params_);
 }

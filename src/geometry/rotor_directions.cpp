@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "dodeca/geometry/rotation_group.hpp"
 #include "dodeca/status.hpp"
@@ -83,6 +84,18 @@ int nearest_direction(const Vector3& v, double* angle_deg) {
   }
   if (angle_deg) *angle_deg = std::acos(std::clamp(best_dot, -1.0, 1.0)) * kRadToDeg;
   return best;
+}
+
+int rotate_rotor_120_about_z(int index) {
+  static const std::vector<int> image = [] {
+    const Matrix3 Rz = Eigen::AngleAxisd(2.0 * M_PI / 3.0, Vector3::UnitZ()).toRotationMatrix();
+    std::vector<int> m;
+    for (const auto& d : rotor_directions()) m.push_back(nearest_direction(Rz * d.eta));
+    return m;
+  }();
+  if (index < 0 || index >= static_cast<int>(image.size()))
+    throw InputError("rotor index " + std::to_string(index) + " not in H (0.." + std::to_string(image.size() - 1) + ")");
+  return image[static_cast<std::size_t>(index)];
 }
 
 Vector3 direction_from_tilt_azimuth(double tilt_deg, double azimuth_deg) {

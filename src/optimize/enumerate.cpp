@@ -72,11 +72,9 @@ namespace {
 /// rotation mixes) breaks it. H, the lattice, the objectives, wake, layers, hover and the hover
 /// deflection are invariant.
 bool rotation_invariant(const Constraints& c, const std::vector<int>& allowed) {
-  const Matrix3 Rz = Eigen::AngleAxisd(2.0 * M_PI / 3.0, Vector3::UnitZ()).toRotationMatrix();
   const std::set<int> set(allowed.begin(), allowed.end());
   for (int r : allowed)
-    if (!set.count(geometry::nearest_direction(Rz * geometry::rotor_directions()[static_cast<std::size_t>(r)].eta)))
-      return false;
+    if (!set.count(geometry::rotate_rotor_120_about_z(r))) return false;
   using allocation::Subspace;
   for (const auto& m : c.min_authority)
     if (m.axis == Subspace::kFx || m.axis == Subspace::kFy || m.axis == Subspace::kTx || m.axis == Subspace::kTy)

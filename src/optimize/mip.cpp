@@ -497,9 +497,6 @@ struct StartPlacement {
   int rotation = 0;         ///< number of 120° rotations about z applied
 };
 
-/// Body-frame rotation matching the lattice map rotate_120_about_z.
-Matrix3 rotation_120();
-
 /// Places `start` in the site set: every module as the root in turn, each of the 3 rotations
 /// about z (only the identity without symmetry rows); returns "" and fills `placement`, or why
 /// no placement fits.
@@ -507,18 +504,15 @@ std::string place_start(const std::vector<ModuleSpec>& start, const std::vector<
                         const std::vector<Option>& opts, bool symmetry_rows, StartPlacement& placement) {
   std::map<LatticePoint, int> site_index;
   for (std::size_t s = 0; s < sites.size(); ++s) site_index[sites[s]] = static_cast<int>(s);
-  const auto& H = geometry::rotor_directions();
-  const Matrix3 R = rotation_120();
   std::string why = "start: no module can be the root with all modules inside the " + std::to_string(sites.size()) +
                     " sites";
   for (int rot = 0; rot < (symmetry_rows ? 3 : 1); ++rot) {
     std::vector<ModuleSpec> m = start;
-    Matrix3 Rk = Matrix3::Identity();
-    for (int t = 0; t < rot; ++t) Rk = R * Rk;
-    for (auto& x : m) {
-      for (int t = 0; t < rot; ++t) x.lattice = geometry::rotate_120_about_z(x.lattice);
-      x.rotor = geometry::nearest_direction(Rk * H[static_cast<std::size_t>(x.rotor)].eta);
-    }
+    for (auto& x : m)
+      for (int t = 0; t < rot; ++t) {
+        x.lattice = geometry::rotate_120_about_z(x.lattice);
+        x.rotor = geometry::rotate_rotor_120_about_z(x.rotor);
+      }
     for (std::size_t root = 0; root < m.size(); ++root) {
       std::vector<int> option(sites.size(), -1);
       bool fits = true;
@@ -560,16 +554,6 @@ std::string place_start(const std::vector<ModuleSpec>& start, const std::vector<
     }
   }
   return why;
-}
-
-Matrix3 rotation_120() {
-  Matrix3 A, B;
-  const std::array<LatticePoint, 3> q{{{1, 1, 0}, {1, 0, 1}, {0, 1, 1}}};
-  for (int i = 0; i < 3; ++i) {
-    A.col(i) = geometry::lattice_to_body(q[static_cast<std::size_t>(i)]);
-    B.col(i) = geometry::lattice_to_body(geometry::rotate_120_about_z(q[static_cast<std::size_t>(i)]));
-  }
-  return B * A.inverse();
 }
 
 }  // namespace
@@ -1215,9 +1199,8 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     std::set<LatticePoint> V(sites.begin(), sites.end());
     bool inv = true;
     for (const auto& s : sites) inv = inv && V.count(geometry::rotate_120_about_z(s));
-    const Matrix3 R = rotation_120();
     std::set<int> rs(rotors.begin(), rotors.end());
-    for (int r : rotors) inv = inv && rs.count(geometry::nearest_direction(R * H[static_cast<std::size_t>(r)].eta));
+    for (int r : rotors) inv = inv && rs.count(geometry::rotate_rotor_120_about_z(r));
     if (inv) {
       std::vector<std::pair<int, double>> t1, t2;
       for (int s = 0; s < L.N; ++s) {

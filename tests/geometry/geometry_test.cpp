@@ -12,6 +12,7 @@
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotation_group.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/status.hpp"
 
 namespace dodeca::geometry {
 namespace {
@@ -253,6 +254,25 @@ TEST(Lattice, Rotation120IsASymmetry) {
   EXPECT_GE(find_group_element(Rz), 0);
   for (const auto& q : neighbour_offsets())
     EXPECT_LT((lattice_to_body(rotate_120_about_z(q)) - Rz * lattice_to_body(q)).norm(), 1e-12);
+}
+
+TEST(RotorDirections, Rotation120MapsHToItself) {
+  // The rotor map is the same rotation as the lattice map (exactly onto a direction of H), a
+  // permutation of order 3 that fixes up and down and keeps every tilt.
+  const Matrix3 Rz = Eigen::AngleAxisd(2 * M_PI / 3, Vector3::UnitZ()).toRotationMatrix();
+  const auto& H = rotor_directions();
+  std::vector<int> hit(H.size(), 0);
+  for (const auto& d : H) {
+    const int r = rotate_rotor_120_about_z(d.index);
+    EXPECT_LT((H[static_cast<std::size_t>(r)].eta - Rz * d.eta).norm(), 1e-12) << d.index;
+    EXPECT_EQ(H[static_cast<std::size_t>(r)].tilt_group, d.tilt_group);
+    EXPECT_EQ(rotate_rotor_120_about_z(rotate_rotor_120_about_z(r)), d.index);
+    ++hit[static_cast<std::size_t>(r)];
+  }
+  for (int h : hit) EXPECT_EQ(h, 1);
+  EXPECT_EQ(rotate_rotor_120_about_z(up_direction()), up_direction());
+  EXPECT_EQ(rotate_rotor_120_about_z(down_direction()), down_direction());
+  EXPECT_THROW((void)rotate_rotor_120_about_z(20), InputError);
 }
 
 }  // namespace

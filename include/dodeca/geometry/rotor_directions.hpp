@@ -31,6 +31,11 @@ struct RotorDirection {
 /// with the angle to it in degrees in `angle_deg` if non-null.
 [[nodiscard]] int nearest_direction(const Vector3& v, double* angle_deg = nullptr);
 
+/// Index of the direction of H that the 120° rotation about +z maps `index` to (the rotation of
+/// lattice.hpp's rotate_120_about_z; it belongs to S^D, so H maps to itself).
+/// @throws InputError if index is not in 0..19.
+[[nodiscard]] int rotate_rotor_120_about_z(int index);
+
 /// Unit vector from tilt and azimuth in degrees.
 [[nodiscard]] Vector3 direction_from_tilt_azimuth(double tilt_deg, double azimuth_deg);
 
