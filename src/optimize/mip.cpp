@@ -684,12 +684,7 @@ VectorX hover_load(const ExtendedJointList& ext, const std::vector<std::optional
 }
 
 double uniform_hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params) {
-  const Configuration config = Configuration::create("hover-deflection", modules, params);
-  double sum_z = 0.0;
-  for (int i = 0; i < config.size(); ++i) sum_z += config.rotor(i).z();
-  if (!(sum_z > 0.0)) return std::nan("");
-  const double ubar = config.size() * params.mass_kg * kGravity / (params.thrust_coefficient_n * sum_z);
-  return hover_deflection(config, VectorX::Constant(config.size(), ubar));
+  return hover_deflection(modules, params, HoverMode::kUniform);
 }
 
 namespace {

@@ -607,6 +607,14 @@ double hover_deflection(const Configuration& config, const VectorX& u) {
   return fa->displacements(structure::module_joint_loads(config, fa->frame(), u)).norm();
 }
 
+double hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params, HoverMode hover) {
+  const Configuration config = Configuration::create("hover-deflection", modules, params);
+  const allocation::AllocationProblem ap = candidate_problem(modules, params);
+  if (hover == HoverMode::kMinNorm) return hover_deflection(config, allocation::pseudo_inverse(ap.M_tt) * ap.t_h);
+  const UniformHover h = uniform_hover(ap);
+  return h.u.size() > 0 ? hover_deflection(config, h.u) : std::nan("");
+}
+
 std::string infeasibility_reason(int n, const Constraints& c, const ModuleParams& p) {
   if (n < c.dof)
     return std::to_string(c.dof) + "DOF needs at least " + std::to_string(c.dof) + " modules (rank M_tt <= n), got " +

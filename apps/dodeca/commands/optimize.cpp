@@ -8,7 +8,6 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/config/config_io.hpp"
-#include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/optimize/mip.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/status.hpp"
@@ -155,10 +154,7 @@ void run(const OptimizeCli& o, ExitCode* code) {
     extra["time_to_best_s"] = r.time_to_best;
     if (o.max_hover_deflection > 0.0 && !best.empty()) {
       // Recomputed at the hover input the search scored with (min-norm, or uniform).
-      const Configuration cb = Configuration::create("best", best, params);
-      hover_deflection = k.hover == optimize::HoverMode::kUniform
-                             ? optimize::uniform_hover_deflection(best, params)
-                             : optimize::hover_deflection(cb, summarize(cb).hover_input_pinv);
+      hover_deflection = optimize::hover_deflection(best, params, k.hover);
       extra["hover_deflection_m"] = num(hover_deflection);
       extra["max_hover_deflection_m"] = o.max_hover_deflection;
     }

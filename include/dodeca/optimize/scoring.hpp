@@ -177,6 +177,11 @@ struct Score {
 /// sparse K⁺ solver. The scored candidates use u = the programs' u^h (M_tt⁺ t^h, or ū·1 for
 /// HoverMode::kUniform as in the MIP). NaN if the frame is a mechanism or u has the wrong size.
 [[nodiscard]] double hover_deflection(const Configuration& config, const VectorX& u);
+/// The same at the hover input the programs use under `hover`: M_tt⁺ t^h (kMinNorm) or ū·1 with
+/// ū from the vertical balance (kUniform; NaN without upward thrust). @throws InputError for an
+/// invalid configuration.
+[[nodiscard]] double hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
+                                      HoverMode hover);
 
 /// Cheap surrogate of `score` for pre-screening: identical constraints, authority objectives
 /// evaluated with the Moore–Penrose allocation (a lower bound of the Program III.3 value).
