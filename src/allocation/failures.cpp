@@ -35,7 +35,7 @@ FailureCase analyse(const PreparedProblem& p, const std::vector<int>& failed, co
   const VectorX u_pinv = pseudo_inverse(q.M_tt) * p.t_h;
   auto min_margin = [&](const VectorX& u) { return std::min((p.u_max - u.array()).minCoeff(), (u.array() - p.u_min).minCoeff()); };
   q.u_h = u_pinv;
-  const double strictly_inside = tol::kHoverMargin * (p.u_max - p.u_min);  // as prepare()
+  const double strictly_inside = min_hover_margin(p.u_min, p.u_max);
   if (!(min_margin(u_pinv) > strictly_inside)) {
     const CentredHover ch = centred_hover_input(q.M_tt, p.t_h, p.u_min, p.u_max);
     if (ch.u.size() > 0 && ch.margin > min_margin(u_pinv)) q.u_h = ch.u;

@@ -55,7 +55,7 @@ PreparedProblem prepare(const AllocationProblem& in) {
   p.margin.resize(n);
   for (Eigen::Index j = 0; j < n; ++j) {
     p.margin(j) = std::min(in.u_max - p.u_h(j), p.u_h(j) - in.u_min);
-    if (!(p.margin(j) > tol::kHoverMargin * (in.u_max - in.u_min))) {
+    if (!(p.margin(j) > min_hover_margin(in.u_min, in.u_max))) {
       std::ostringstream m;
       m << "hover_input[" << j << "] = " << p.u_h(j) << " is on or outside the input box [" << in.u_min << ", "
         << in.u_max << "]: Programs III.2-III.4 need u^h strictly inside";

@@ -12,6 +12,7 @@
 
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/status.hpp"
+#include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
 
 namespace dodeca::allocation {
@@ -61,6 +62,12 @@ struct PreparedProblem {
 /// u_h = M_tt⁺ t^h is on or outside the box (the message says which module and suggests
 /// --hover-input).
 [[nodiscard]] PreparedProblem prepare(const AllocationProblem& problem);
+
+/// The margin a hover input must exceed to be strictly inside [u_min, u_max]:
+/// tol::kHoverMargin of the range (the test of `prepare`).
+[[nodiscard]] inline double min_hover_margin(double u_min, double u_max) noexcept {
+  return tol::kHoverMargin * (u_max - u_min);
+}
 
 /// Result of centred_hover_input.
 struct CentredHover {
