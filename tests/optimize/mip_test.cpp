@@ -32,6 +32,13 @@ constexpr double kSameOptimum = 1e-8;
 // u_max − u_min) against the exact value: r scales with the margins, so the same relative order.
 constexpr double kModelVsExact = 1e-6;
 
+/// The lattice points of a configuration's modules, in module order.
+std::vector<LatticePoint> positions_of(const Configuration& c) {
+  std::vector<LatticePoint> pos;
+  for (const auto& m : c.modules()) pos.push_back(m.lattice);
+  return pos;
+}
+
 void expect_same_optimum(const EnumerationOptions& e, const MipOptions& m, bool must_find) {
   const EnumerationResult en = enumerate(e);
   ASSERT_TRUE(en.found);
@@ -67,8 +74,7 @@ TEST(Mip, QuadrotorPositionsSpinsOnly4Dof) {
   // 4DOF fixes H = diag(0,0,1,1,1,1), which forces vertical rotors; positions fixed to the
   // rhombus, so the model chooses spins (uniform hover needs balanced yaw).
   const Configuration quad = builtin("quadrotor");
-  std::vector<LatticePoint> pos;
-  for (const auto& m : quad.modules()) pos.push_back(m.lattice);
+  const std::vector<LatticePoint> pos = positions_of(quad);
   EnumerationOptions e;
   e.modules = 4;
   e.positions = pos;
@@ -404,8 +410,7 @@ TEST(MipStructure, RhombusBelowEveryDeflectionIsInfeasible) {
   // deflection of every feasible configuration the model is infeasible; with λ just above it
   // the MIP proves the optimum, whose deflection is that least one.
   const Configuration quad = builtin("quadrotor");
-  std::vector<LatticePoint> pos;
-  for (const auto& x : quad.modules()) pos.push_back(x.lattice);
+  const std::vector<LatticePoint> pos = positions_of(quad);
   Constraints k;
   k.dof = 4;
   k.hover = HoverMode::kUniform;
@@ -461,8 +466,7 @@ TEST(MipStructure, FourOfFiveFreeSitesBelowEveryDeflectionIsInfeasible) {
   // configuration's deflection; with λ below all of them Cbc proves the model infeasible (every
   // integral node is cut by the exact tangent at K⁺c).
   const Configuration quad = builtin("quadrotor");
-  std::vector<LatticePoint> sites;
-  for (const auto& x : quad.modules()) sites.push_back(x.lattice);
+  std::vector<LatticePoint> sites = positions_of(quad);
   sites.push_back({-1, 1, 0});
   Constraints k;
   k.dof = 4;

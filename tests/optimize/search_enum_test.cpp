@@ -140,6 +140,17 @@ void expect_rechecked(const SearchResult& r, const Constraints& k) {
   EXPECT_NEAR(v.value, r.score.value, 1e-6 * r.score.value);
 }
 
+/// Two runs with the same options returned the same vehicle (module by module) and value.
+void expect_same_result(const SearchResult& a, const SearchResult& b) {
+  ASSERT_EQ(a.best.size(), b.best.size());
+  for (std::size_t i = 0; i < a.best.size(); ++i) {
+    EXPECT_EQ(a.best[i].lattice, b.best[i].lattice);
+    EXPECT_EQ(a.best[i].rotor, b.best[i].rotor);
+    EXPECT_EQ(a.best[i].spin, b.best[i].spin);
+  }
+  EXPECT_EQ(a.score.value, b.score.value);
+}
+
 TEST(Search, ReproducibleAndRechecked) {
   SearchOptions s;
   s.modules = 8;
@@ -149,13 +160,7 @@ TEST(Search, ReproducibleAndRechecked) {
   s.seed = 42;
   const SearchResult a = search(s), b = search(s);
   ASSERT_EQ(a.status, SolveStatus::kFeasible) << a.message;
-  ASSERT_EQ(a.best.size(), b.best.size());
-  for (std::size_t i = 0; i < a.best.size(); ++i) {
-    EXPECT_EQ(a.best[i].lattice, b.best[i].lattice);
-    EXPECT_EQ(a.best[i].rotor, b.best[i].rotor);
-    EXPECT_EQ(a.best[i].spin, b.best[i].spin);
-  }
-  EXPECT_EQ(a.score.value, b.score.value);
+  expect_same_result(a, b);
   expect_rechecked(a, s.constraints);
 }
 
@@ -173,12 +178,7 @@ TEST(Search, ExplorationIsReproducibleAndRechecked) {
   const SearchResult a = search(s), b = search(s);
   ASSERT_EQ(a.status, SolveStatus::kFeasible) << a.message;
   ASSERT_EQ(a.best.size(), 8u);
-  for (std::size_t i = 0; i < a.best.size(); ++i) {
-    EXPECT_EQ(a.best[i].lattice, b.best[i].lattice);
-    EXPECT_EQ(a.best[i].rotor, b.best[i].rotor);
-    EXPECT_EQ(a.best[i].spin, b.best[i].spin);
-  }
-  EXPECT_EQ(a.score.value, b.score.value);
+  expect_same_result(a, b);
   expect_rechecked(a, s.constraints);
   SearchOptions single = s;
   single.explore_starts = 1;  // no exploration: one start, all iterations in the restarts
