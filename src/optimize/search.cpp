@@ -478,8 +478,10 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     if (!options.start && options.explore_starts > 1 && per_start >= kMinExploreIterations &&
         start_cost <= per_start) {
       for (int k = 0; k < options.explore_starts && !sh.out_of_time.load(); ++k) {
-        if (k > 0 && !grow_start(cur, cur_s)) continue;
-        improve_best(cur, cur_s);
+        if (k > 0) {  // start 0 is the one grown above
+          if (!grow_start(cur, cur_s)) continue;
+          improve_best(cur, cur_s);
+        }
         anneal(cur, per_start, 1);
         left -= per_start;
       }
