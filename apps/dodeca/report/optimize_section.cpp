@@ -107,6 +107,15 @@ void write(const ReportContext& ctx, std::ostream& html) {
     html << row("built-in omni-12 (best found)", sc, v, "built-in", 0.0);
   }
   html << "</table>\n";
+  // The structural constraint (eqs. 40–44): the frames' deflection under their hover loads.
+  html << "<p>Hover deflection &#8214;K<sup>+</sup>c&#8214;<sub>2</sub> (eqs. 40&ndash;44; c the hover load at "
+          "u<sup>h</sup> = M<sub>tt</sub><sup>+</sup> t<sup>h</sup>, all 6 DOF of every joint): built-in omni-12 "
+       << fmt(optimize::hover_deflection(omni.modules(), omni.params(), optimize::HoverMode::kMinNorm), 4) << " m";
+  if (!r.best.empty())
+    html << ", this run's result "
+         << fmt(optimize::hover_deflection(r.best, params, optimize::HoverMode::kMinNorm), 4) << " m";
+  html << ". The authority optimum is a soft cantilever; <code>dodeca optimize --max-hover-deflection M</code> "
+          "bounds it in the search and in the MIP (docs/optimize.md).</p>\n";
   html << "<p>The mixed-integer model (Sections V.A&ndash;V.E, Cbc with tangent cuts for the cones in one branch "
           "and bound) against exhaustive enumeration on a restricted case; values in N m. For n = 12 its bound is "
           "loose (docs/optimize.md).</p>\n<table><tr><th>case</th><th>enumeration</th><th>MIP status</th>"
