@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.20)
 project(dodeca VERSION 0.1.0 LANGUAGES C CXX)
 
 # dodeca: design, analysis and flight of modular Dodecacopter vehicles.
-# One static library per architectural module (DESIGN.md §1), combined into dodeca::dodeca.
+# One static library per architectural module (docs/architecture.md), combined into dodeca::dodeca.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

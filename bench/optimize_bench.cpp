@@ -60,7 +60,7 @@ BENCHMARK(BM_BaselineIpoptProgramIII3)->Unit(benchmark::kMicrosecond);
 
 /// Program V.1 search on n = 12 (6DOF, torque, wake exclusion) with the CLI's defaults (2 threads,
 /// 200 000 iterations per thread) capped at 10 s, one run per seed: the value reached, the time,
-/// and the ratio to the best known value, that of the built-in omni-12 (the target:
+/// and the ratio to the best known value, that of the built-in omni-12 (target:
 /// within 1 % of the best value in 10 s).
 void BM_SearchTenSeconds12(benchmark::State& st) {
   const Configuration best = builtin("omni-12");

@@ -1,4 +1,4 @@
-// Real-time factor of the flight simulator (target >= 1000x real time, issue "Flight"): simulated
+// Real-time factor of the flight simulator (target >= 1000x real time): simulated
 // seconds per wall-clock second for 16-module vehicles at 1 kHz with the constrained allocator
 // (matrix allocation with a-posteriori scaling into [u_min, u_max]) in the loop.
 

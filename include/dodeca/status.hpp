@@ -1,5 +1,5 @@
 #pragma once
-/// @file Error vocabulary and CLI exit codes (DESIGN §6).
+/// @file Error vocabulary and CLI exit codes (docs/cli.md).
 ///
 /// Bad caller input throws `InputError` (exit code 2). Expected numerical outcomes are results,
 /// not exceptions: they carry a `SolveStatus`; the CLI maps `kInfeasible` to exit code 3 and
@@ -11,7 +11,7 @@
 
 namespace dodeca {
 
-/// Process exit codes of the CLI contract (DESIGN §6).
+/// Process exit codes of the CLI contract (docs/cli.md).
 enum class ExitCode : int { kOk = 0, kBadInput = 2, kInfeasible = 3, kSolverFailure = 4 };
 
 /// Outcome of an optimisation or numerical procedure.

@@ -12,7 +12,7 @@ inline constexpr double kGeometry = 1e-9;
 /// ~1e-15 * sigma_max, the weakest genuine ones of any realistic vehicle above 1e-6 * sigma_max.
 inline constexpr double kRankRelative = 1e-9;
 
-/// Default angular tolerance when matching a rotor direction of a file to H (DESIGN §3).
+/// Default angular tolerance when matching a rotor direction of a file to H (docs/configuration.md).
 inline constexpr double kRotorMatchDeg = 0.5;
 
 /// Feasibility of linear equalities / bounds in LP results (hover feasibility), relative to

@@ -19,7 +19,7 @@ using AllocationMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6>;
 using VectorX = Eigen::VectorXd;
 using MatrixX = Eigen::MatrixXd;
 
-/// Integer lattice coordinates (i, j, k) with i + j + k even (Fact II.4, DESIGN §2).
+/// Integer lattice coordinates (i, j, k) with i + j + k even (Fact II.4, docs/notation.md).
 using LatticePoint = std::array<int, 3>;
 
 /// Indices into an actuation vector.

@@ -18,7 +18,7 @@ LatticePoint times(const LatticePoint& q, int k) { return {k * q[0], k * q[1], k
 // In-layer directions (layer 0): a along +x... (1,-1,0) is along +x in the body frame.
 constexpr LatticePoint kA{1, -1, 0};
 constexpr LatticePoint kB{1, 0, -1};
-// Downward neighbours of the origin, at azimuths 270°, 30°, 150° (DESIGN §2 last bullet).
+// Downward neighbours of the origin, at azimuths 270°, 30°, 150° (docs/notation.md, lattice).
 constexpr LatticePoint kD270{-1, -1, 0};
 constexpr LatticePoint kD30{0, -1, -1};
 constexpr LatticePoint kD150{-1, 0, -1};

@@ -1,4 +1,4 @@
-// `dodeca allocate`: JSON contract (DESIGN §6), independent recomputation of the radius from the
+// `dodeca allocate`: JSON contract (docs/cli.md), independent recomputation of the radius from the
 // printed matrix, both back-ends, exit codes and exact messages for bad input.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// `dodeca simulate` and `dodeca export`: JSON contract (DESIGN §6), the CSV time series checked
+// `dodeca simulate` and `dodeca export`: JSON contract (docs/cli.md), the CSV time series checked
 // against the JSON statistics, the wake statement, failure reporting, exit codes and messages.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// End-to-end tests of `dodeca list` and `dodeca info` (DESIGN §6) and the bad-input catalogue.
+// End-to-end tests of `dodeca list` and `dodeca info` (docs/cli.md) and the bad-input catalogue.
 
 #include <gtest/gtest.h>
 

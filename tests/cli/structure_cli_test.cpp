@@ -1,4 +1,4 @@
-// `dodeca structure`: JSON contract (DESIGN §6), Table I ratios through the CLI, files written,
+// `dodeca structure`: JSON contract (docs/cli.md), Table I ratios through the CLI, files written,
 // exit codes and exact messages for a disconnected frame, a degenerate section and a mechanism.
 #include <gtest/gtest.h>
 

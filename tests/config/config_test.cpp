@@ -1,4 +1,4 @@
-// Configurations (Definitions II.9–II.10), the file format (DESIGN §3) and the built-ins (DESIGN §5).
+// Configurations (Definitions II.9–II.10), the file format (docs/configuration.md) and the built-ins (docs/configuration.md, built-ins).
 
 #include <gtest/gtest.h>
 
@@ -73,7 +73,7 @@ TEST(ConfigIo, RoundTripIsExactForEveryBuiltin) {
 }
 
 TEST(ConfigIo, RotorFormsOfDesignExample) {
-  // DESIGN §3 example: the three rotor forms.
+  // docs/configuration.md example: the three rotor forms.
   const auto j = nlohmann::json::parse(R"({
     "format": "dodeca-config", "version": 1, "name": "tetra-quad",
     "module": { "preset": "prototype" },

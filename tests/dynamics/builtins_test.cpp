@@ -1,4 +1,4 @@
-// The built-in library (DESIGN §5) checked against its description.
+// The built-in library (docs/configuration.md, built-ins) checked against its description.
 
 #include <gtest/gtest.h>
 

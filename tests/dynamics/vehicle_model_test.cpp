@@ -11,7 +11,7 @@
 namespace dodeca {
 namespace {
 
-// An independent route to M_tt and J from the paper's formulas and DESIGN §2, sharing no code
+// An independent route to M_tt and J from the paper's formulas and docs/notation.md, sharing no code
 // with the library: positions from lattice coordinates, rotors from the standard vertices.
 struct Independent {
   ActuationMatrix M;

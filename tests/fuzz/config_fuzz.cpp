@@ -1,4 +1,4 @@
-// libFuzzer target for the configuration parser (DESIGN §3): any byte string must either parse to a
+// libFuzzer target for the configuration parser (docs/configuration.md): any byte string must either parse to a
 // valid configuration or raise InputError with a message — never crash, hang or raise anything else.
 // Build and run: scripts/fuzz-config.sh [seconds]. Seeds: examples/ and tests/data/bad/.
 

@@ -1,4 +1,4 @@
-// Facts of Section II.A and DESIGN §2, each number a test.
+// Facts of Section II.A and docs/notation.md, each number a test.
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@
 namespace dodeca::geometry {
 namespace {
 
-// DESIGN §2 quotes these to 6-7 significant digits.
+// docs/notation.md quotes these to 6-7 significant digits.
 constexpr double kQuoted = 5e-7;
 
 TEST(Dodecahedron, MetricFactsOfDesign) {
@@ -118,7 +118,7 @@ TEST(RotorDirections, TiltGroupsAndMultiplicities) {
 }
 
 TEST(RotorDirections, NearestDirectionAndTiltAzimuth) {
-  // DESIGN §3 example: tilt 41.81°, azimuth 7.76° is a direction of H; so is [0.6606, 0.0900, 0.7454].
+  // docs/configuration.md example: tilt 41.81°, azimuth 7.76° is a direction of H; so is [0.6606, 0.0900, 0.7454].
   double a1 = 0, a2 = 0;
   const int k1 = nearest_direction(direction_from_tilt_azimuth(41.81, 7.76), &a1);
   const int k2 = nearest_direction(Vector3(0.6606, 0.0900, 0.7454), &a2);
@@ -205,7 +205,7 @@ TEST(Lattice, NeighboursAreTheConnectionTranslations) {
 }
 
 TEST(Lattice, TetraQuadBottomAzimuths) {
-  // DESIGN §2: the tetrahedron's three bottom modules sit at azimuths 270°, 30°, 150°.
+  // docs/notation.md: the tetrahedron's three bottom modules sit at azimuths 270°, 30°, 150°.
   for (auto [q, az] : {std::pair{LatticePoint{-1, -1, 0}, 270.0}, std::pair{LatticePoint{0, -1, -1}, 30.0},
                        std::pair{LatticePoint{-1, 0, -1}, 150.0}}) {
     const Vector3 p = lattice_to_body(q);

@@ -1,4 +1,4 @@
-// Closed-loop scenarios: the done-when checks and the paper's Table II / Section VI.B facts.
+// Closed-loop scenarios: the documented flight-performance checks and the paper's Table II / Section VI.B facts.
 
 #include <gtest/gtest.h>
 

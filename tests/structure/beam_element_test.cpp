@@ -123,7 +123,7 @@ TEST(BeamElement, ConsistentMassHasMemberMassAndRotaryInertia) {
 }
 
 TEST(TubeSection, ClosedForms) {
-  TubeParams t;  // DESIGN §4: 10 mm OD, 1 mm wall
+  TubeParams t;  // docs/module_model.md: 10 mm OD, 1 mm wall
   const BeamSection s = tube_section(t);
   constexpr double pi = std::numbers::pi;
   EXPECT_NEAR(s.area_m2, pi / 4 * (1e-4 - 0.64e-4), 1e-15);

@@ -34,7 +34,7 @@ TEST_P(BuiltinFrames, JointsMembersAndSharedJoints) {
   EXPECT_LE(f.num_joints(), 20 * c.size());
   EXPECT_DOUBLE_EQ(f.length_unit_m, c.params().inradius_m);
   for (int i = 0; i < f.num_members(); ++i) EXPECT_NEAR(f.member_length(i), geometry::kEdgeLength, 1e-12);
-  // Connected modules share exactly 2 joints, others none (DESIGN §2).
+  // Connected modules share exactly 2 joints, others none (docs/notation.md).
   for (int a = 0; a < c.size(); ++a)
     for (int b = a + 1; b < c.size(); ++b) {
       std::set<int> ja(f.module_joints[a].begin(), f.module_joints[a].end());

@@ -29,8 +29,8 @@ std::vector<Configuration> unseen_configs() {
 
 TEST(TableI, RatiosToTheQuadrotorMatchThePaper) {
   // Table I of the paper (σ1, σ2 relative to the quadrotor). The paper prints 3 decimals and gives
-  // no section data; with DESIGN §4's tube (10 mm × 1 mm, E = 70 GPa, G = 13.5 GPa, J = 2I, metres)
-  // the ratios agree to ≤ 0.003 (hexarotor σ1), so ±0.01 (the bound) has margin.
+  // no section data; with docs/module_model.md's tube (10 mm × 1 mm, E = 70 GPa, G = 13.5 GPa, J = 2I, metres)
+  // the ratios agree to ≤ 0.003 (hexarotor σ1), so ±0.01 (the tolerance the docs promise) has margin.
   constexpr double kTableTolerance = 0.01;
   const std::map<std::string, std::pair<double, double>> paper{{"tetra-quad", {0.265, 0.764}},
                                                                {"array-4x4", {8.741, 1.361}},

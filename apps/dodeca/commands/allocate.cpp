@@ -1,4 +1,4 @@
-// `dodeca allocate CONFIG`: allocation matrices of Section III (DESIGN §6).
+// `dodeca allocate CONFIG`: allocation matrices of Section III (docs/cli.md).
 
 #include <cmath>
 #include <iostream>

@@ -1,4 +1,4 @@
-// `dodeca export CONFIG --format F -o FILE`: flight-stack and tool exports (DESIGN §6).
+// `dodeca export CONFIG --format F -o FILE`: flight-stack and tool exports (docs/cli.md).
 
 #include <fstream>
 #include <iostream>

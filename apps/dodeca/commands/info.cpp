@@ -1,4 +1,4 @@
-// `dodeca info CONFIG`: validity, DOF, mass, inertia, actuation matrix, hover feasibility (DESIGN §6).
+// `dodeca info CONFIG`: validity, DOF, mass, inertia, actuation matrix, hover feasibility (docs/cli.md).
 
 #include <iostream>
 

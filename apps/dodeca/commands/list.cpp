@@ -1,4 +1,4 @@
-// `dodeca list`: the built-in configurations (DESIGN §5).
+// `dodeca list`: the built-in configurations (docs/configuration.md, built-ins).
 
 #include <iostream>
 

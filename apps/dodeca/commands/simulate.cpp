@@ -1,4 +1,4 @@
-// `dodeca simulate CONFIG --scenario ...`: closed-loop flight simulation (Sections II.C, VI; DESIGN §6).
+// `dodeca simulate CONFIG --scenario ...`: closed-loop flight simulation (Sections II.C, VI; docs/cli.md).
 
 #include <cmath>
 #include <iostream>

@@ -27,12 +27,12 @@ constexpr long long kQuickIterations = 300;
 constexpr long long kFullIterations = 1000000;  // the time limit ends the full run
 constexpr int kThreads = 2;
 constexpr double kQuickTimeLimit = 20.0;
-constexpr double kFullTimeLimit = 10.0;  // the budget for n = 12
+constexpr double kFullTimeLimit = 10.0;  // the documented 10 s budget for n = 12
 constexpr int kPictureWidthPx = 640;
 constexpr double kMipTimeLimit = 20.0;
 
-/// The mixed-integer model against exhaustive enumeration on a restricted case (the issue's
-/// validation): the hexarotor ring with rotors among the three 41.8° directions, 6DOF, uniform
+/// The mixed-integer model against exhaustive enumeration on a restricted case (the
+/// validation case of docs/optimize.md): the hexarotor ring with rotors among the three 41.8° directions, 6DOF, uniform
 /// hover input. One table row.
 std::string mip_row() {
   const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};

@@ -1,5 +1,5 @@
 #pragma once
-/// @file The built-in configuration library (DESIGN §5). Names are part of the interface.
+/// @file The built-in configuration library (docs/configuration.md, built-ins). Names are part of the interface.
 
 #include <string>
 #include <vector>
@@ -13,7 +13,7 @@ struct BuiltinInfo {
   std::string description;
 };
 
-/// Names and one-line descriptions of the built-ins, in DESIGN §5 order.
+/// Names and one-line descriptions of the built-ins, in the order of the built-in table of docs/configuration.md.
 [[nodiscard]] const std::vector<BuiltinInfo>& builtin_list();
 
 /// True if `name` is a built-in.

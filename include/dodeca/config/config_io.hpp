@@ -1,5 +1,5 @@
 #pragma once
-/// @file Configuration file format, version 1 (JSON, DESIGN §3): reader and writer.
+/// @file Configuration file format, version 1 (JSON, docs/configuration.md): reader and writer.
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-/// @file Physical parameters of one module (DESIGN §4). SI units.
+/// @file Physical parameters of one module (docs/module_model.md). SI units.
 
 #include <string>
 
@@ -14,7 +14,7 @@ inline constexpr double kGravity = 9.80665;
 /// see docs/module_model.md. Isotropic, as the icosahedral frame's is exactly.
 [[nodiscard]] Matrix3 prototype_module_inertia();
 
-/// Frame member section: a thick-walled circular tube (Section IV.A, DESIGN §4).
+/// Frame member section: a thick-walled circular tube (Section IV.A, docs/module_model.md).
 struct TubeParams {
   double outer_diameter_m = 0.010;
   double wall_m = 0.001;

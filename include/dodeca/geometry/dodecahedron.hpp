@@ -1,5 +1,5 @@
 #pragma once
-/// @file The canonical regular dodecahedron D (Section II.A.1, DESIGN §2).
+/// @file The canonical regular dodecahedron D (Section II.A.1, docs/notation.md).
 ///
 /// Convention: start from the standard vertices (±1,±1,±1), (0,±1/φ,±φ), (±1/φ,±φ,0), (±φ,0,±1/φ);
 /// rotate by R_BS whose rows are e_x = (1,−1,0)/√2, e_y = (1,1,−2)/√6, e_z = (1,1,1)/√3 (so the
@@ -43,7 +43,7 @@ struct Dodecahedron {
 /// The canonical dodecahedron D, built once (thread-safe) and checked when built.
 [[nodiscard]] const Dodecahedron& dodecahedron();
 
-/// Rotation R_BS from standard coordinates to the body frame (rows e_x, e_y, e_z of DESIGN §2).
+/// Rotation R_BS from standard coordinates to the body frame (rows e_x, e_y, e_z of docs/notation.md).
 [[nodiscard]] Matrix3 standard_to_body();
 
 /// Index of the vertex of D at `p` (inradius units, body frame), or -1 if none within `tol`.

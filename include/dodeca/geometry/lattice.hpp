@@ -3,7 +3,7 @@
 ///
 /// Lattice coordinates (i, j, k) with i + j + k even; neighbours differ by a permutation of
 /// (±1, ±1, 0). Body-frame position in inradius units: p = kCubeEdge · R_BS · (i, j, k) (the lattice
-/// is the face-centred cubic lattice of the connection cube, DESIGN §2). Layer = (i + j + k) / 2.
+/// is the face-centred cubic lattice of the connection cube, docs/notation.md). Layer = (i + j + k) / 2.
 
 #include <array>
 #include <string>

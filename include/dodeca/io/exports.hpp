@@ -3,7 +3,7 @@
 /// allocation parameters) and to tools (URDF, glTF 2.0). Text in, text out: the library never
 /// writes files or prints; the CLI does.
 ///
-/// Frame conventions: dodeca's body frame B is x forward, y left, z up (DESIGN §2). ArduPilot and
+/// Frame conventions: dodeca's body frame B is x forward, y left, z up (docs/notation.md). ArduPilot and
 /// PX4 use FRD (x forward, y right, z down): v_FRD = diag(1, −1, −1) v_B. Torques and rates map
 /// the same way (a rotation by 180° about x).
 

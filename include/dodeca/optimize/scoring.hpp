@@ -43,7 +43,7 @@ inline constexpr double kWakeDiscRadius = 0.1965;
 
 /// Which hover input u^h the authority programs use.
 enum class HoverMode {
-  kMinNorm,  ///< u^h = M_tt⁺ t^h (Section III.B.2, the default of DESIGN §6)
+  kMinNorm,  ///< u^h = M_tt⁺ t^h (Section III.B.2, the default of docs/cli.md)
   kUniform,  ///< u^h = ū·1 with M_tt(ū·1) = t^h; candidates without such a ū are infeasible
 };
 

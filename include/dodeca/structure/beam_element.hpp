@@ -45,7 +45,7 @@ struct BeamSection {
 /// Density of carbon-fibre tube used by the modal analysis when nothing else is given (kg/m³).
 inline constexpr double kCarbonTubeDensity = 1600.0;
 
-/// Thick-walled circular tube (fig. 11, DESIGN §4): A = π(D² − d²)/4, I_y = I_z = π(D⁴ − d⁴)/64,
+/// Thick-walled circular tube (fig. 11, docs/module_model.md): A = π(D² − d²)/4, I_y = I_z = π(D⁴ − d⁴)/64,
 /// J = 2I (exact for a circular tube), d = D − 2·wall.
 /// @throws InputError naming the field of `tube` at fault (wall ≥ radius, non-positive moduli...).
 [[nodiscard]] BeamSection tube_section(const TubeParams& tube, double density_kg_m3 = kCarbonTubeDensity);

@@ -3,7 +3,7 @@
 ///
 /// Joints are the union of the module vertices p_i + g, g ∈ V^D (Definition IV.1), coincident
 /// ones merged (two connected modules share exactly the joints g and h of their connection,
-/// DESIGN §2); members are the 30 edges E^D of every module (Definition IV.2), so n^mb = 30 n.
+/// docs/notation.md); members are the 30 edges E^D of every module (Definition IV.2), so n^mb = 30 n.
 /// A module's vertex set does not depend on its rotor orientation (S^D maps V^D to itself), so
 /// the frame depends only on the module positions.
 
@@ -44,7 +44,7 @@ struct FrameOptions {
   /// Two module vertices closer than this (inradius units) are one joint. Distinct vertices of a
   /// configuration are at least one edge (0.898) apart, round-off is ~1e-15: any value in between works.
   double merge_tolerance = 1e-6;
-  /// Length unit of the frame in metres; 0 = the module inradius in metres (SI frame, DESIGN §4).
+  /// Length unit of the frame in metres; 0 = the module inradius in metres (SI frame, docs/module_model.md).
   /// 1 would give a frame in inradius units (only used to study the unit dependence of σ1, σ2).
   double length_unit_m = 0.0;
   /// Reason the options are invalid, or empty.
