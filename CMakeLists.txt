@@ -41,6 +41,8 @@ dodeca_module(allocation DEPS dodeca_dynamics)
 dodeca_module(structure  DEPS dodeca_config)
 dodeca_module(sim        DEPS dodeca_allocation)
 dodeca_module(optimize   DEPS dodeca_allocation dodeca_structure)
+# Capability entry points shared by the CLI, the Python module and the HTTP server.
+dodeca_module(api        DEPS dodeca_optimize dodeca_sim dodeca_io dodeca_render)
 
 add_library(dodeca INTERFACE)
 add_library(dodeca::dodeca ALIAS dodeca)

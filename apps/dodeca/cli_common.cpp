@@ -13,22 +13,6 @@
 
 namespace dodeca::cli {
 
-nlohmann::json to_json(const Eigen::MatrixXd& m) {
-  nlohmann::json j = nlohmann::json::array();
-  for (Eigen::Index r = 0; r < m.rows(); ++r) {
-    nlohmann::json row = nlohmann::json::array();
-    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
-    j.push_back(row);
-  }
-  return j;
-}
-
-nlohmann::json to_json_vector(const Eigen::VectorXd& v) {
-  nlohmann::json j = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) j.push_back(v(i));
-  return j;
-}
-
 void add_config_args(CLI::App* cmd, ConfigArgs& args) {
   cmd->add_option("CONFIG", args.config, "built-in name (see `dodeca list`) or configuration file (JSON)")->required();
   cmd->add_option("--set", args.overrides,
@@ -40,38 +24,7 @@ void add_config_args(CLI::App* cmd, ConfigArgs& args) {
       ->check(CLI::PositiveNumber);
 }
 
-Configuration load_config_args(const ConfigArgs& args) {
-  Configuration c = load_config(args.config, args.rotor_tol_deg);
-  if (args.overrides.empty()) return c;
-  nlohmann::json p = module_params_to_json(c.params());
-  // preset=NAME resets every field, so it is applied before the other overrides.
-  std::vector<std::string> ordered = args.overrides;
-  std::stable_partition(ordered.begin(), ordered.end(), [](const std::string& kv) { return kv.rfind("preset=", 0) == 0; });
-  for (const auto& kv : ordered) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos || eq == 0)
-      throw InputError("--set " + kv + ": expected KEY=VALUE (e.g. mass_kg=2.1)");
-    const std::string key = kv.substr(0, eq), value = kv.substr(eq + 1);
-    nlohmann::json v;
-    try {
-      v = nlohmann::json::parse(value);
-    } catch (const nlohmann::json::parse_error&) {
-      v = value;  // a bare string, e.g. preset=prototype
-    }
-    const auto dot = key.find('.');
-    if (dot == std::string::npos) {
-      if (!p.contains(key)) throw InputError("--set " + kv + ": unknown module parameter '" + key + "'");
-      p[key] = v;
-    } else {
-      const std::string outer = key.substr(0, dot), inner = key.substr(dot + 1);
-      if (!p.contains(outer) || !p[outer].is_object() || !p[outer].contains(inner))
-        throw InputError("--set " + kv + ": unknown module parameter '" + key + "'");
-      p[outer][inner] = v;
-    }
-    if (key == "preset") p = module_params_to_json(module_preset(v.is_string() ? v.get<std::string>() : value));
-  }
-  return c.with_params(module_params_from_json(p, "--set"));
-}
+Configuration load_config_args(const ConfigArgs& args) { return api::load(args); }
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 

@@ -6,22 +6,15 @@
 #include <string>
 #include <vector>
 
+#include "dodeca/api/config_source.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
 
 namespace dodeca::cli {
 
-/// Row-major nested arrays: a matrix becomes [[row0...], [row1...]], a vector [v0, v1, ...].
-nlohmann::json to_json(const Eigen::MatrixXd& m);
-nlohmann::json to_json_vector(const Eigen::VectorXd& v);
-
 /// CONFIG plus module-parameter overrides shared by every verb that takes a configuration.
-struct ConfigArgs {
-  std::string config;
-  std::vector<std::string> overrides;  ///< --set key=value (module parameter overrides)
-  double rotor_tol_deg = tol::kRotorMatchDeg;
-};
+using ConfigArgs = api::ConfigSource;
 
 /// Adds the CONFIG positional and --set to `cmd`.
 void add_config_args(CLI::App* cmd, ConfigArgs& args);

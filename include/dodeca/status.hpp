@@ -12,10 +12,13 @@
 namespace dodeca {
 
 /// Process exit codes of the CLI contract (docs/cli.md).
-enum class ExitCode : int { kOk = 0, kBadInput = 2, kInfeasible = 3, kSolverFailure = 4 };
+/// kInterrupted (130 = 128 + SIGINT, the shell's convention) is a run stopped by Ctrl-C that wrote
+/// what it had, marked partial.
+enum class ExitCode : int { kOk = 0, kBadInput = 2, kInfeasible = 3, kSolverFailure = 4, kInterrupted = 130 };
 
 /// Outcome of an optimisation or numerical procedure.
-enum class SolveStatus { kOptimal, kFeasible, kInfeasible, kLimit, kFailure };
+/// kInterrupted: stopped on request (a CancelToken); the result holds the best found so far.
+enum class SolveStatus { kOptimal, kFeasible, kInfeasible, kLimit, kFailure, kInterrupted };
 
 [[nodiscard]] const char* to_string(SolveStatus s) noexcept;
 [[nodiscard]] ExitCode exit_code_for(SolveStatus s) noexcept;

@@ -130,6 +130,23 @@ Configuration Configuration::rotated_120() const {
   return create(name_, std::move(mods), params_);
 }
 
+Configuration Configuration::with_module(const ModuleSpec& module) const {
+  auto mods = modules_;
+  mods.push_back(module);
+  return create(name_, std::move(mods), params_);
+}
+
+std::vector<LatticePoint> free_sites(const Configuration& c) {
+  std::set<LatticePoint> occupied, free;
+  for (const auto& m : c.modules()) occupied.insert(m.lattice);
+  for (const auto& m : c.modules())
+    for (const auto& d : geometry::neighbour_offsets()) {
+      const LatticePoint q{m.lattice[0] + d[0], m.lattice[1] + d[1], m.lattice[2] + d[2]};
+      if (!occupied.count(q)) free.insert(q);
+    }
+  return {free.begin(), free.end()};
+}
+
 Configuration Configuration::without_module(int i) const {
   if (i < 0 || i >= size()) throw InputError("without_module: index " + std::to_string(i) + " out of range");
   auto mods = modules_;

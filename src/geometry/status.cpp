@@ -9,6 +9,7 @@ const char* to_string(SolveStatus s) noexcept {
     case SolveStatus::kInfeasible: return "infeasible";
     case SolveStatus::kLimit: return "limit";
     case SolveStatus::kFailure: return "failure";
+    case SolveStatus::kInterrupted: return "interrupted";
   }
   return "failure";
 }
@@ -20,6 +21,7 @@ ExitCode exit_code_for(SolveStatus s) noexcept {
     case SolveStatus::kInfeasible: return ExitCode::kInfeasible;
     case SolveStatus::kLimit:
     case SolveStatus::kFailure: return ExitCode::kSolverFailure;
+    case SolveStatus::kInterrupted: return ExitCode::kInterrupted;
   }
   return ExitCode::kSolverFailure;
 }

@@ -380,7 +380,7 @@ class Handler : public CbcEventHandler {
       : L_(L), sites_(sites), opts_(opts), o_(o), params_(params), progress_(progress), t0_(t0), out_(out) {}
   CbcAction event(CbcEvent e) override {
     const double t = std::chrono::duration<double>(Clock::now() - t0_).count();
-    if (t > stop_at_) {
+    if (t > stop_at_ || o_.cancel.requested()) {
       timed_out_ = true;
       return stop;  // Cbc checks maximumSeconds only between nodes; this also stops long cut loops
     }
@@ -1385,7 +1385,8 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   // Cbc runs its root processing even with no time left; skip it then (the start and the root
   // LP bound are reported).
   // Each LP of the root cut loop costs about as much as the root LP; Cbc cannot stop inside one.
-  const bool ran = stop_at - elapsed_s() > std::max(kMinBranchAndBoundSeconds, kRootLpRepeats * root_seconds);
+  const bool ran = !o.cancel.requested() &&
+                   stop_at - elapsed_s() > std::max(kMinBranchAndBoundSeconds, kRootLpRepeats * root_seconds);
   if (ran) model.branchAndBound();
   const auto* handler_used = dynamic_cast<const Handler*>(model.getEventHandler());
   if (handler_used) out.rejected = handler_used->rejected_;
@@ -1459,7 +1460,15 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
     out.bound = 0.0;
     return out;
   }
+  const bool interrupted = o.cancel.requested();
   if (!out.found) {
+    if (interrupted) {
+      out.status = SolveStatus::kInterrupted;
+      out.message = "interrupted before any configuration was found";
+      out.has_bound = has_bound;
+      out.bound = has_bound ? bound : 0.0;
+      return out;
+    }
     out.status = limit_run ? SolveStatus::kLimit : SolveStatus::kFailure;
     out.message = limit_run ? "time limit reached before any configuration was found"
                                                 : "Cbc stopped without a configuration";
@@ -1479,6 +1488,9 @@ MipResult solve_mip(const MipOptions& o_in, const ModuleParams& params, const Pr
   } else if (proven) {
     out.status = SolveStatus::kFeasible;
     out.message = "Cbc finished; the exact value of its incumbent is below the model bound by the gap";
+  } else if (interrupted) {
+    out.status = SolveStatus::kInterrupted;
+    out.message = "interrupted: best configuration found so far, gap to the bound reported";
   } else {
     out.status = SolveStatus::kLimit;
     out.message = "time limit reached: best configuration found, gap to the bound reported";
@@ -1556,7 +1568,7 @@ std::optional<std::vector<ModuleSpec>> symmetric_start(const MipOptions& o, cons
   std::optional<std::vector<ModuleSpec>> best;
   double best_merit = -kInf;
   long long tried = 0, valid = 0;
-  while (std::chrono::duration<double>(Clock::now() - t0).count() < seconds) {
+  while (std::chrono::duration<double>(Clock::now() - t0).count() < seconds && !o.cancel.requested()) {
     ++tried;
     std::vector<ModuleSpec> m;
     std::set<LatticePoint> used;

@@ -281,6 +281,7 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   };
   auto time_up = [&]() {
     if (options.time_limit > 0.0 && elapsed(sh) > options.time_limit) sh.out_of_time = true;
+    if (options.cancel.requested()) sh.out_of_time = true;
     return sh.out_of_time.load();
   };
 
@@ -503,9 +504,11 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
     any_limit = any_limit || r.hit_limit;
     if (r.found && (best < 0 || r.score.merit > results[static_cast<std::size_t>(best)].score.merit)) best = t;
   }
+  const bool interrupted = options.cancel.requested();
   if (best < 0) {
-    out.status = any_limit ? SolveStatus::kLimit : SolveStatus::kInfeasible;
-    out.message = any_limit ? "time limit reached before any valid configuration was found"
+    out.status = interrupted ? SolveStatus::kInterrupted : any_limit ? SolveStatus::kLimit : SolveStatus::kInfeasible;
+    out.message = interrupted ? "interrupted before any valid configuration was found"
+                  : any_limit ? "time limit reached before any valid configuration was found"
                             : "no valid configuration found: the repair walk of every chain (" +
                                   std::to_string(options.start_attempts) +
                                   " candidates each) left a constraint violated; chain 0 came closest with: " +
@@ -577,8 +580,13 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   out.best = normalised(cur);
   out.score = score(out.best, params, options.objective, options.constraints, options.score);  // tight re-score
   out.time_to_best = ttb;
-  out.status = any_limit ? SolveStatus::kLimit : SolveStatus::kFeasible;
-  out.message = any_limit ? "time limit reached; best configuration found returned" : "heuristic search finished";
+  if (options.cancel.requested()) {
+    out.status = SolveStatus::kInterrupted;
+    out.message = "interrupted; best configuration found so far returned";
+  } else {
+    out.status = any_limit ? SolveStatus::kLimit : SolveStatus::kFeasible;
+    out.message = any_limit ? "time limit reached; best configuration found returned" : "heuristic search finished";
+  }
   out.seconds = elapsed(sh);
   report(true);
   return out;

@@ -146,3 +146,72 @@ TEST(ConfigIo, LoadConfigNamesTheProblem) {
 
 }  // namespace
 }  // namespace dodeca
+
+namespace dodeca {
+namespace {
+
+// free_sites against brute force: every lattice point of a box around the configuration is
+// tried with with_module, and exactly the points that give a valid configuration are free sites.
+class FreeSites : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FreeSites, AreExactlyThePointsWhereOneMoreModuleIsValid) {
+  const Configuration c = builtin(GetParam());
+  const std::vector<LatticePoint> sites = free_sites(c);
+  const std::set<LatticePoint> free_set(sites.begin(), sites.end());
+  EXPECT_EQ(free_set.size(), sites.size()) << "listed twice";
+  EXPECT_TRUE(std::is_sorted(sites.begin(), sites.end()));
+  LatticePoint lo{1000, 1000, 1000}, hi{-1000, -1000, -1000};
+  for (const auto& m : c.modules())
+    for (int k = 0; k < 3; ++k) {
+      lo[k] = std::min(lo[k], m.lattice[k] - 2);
+      hi[k] = std::max(hi[k], m.lattice[k] + 2);
+    }
+  int valid = 0;
+  for (int i = lo[0]; i <= hi[0]; ++i)
+    for (int j = lo[1]; j <= hi[1]; ++j)
+      for (int k = lo[2]; k <= hi[2]; ++k) {
+        if ((i + j + k) % 2 != 0) continue;
+        bool ok = true;
+        try {
+          (void)c.with_module({{i, j, k}, 0, Spin::kCW});
+        } catch (const InputError&) {
+          ok = false;
+        }
+        valid += ok;
+        EXPECT_EQ(ok, free_set.count({i, j, k}) == 1) << "[" << i << ", " << j << ", " << k << "]";
+      }
+  EXPECT_EQ(valid, static_cast<int>(sites.size()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Builtins, FreeSites, ::testing::Values("quadrotor", "tetra-quad", "hexarotor", "omni-12"),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           for (char& ch : s) ch = ch == '-' ? '_' : ch;
+                           return s;
+                         });
+
+TEST(FreeSites, OneModuleHasItsTwelveNeighbours) {
+  const Configuration c = Configuration::create("one", {{{0, 0, 0}, 0, Spin::kCW}}, ModuleParams{});
+  const auto sites = free_sites(c);
+  ASSERT_EQ(sites.size(), geometry::neighbour_offsets().size());
+  for (const auto& d : geometry::neighbour_offsets())
+    EXPECT_NE(std::find(sites.begin(), sites.end(), LatticePoint{d[0], d[1], d[2]}), sites.end());
+}
+
+TEST(Configuration, WithModuleAppendsAndNamesTheNewModuleOnError) {
+  const Configuration q = builtin("quadrotor");
+  const ModuleSpec extra{free_sites(q).front(), 5, Spin::kCCW};
+  const Configuration c = q.with_module(extra);
+  ASSERT_EQ(c.size(), q.size() + 1);
+  EXPECT_EQ(c.modules().back().lattice, extra.lattice);
+  EXPECT_EQ(c.modules().back().rotor, 5);
+  EXPECT_EQ(c.without_module(q.size()).modules(), q.modules());
+  const std::string occupied = error_of([&] { (void)q.with_module({q.modules()[1].lattice, 0, Spin::kCW}); });
+  EXPECT_NE(occupied.find("modules[4].lattice"), std::string::npos) << occupied;
+  EXPECT_NE(occupied.find("already occupied by modules[1]"), std::string::npos) << occupied;
+  const std::string odd = error_of([&] { (void)q.with_module({{1, 0, 0}, 0, Spin::kCW}); });
+  EXPECT_NE(odd.find("modules[4].lattice: [1, 0, 0] has odd parity"), std::string::npos) << odd;
+}
+
+}  // namespace
+}  // namespace dodeca

@@ -6,11 +6,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "dodeca/allocation/allocate.hpp"
-#include "dodeca/allocation/problem.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
-#include "dodeca/dynamics/vehicle_model.hpp"
-#include "dodeca/io/exports.hpp"
+#include "dodeca/api/export.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::cli {
@@ -24,64 +20,21 @@ struct ExportCli {
   bool json = false;
 };
 
-/// The allocation matrix for the ArduPilot factors: pinv, or a method of the allocation library.
-AllocationMatrix allocation_for(const Configuration& c, const std::string& method_name) {
-  const allocation::Method method = allocation::method_from_string(method_name);
-  if (method == allocation::Method::kPinv) return allocation::pseudo_inverse(actuation_matrix(c));
-  allocation::AllocateOptions ao;
-  ao.method = method;
-  const allocation::AllocationSummary s = allocation::allocate(allocation::prepare(allocation::make_problem(c)), ao);
-  if (s.result.status == SolveStatus::kInfeasible)
-    throw InfeasibleError("export --allocation " + method_name + ": the program is infeasible (" +
-                          s.result.solver_status + ")");
-  if (s.result.status == SolveStatus::kLimit || s.result.status == SolveStatus::kFailure)
-    throw SolverError("export --allocation " + method_name + ": " + s.result.solver + " status " +
-                      s.result.solver_status);
-  return s.result.C;
-}
-
 void run(const ExportCli& o, ExitCode* code) {
   if (o.output.empty()) throw InputError("-o: an output file is required");
   const Configuration c = load_config_args(o.config);
-  const ActuationMatrix M = actuation_matrix(c);
-  const int dof = degrees_of_freedom(M);
-  std::string text, validation;
-  std::vector<std::string> warnings;
-  if (o.format == "ardupilot-lua") {
-    text = io::ardupilot_lua(c, allocation_for(c, o.allocation), dof, o.allocation);
-    validation = "FRAME_CLASS " + std::string(dof >= 6 ? "16 (Motors_6DoF)" : "15 (MotorsMatrix)");
-  } else if (o.format == "px4-params") {
-    text = io::px4_params(c, &warnings);
-    validation = "CA_ROTOR_COUNT " + std::to_string(c.size());
-  } else if (o.format == "urdf") {
-    text = io::urdf(c);
-    const io::UrdfSummary s = io::parse_urdf(text);
-    validation = "parsed by liburdfdom: " + std::to_string(s.links) + " links, " + std::to_string(s.joints) + " joints";
-  } else if (o.format == "gltf") {
-    text = io::gltf(c);
-    const io::GltfSummary s = io::parse_gltf(text);
-    validation = "loaded by tinygltf: " + std::to_string(s.triangles) + " triangles";
-  } else {
-    throw InputError("--format: unknown format '" + o.format + "' (expected ardupilot-lua, px4-params, urdf or gltf)");
-  }
+  const api::ExportReport r = api::export_config(c, {o.format, o.allocation});
   std::ofstream f(o.output);
   if (!f) throw InputError("-o: cannot write '" + o.output + "'");
-  f << text;
+  f << r.text;
   f.close();
   if (!f) throw InputError("-o: cannot write '" + o.output + "'");
   if (o.json) {
-    print_json({{"name", c.name()},
-                {"format", o.format},
-                {"file", o.output},
-                {"bytes", text.size()},
-                {"dof", dof},
-                {"modules", c.size()},
-                {"validation", validation},
-                {"warnings", warnings}});
+    print_json(api::to_json(r, o.output));
   } else {
-    std::cout << "wrote " << o.format << " export of " << c.name() << " (" << c.size() << " modules, " << dof
-              << "DOF) to " << o.output << " [" << validation << "]\n";
-    for (const std::string& w : warnings) std::cout << "warning: " << w << "\n";
+    std::cout << "wrote " << o.format << " export of " << c.name() << " (" << c.size() << " modules, " << r.dof
+              << "DOF) to " << o.output << " [" << r.validation << "]\n";
+    for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
   }
   *code = ExitCode::kOk;
 }

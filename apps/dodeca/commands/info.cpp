@@ -4,8 +4,8 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "dodeca/api/info.hpp"
 #include "dodeca/config/config_io.hpp"
-#include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 
 namespace dodeca::cli {
@@ -16,45 +16,6 @@ struct InfoOptions {
   bool json = false;
   bool show_config = false;
 };
-
-nlohmann::json info_json(const Configuration& c, const VehicleSummary& s) {
-  nlohmann::json modules = nlohmann::json::array();
-  for (int i = 0; i < c.size(); ++i) {
-    const auto& m = c.modules()[static_cast<std::size_t>(i)];
-    const auto& d = geometry::rotor_directions()[static_cast<std::size_t>(m.rotor)];
-    const Vector3 p = c.position_m(i);
-    modules.push_back({{"index", i},
-                       {"lattice", {m.lattice[0], m.lattice[1], m.lattice[2]}},
-                       {"layer", c.layer(i)},
-                       {"position_m", {p.x(), p.y(), p.z()}},
-                       {"rotor", {d.eta.x(), d.eta.y(), d.eta.z()}},
-                       {"rotor_index", d.index},
-                       {"tilt_deg", d.tilt_deg},
-                       {"azimuth_deg", d.azimuth_deg},
-                       {"spin", m.spin == Spin::kCW ? "cw" : "ccw"}});
-  }
-  nlohmann::json j = {
-      {"name", s.name},
-      {"modules", s.modules},
-      {"layers", s.layers},
-      {"valid", true},
-      {"dof", s.dof},
-      {"mass_kg", s.mass_kg},
-      {"inertia_kgm2", to_json(s.inertia_kgm2)},
-      {"center_of_mass", {s.center_of_mass.x(), s.center_of_mass.y(), s.center_of_mass.z()}},
-      {"actuation_matrix", to_json(s.actuation_matrix)},
-      {"singular_values", to_json_vector(s.singular_values)},
-      {"hover_feasible", s.hover.feasible},
-      {"hover", {{"status", to_string(s.hover.status)}, {"message", s.hover.message},
-                 {"thrust_to_weight", s.hover.thrust_to_weight}}},
-      {"hover_input_pinv", to_json_vector(s.hover_input_pinv)},
-      {"rotor_tilts_deg", to_json_vector(s.rotor_tilts_deg)},
-      {"module_list", modules},
-      {"units", {{"length", "m"}, {"force", "N"}, {"torque", "N m"}, {"mass", "kg"}}},
-  };
-  if (s.hover.feasible) j["hover"]["input"] = to_json_vector(s.hover.u);
-  return j;
-}
 
 void print_human(const Configuration& c, const VehicleSummary& s) {
   std::cout << s.name << ": " << s.modules << " modules, " << s.layers << " layer(s), " << s.dof << "DOF, valid\n"
@@ -96,11 +57,11 @@ void setup(CLI::App& app, ExitCode* code) {
       *code = ExitCode::kOk;
       return;
     }
-    const VehicleSummary s = summarize(c);
+    const api::InfoReport r = api::info(c);
     if (opt->json)
-      print_json(info_json(c, s));
+      print_json(api::to_json(r));
     else
-      print_human(c, s);
+      print_human(c, r.summary);
     *code = ExitCode::kOk;
   });
 }

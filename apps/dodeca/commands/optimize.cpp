@@ -8,21 +8,12 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/config/config_io.hpp"
-#include "dodeca/optimize/mip.hpp"
-#include "dodeca/optimize/search.hpp"
+#include "dodeca/api/json.hpp"
+#include "dodeca/api/optimize.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::cli {
 namespace {
-
-/// Relative agreement required between the reported value and the allocation library's
-/// recomputation (Ipopt at its default tolerance vs the Lawson bracket at 1e-10): Ipopt's
-/// interior point stops about 1e-6 short of the optimum on n = 100 (measured 1.1e-6).
-constexpr double kRecheckRelative = 1e-5;
-/// Default share of --time-limit spent in the search that warm-starts --method mip.
-constexpr double kWarmStartShare = 0.25;
-/// Least time given to the symmetric-start sampler when the search used up the warm-start share.
-constexpr double kMinSymmetricSeconds = 2.0;
 
 struct OptimizeCli {
   int modules = 12;
@@ -41,45 +32,13 @@ struct OptimizeCli {
   int graph_radius = 1;
   double warm_start = -1.0;  ///< seconds of search before the MIP (−1: kWarmStartShare of the limit)
   double max_hover_deflection = 0.0;  ///< λ of eqs. (40)–(44), metres (0: off)
+  std::string start;                  ///< a starting configuration (built-in or file), or empty
   std::string output;
   bool json = false;
   bool quiet = false;
 };
 
-/// A number as the user would write it (shortest round-trip-ish form, no trailing zeros).
-std::string plain(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-optimize::MinAuthority parse_min_authority(const std::string& kv) {
-  const auto eq = kv.find('=');
-  if (eq == std::string::npos) throw InputError("--min-authority " + kv + ": expected AXIS=VALUE (e.g. tz=2.5)");
-  const std::string axis = kv.substr(0, eq), value = kv.substr(eq + 1);
-  optimize::MinAuthority m;
-  bool found = false;
-  for (int k = 0; k < allocation::kNumSubspaces; ++k)
-    if (axis == allocation::subspace_names()[static_cast<std::size_t>(k)]) {
-      m.axis = static_cast<allocation::Subspace>(k);
-      found = true;
-    }
-  if (!found)
-    throw InputError("--min-authority " + kv + ": unknown axis '" + axis +
-                     "' (expected thrust_3d, torque_3d, fx, fy, fz, tx, ty or tz)");
-  try {
-    std::size_t used = 0;
-    m.value = std::stod(value, &used);
-    if (used != value.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw InputError("--min-authority " + kv + ": '" + value + "' is not a number");
-  }
-  if (!std::isfinite(m.value) || m.value < 0.0)
-    throw InputError("--min-authority " + kv + ": must be finite and >= 0");
-  return m;
-}
+using api::plain;
 
 void print_progress(const optimize::Progress& p) {
   std::ostringstream o;
@@ -91,210 +50,86 @@ void print_progress(const optimize::Progress& p) {
   std::cerr << o.str();
 }
 
-void run(const OptimizeCli& o, ExitCode* code) {
-  optimize::Constraints k;
-  k.dof = o.dof;
-  k.max_layers = o.layers;
-  k.wake = !o.no_wake;
-  for (const auto& kv : o.min_authority) k.min_authority.push_back(parse_min_authority(kv));
-  if (o.hover == "uniform") {
-    k.hover = optimize::HoverMode::kUniform;
-  } else if (o.hover != "min-norm") {
-    throw InputError("--hover-input: expected min-norm or uniform, got '" + o.hover + "'");
+api::OptimizeRequest request_of(const OptimizeCli& o) {
+  api::OptimizeRequest q;
+  q.modules = o.modules;
+  q.dof = o.dof;
+  q.objective = o.objective;
+  q.method = o.method;
+  q.time_limit = o.time_limit;
+  q.threads = o.threads;
+  q.seed = o.seed;
+  q.iterations = o.iterations;
+  for (const auto& kv : o.min_authority) q.min_authority.push_back(api::parse_min_authority(kv));
+  q.layers = o.layers;
+  q.wake = !o.no_wake;
+  q.hover = o.hover;
+  q.s = o.s;
+  q.graph_radius = o.graph_radius;
+  q.warm_start = o.warm_start;
+  q.max_hover_deflection = o.max_hover_deflection;
+  if (!o.start.empty()) {
+    const Configuration start = load_config(o.start);
+    q.start = start.modules();
+    q.params = start.params();
   }
-  if (std::string w = k.validate(); !w.empty()) throw InputError(w);
-  const optimize::Objective objective = optimize::objective_from_string(o.objective);
-  if (o.method != "search" && o.method != "mip")
-    throw InputError("--method: expected mip or search, got '" + o.method + "'");
-  if (!(std::isfinite(o.max_hover_deflection) && o.max_hover_deflection >= 0.0))
-    throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " + plain(o.max_hover_deflection));
-  if (o.modules < 1 || o.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(o.modules));
-  if (!(o.time_limit > 0.0) || !std::isfinite(o.time_limit))
-    throw InputError("--time-limit: must be finite and > 0, got " + std::to_string(o.time_limit));
-  if (o.threads < 1 || o.threads > 64) throw InputError("--threads: expected 1..64, got " + std::to_string(o.threads));
-  const ModuleParams params;
-  if (std::string why = optimize::infeasibility_reason(o.modules, k, params); !why.empty())
-    throw InfeasibleError("optimize: infeasible request: " + why);
-  optimize::ScoreOptions so;
-  so.ellipse_s = o.s;
-  const optimize::ProgressCallback progress = o.quiet ? optimize::ProgressCallback{} : print_progress;
+  return q;
+}
 
-  SolveStatus status = SolveStatus::kFailure;
-  std::string message;
-  std::vector<ModuleSpec> best;
-  optimize::Score sc;
-  double bound = std::nan(""), gap = std::nan(""), seconds = 0.0;
-  double hover_deflection = std::nan("");  ///< recomputed ‖K⁺c‖ (m), with --max-hover-deflection
-  nlohmann::json extra = nlohmann::json::object();
-  // The search's options from the command line (the MIP's warm start changes hover and limit).
-  auto search_options = [&](const optimize::Constraints& constraints, double time_limit) {
-    optimize::SearchOptions sopt;
-    sopt.modules = o.modules;
-    sopt.objective = objective;
-    sopt.constraints = constraints;
-    sopt.score = so;
-    sopt.threads = o.threads;
-    sopt.seed = o.seed;
-    sopt.iterations = o.iterations;
-    sopt.time_limit = time_limit;
-    sopt.constraints.max_hover_deflection_m = o.max_hover_deflection;
-    if (std::string w = sopt.validate(); !w.empty()) throw InputError(w);
-    return sopt;
-  };
-  if (o.method == "search") {
-    const optimize::SearchOptions sopt = search_options(k, o.time_limit);
-    const optimize::SearchResult r = optimize::search(sopt, params, progress);
-    status = r.status;
-    message = r.message;
-    best = r.best;
-    sc = r.score;
-    seconds = r.seconds;
-    if (sc.feasible && optimize::is_maximised(objective) && std::isfinite(sc.upper)) extra["value_upper_bound"] = sc.upper;
-    extra["evaluations"] = r.evaluations;
-    extra["time_to_best_s"] = r.time_to_best;
-    if (o.max_hover_deflection > 0.0 && !best.empty()) {
-      // Recomputed at the hover input the search scored with (min-norm, or uniform).
-      hover_deflection = optimize::hover_deflection(best, params, k.hover);
-      extra["hover_deflection_m"] = num(hover_deflection);
-      extra["max_hover_deflection_m"] = o.max_hover_deflection;
-    }
-    if (status == SolveStatus::kInfeasible) {
-      throw InfeasibleError("optimize: " + r.message +
-                            " (the heuristic search cannot prove infeasibility; try --method mip)");
-    }
-  } else {
-    optimize::MipOptions mo;
-    mo.modules = o.modules;
-    mo.objective = objective;
-    mo.constraints = k;
-    mo.score = so;
-    mo.time_limit = o.time_limit;
-    mo.threads = o.threads;
-    mo.graph_radius = o.graph_radius;
-    mo.max_hover_deflection = o.max_hover_deflection;
-    if (std::string w = mo.validate(); !w.empty()) throw InputError(w);
-    if (!std::isfinite(o.warm_start) || (o.warm_start < 0.0 && o.warm_start != -1.0))
-      throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(o.warm_start));
-    const double warm = o.warm_start < 0.0 ? kWarmStartShare * o.time_limit : o.warm_start;
-    if (warm >= o.time_limit)
-      throw InputError("--warm-start: " + plain(warm) + " s leaves no time for the MIP within --time-limit " +
-                       plain(o.time_limit) + " s");
-    nlohmann::json ws = {{"seconds", warm}};
-    double search_seconds = 0.0;
-    if (warm > 0.0) {
-      // The search with the MIP's restrictions (uniform hover input, same constraints and rotor
-      // options) for the first share of the time; its best is the MIP's incumbent at the start.
-      optimize::Constraints uniform = k;
-      uniform.hover = optimize::HoverMode::kUniform;
-      const optimize::SearchResult sr = optimize::search(search_options(uniform, warm), params, progress);
-      search_seconds = sr.seconds;
-      ws["search_status"] = to_string(sr.status);
-      ws["search_value"] = num(sr.best.empty() ? std::nan("") : sr.score.value);
-      if (!sr.best.empty()) mo.start = sr.best;
-    }
-    if (warm > 0.0 && !mo.start) {
-      // The search found no configuration with a uniform hover input: sample C3v-symmetric ones
-      // (uniform hover by construction) for the rest of the warm-start share.
-      std::string note;
-      const double left = std::max(warm - search_seconds, kMinSymmetricSeconds);
-      mo.start = optimize::symmetric_start(mo, params, left, o.seed, &note);
-      search_seconds += left;
-      ws["fallback"] = note;
-      if (!o.quiet) std::cerr << "[optimize mip] " << note << "\n";
-    }
-    mo.time_limit = o.time_limit - std::max(search_seconds, 0.0);
-    if (!(mo.time_limit > 0.0)) mo.time_limit = o.time_limit * (1.0 - kWarmStartShare);
-    optimize::MipResult r = optimize::solve_mip(mo, params, progress);
-    r.seconds += search_seconds;
-    ws["used"] = r.start_used;
-    ws["message"] = r.start_message.empty() ? std::string(warm > 0.0 ? "search found nothing" : "off") : r.start_message;
-    if (r.start_used) ws["model_value"] = num(r.start_model_value);
-    extra["warm_start"] = ws;
-    if (!o.quiet && warm > 0.0) std::cerr << "[optimize mip] warm start: " << ws["message"].get<std::string>() << "\n";
-    status = r.status;
-    message = r.message;
-    best = r.best;
-    sc = r.score;
-    seconds = r.seconds;
-    if (r.found && r.has_bound) {
-      bound = r.bound;
-      gap = r.gap;
-    }
-    extra["nodes"] = r.nodes;
-    extra["sites"] = r.sites;
-    extra["rows"] = r.rows;
-    extra["columns"] = r.columns;
-    extra["cone_cuts"] = r.cuts_added;
-    extra["model_value"] = num(r.model_value);
-    extra["hover_input"] = "uniform";
-    if (r.has_hover_deflection) {
-      // ‖K⁺c‖₂ of eqs. (43)–(44) recomputed by the structure library on the result's own frame.
-      extra["hover_deflection_m"] = num(r.hover_deflection);
-      extra["model_hover_deflection_m"] = num(r.model_hover_deflection);
-      extra["max_hover_deflection_m"] = o.max_hover_deflection;
-      hover_deflection = r.hover_deflection;
-    }
-    if (status == SolveStatus::kInfeasible) throw InfeasibleError("optimize --method mip: " + r.message);
+void print_human(const api::OptimizeReport& r, const std::string& output) {
+  const auto& q = r.request;
+  const Configuration& c = *r.config;
+  std::cout << "optimize " << q.modules << " modules, " << q.dof << "DOF, objective " << q.objective << " ("
+            << q.method << "): " << to_string(r.status) << "\n";
+  Table t({"value", "bound", "gap", "seconds", "recheck value", "agrees"});
+  t.add_row({fmt(r.score.value, 6), std::isfinite(r.bound) ? fmt(r.bound, 6) : "-",
+             std::isfinite(r.gap) ? fmt(100.0 * r.gap, 3) + "%" : "-", fmt(r.seconds, 2),
+             fmt(r.recheck.verification.value, 6), r.recheck.agrees ? "yes" : "NO"});
+  std::cout << t.str() << "\n";
+  if (q.max_hover_deflection > 0.0)
+    std::cout << "hover deflection ||K+ c||_2 (structure library): "
+              << (std::isfinite(r.hover_deflection) ? plain(r.hover_deflection) + " m" : std::string("-"))
+              << " (limit " << plain(q.max_hover_deflection) << " m)\n\n";
+  Table m({"#", "lattice", "rotor", "tilt_deg", "spin"});
+  for (int i = 0; i < c.size(); ++i) {
+    const auto& s = c.modules()[static_cast<std::size_t>(i)];
+    std::ostringstream l;
+    l << "(" << s.lattice[0] << ", " << s.lattice[1] << ", " << s.lattice[2] << ")";
+    m.add_row({std::to_string(i), l.str(), std::to_string(s.rotor),
+               fmt(std::acos(std::min(1.0, c.rotor(i).z())) * 180.0 / 3.14159265358979323846, 2),
+               s.spin == Spin::kCW ? "cw" : "ccw"});
   }
-  if (best.empty()) throw SolverError("optimize: " + message);
+  std::cout << m.str();
+  if (!output.empty()) std::cout << "wrote " << output << "\n";
+}
+
+void run(const OptimizeCli& o, ExitCode* code) {
+  const api::OptimizeRequest q = request_of(o);
+  const optimize::ProgressCallback progress = o.quiet ? optimize::ProgressCallback{} : print_progress;
+  const api::OptimizeReport r = api::optimize(q, progress);
   if (!o.quiet) {
-    std::cerr << "[optimize] done: " << to_string(status) << ", value " << fmt(sc.value, 6);
-    if (std::isfinite(bound)) std::cerr << ", bound " << fmt(bound, 6) << ", gap " << fmt(100.0 * gap, 3) << "%";
-    std::cerr << ", " << fmt(seconds, 2) << " s\n";
+    if (r.extra.contains("warm_start")) {
+      const auto& ws = r.extra["warm_start"];
+      if (ws.contains("fallback")) std::cerr << "[optimize mip] " << ws["fallback"].get<std::string>() << "\n";
+      if (ws["seconds"].get<double>() > 0.0)
+        std::cerr << "[optimize mip] warm start: " << ws["message"].get<std::string>() << "\n";
+    }
+    std::cerr << "[optimize] done: " << to_string(r.status) << ", value " << (r.best.empty() ? "-" : fmt(r.score.value, 6));
+    if (std::isfinite(r.bound)) std::cerr << ", bound " << fmt(r.bound, 6) << ", gap " << fmt(100.0 * r.gap, 3) << "%";
+    std::cerr << ", " << fmt(r.seconds, 2) << " s\n";
   }
-  // Re-check outside the model.
-  optimize::Constraints kv = k;
-  if (o.method == "mip") kv.hover = optimize::HoverMode::kUniform;
-  const optimize::Verification v = optimize::verify(best, params, objective, kv, so);
-  const Configuration c = Configuration::create("optimized-" + std::to_string(o.modules) + "-" + o.objective, best, params);
-  const bool agrees = v.valid && v.dof == o.dof && std::abs(v.value - sc.value) <= kRecheckRelative * std::max(1.0, std::abs(sc.value));
-  if (!o.output.empty()) save_config_file(c, o.output);
-  nlohmann::json j = {
-      {"objective", o.objective},
-      {"method", o.method},
-      {"value", num(sc.value)},
-      {"status", to_string(status)},
-      {"bound", num(bound)},
-      {"gap", num(gap)},
-      {"seconds", seconds},
-      {"modules", o.modules},
-      {"dof", o.dof},
-      {"message", message},
-      {"config", config_to_json(c)},
-      {"recheck", {{"valid", v.valid}, {"dof", v.dof}, {"wake_violations", v.wake_violations},
-                   {"value", num(v.value)}, {"agrees", agrees}, {"program_status", to_string(v.program_status)}}},
-  };
-  j.update(extra);
-  if (!o.output.empty()) j["output"] = o.output;
+  if (r.best.empty()) throw SolverError("optimize: " + r.message);
+  if (!o.output.empty()) save_config_file(*r.config, o.output);
   if (o.json) {
+    nlohmann::json j = api::to_json(r);
+    if (!o.output.empty()) j["output"] = o.output;
     print_json(j);
   } else {
-    std::cout << "optimize " << o.modules << " modules, " << o.dof << "DOF, objective " << o.objective << " ("
-              << o.method << "): " << to_string(status) << "\n";
-    Table t({"value", "bound", "gap", "seconds", "recheck value", "agrees"});
-    t.add_row({fmt(sc.value, 6), std::isfinite(bound) ? fmt(bound, 6) : "-",
-               std::isfinite(gap) ? fmt(100.0 * gap, 3) + "%" : "-", fmt(seconds, 2), fmt(v.value, 6),
-               agrees ? "yes" : "NO"});
-    std::cout << t.str() << "\n";
-    if (o.max_hover_deflection > 0.0)
-      std::cout << "hover deflection ||K+ c||_2 (structure library): "
-                << (std::isfinite(hover_deflection) ? plain(hover_deflection) + " m" : std::string("-"))
-                << " (limit " << plain(o.max_hover_deflection) << " m)\n\n";
-    Table m({"#", "lattice", "rotor", "tilt_deg", "spin"});
-    for (int i = 0; i < c.size(); ++i) {
-      const auto& s = c.modules()[static_cast<std::size_t>(i)];
-      std::ostringstream l;
-      l << "(" << s.lattice[0] << ", " << s.lattice[1] << ", " << s.lattice[2] << ")";
-      m.add_row({std::to_string(i), l.str(), std::to_string(s.rotor),
-                 fmt(std::acos(std::min(1.0, c.rotor(i).z())) * 180.0 / 3.14159265358979323846, 2),
-                 s.spin == Spin::kCW ? "cw" : "ccw"});
-    }
-    std::cout << m.str();
-    if (!o.output.empty()) std::cout << "wrote " << o.output << "\n";
+    print_human(r, o.output);
   }
-  *code = (status == SolveStatus::kLimit || status == SolveStatus::kFeasible || status == SolveStatus::kOptimal)
+  *code = (r.status == SolveStatus::kLimit || r.status == SolveStatus::kFeasible || r.status == SolveStatus::kOptimal)
               ? ExitCode::kOk
-              : exit_code_for(status);
+              : exit_code_for(r.status);
 }
 
 void setup(CLI::App& app, ExitCode* code) {
@@ -333,6 +168,9 @@ void setup(CLI::App& app, ExitCode* code) {
                   "frame stiffness and c the hover load (module thrust, drag torque and weight on the 20 vertex joints) "
                   "at the uniform hover input (mip) or the programs' hover input (search: min-norm, or uniform with "
                   "--hover-input uniform); the result's deflection is recomputed by the structure library (default 0: off)");
+  cmd->add_option("--start", o->start,
+                  "start from this configuration (built-in name or file with --modules modules): the search's "
+                  "chains start there, the MIP takes it as its first incumbent; its module parameters are used");
   cmd->add_option("-o,--output", o->output, "write the best configuration (configuration file format)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->add_flag("--quiet", o->quiet, "no progress lines on stderr");

@@ -7,8 +7,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "dodeca/allocation/allocate.hpp"
-#include "dodeca/sim/allocation_bridge.hpp"
+#include "dodeca/api/simulate.hpp"
 #include "dodeca/sim/plots.hpp"
 #include "dodeca/sim/simulator.hpp"
 #include "dodeca/status.hpp"
@@ -19,7 +18,8 @@ namespace {
 struct SimulateCli {
   ConfigArgs config;
   std::string scenario = "hover";
-  double duration = -1.0;
+  double duration = 0.0;
+  bool duration_given = false;  ///< --duration was on the command line (else the scenario's default)
   bool wake = false;
   double wake_loss = sim::kDefaultWakeLoss;
   std::string csv, plot;
@@ -37,43 +37,30 @@ struct SimulateCli {
   double payload_time = 1.0;
 };
 
-/// Default durations: hover long enough for Table II-like statistics, manoeuvres to settle.
-constexpr double kDefaultHoverDuration = 30.0;
-constexpr double kDefaultManoeuvreDuration = 20.0;
-
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-nlohmann::json vec(const Vector3& v) { return {num(v(0)), num(v(1)), num(v(2))}; }
-
 void run(const SimulateCli& o, ExitCode* code) {
   const Configuration c = load_config_args(o.config);
-  sim::SimOptions so;
-  so.scenario = sim::scenario_from_string(o.scenario);
-  so.duration_s = o.duration > 0.0 ? o.duration
-                                   : (so.scenario == sim::Scenario::kHover ? kDefaultHoverDuration
-                                                                           : kDefaultManoeuvreDuration);
-  if (!(o.duration > 0.0) && o.duration != -1.0)
-    throw InputError("--duration: must be > 0 seconds, got " + std::to_string(o.duration));
-  so.dt_s = o.dt;
-  so.motor_time_constant_s = o.motor_tau;
-  so.wake.enabled = o.wake;
-  so.wake.loss_per_overlap = o.wake_loss;
-  so.failed_rotor = o.failed_rotor;
-  so.step_time_s = o.event_time;
-  so.noise.enabled = o.noise;
-  so.noise.seed = o.seed;
+  api::SimulateRequest q;
+  q.scenario = o.scenario;
+  if (o.duration_given) q.duration = o.duration;
+  q.wake = o.wake;
+  q.wake_loss = o.wake_loss;
+  q.allocation = o.allocation;
+  q.allocator = o.allocator;
+  q.motor_tau = o.motor_tau;
+  q.dt = o.dt;
+  q.failed_rotor = o.failed_rotor;
+  q.event_time = o.event_time;
+  q.noise = o.noise;
+  q.seed = o.seed;
   if (!o.wind.empty()) {
     if (o.wind.size() != 3) throw InputError("--wind: expected 3 numbers fx,fy,fz (N), got " + std::to_string(o.wind.size()));
-    so.disturbance.force_I = Vector3(o.wind[0], o.wind[1], o.wind[2]);
+    q.wind = Vector3(o.wind[0], o.wind[1], o.wind[2]);
   }
-  if (o.payload_kg != 0.0) so.events.push_back({sim::SimEvent::Kind::kPayloadChange, o.payload_time, 0, o.payload_kg});
-  if (so.scenario == sim::Scenario::kFailure && (o.failed_rotor < 0 || o.failed_rotor >= c.size()))
-    throw InputError("--failed-rotor: must be in [0, " + std::to_string(c.size() - 1) + "], got " +
-                     std::to_string(o.failed_rotor));
-  so.allocator_factory = sim::realtime_allocator_factory(sim::realtime_allocator_from_string(o.allocator),
-                                                         sim::method_allocator_factory(c, allocation::method_from_string(o.allocation)));
-  const sim::PlantModel plant = sim::plant_from_configuration(c);
-  const sim::SimResult r = sim::simulate(plant, so);
-  if (r.samples.empty()) throw InfeasibleError("simulate " + c.name() + ": " + r.message);
+  q.payload_kg = o.payload_kg;
+  q.payload_time = o.payload_time;
+  const api::SimulateReport rep = api::simulate(c, q);
+  const sim::SimResult& r = rep.result;
+  const sim::SimOptions& so = rep.options;
   if (!o.csv.empty()) sim::write_flight_csv(r, o.csv);
   if (!o.plot.empty()) {
     sim::PlotOptions po;
@@ -83,43 +70,7 @@ void run(const SimulateCli& o, ExitCode* code) {
   const auto& m = r.metrics;
   const auto& g = r.gains;
   if (o.json) {
-    nlohmann::json failed = nlohmann::json::array();
-    for (int f : r.failed_rotors) failed.push_back(f);
-    nlohmann::json j = {
-        {"name", c.name()},
-        {"scenario", sim::to_string(r.scenario)},
-        {"duration_s", r.duration_s},
-        {"stable", m.stable},
-        {"mean_motor_input", num(m.mean_motor_input)},
-        {"motor_input_std", num(m.motor_input_std)},
-        {"max_position_error_m", num(m.max_position_error_m)},
-        {"max_attitude_error_deg", num(m.max_attitude_error_deg)},
-        {"saturated_fraction", num(m.saturated_fraction)},
-        {"failed_rotors", failed},
-        {"dof", r.dof},
-        {"control_mode", sim::to_string(r.mode)},
-        {"allocator", r.allocator_name},
-        {"final_position_error_m", num(m.final_position_error_m)},
-        {"max_tilt_deg", num(m.max_tilt_deg)},
-        {"max_yaw_error_deg", num(m.max_yaw_error_deg)},
-        {"yaw_rms_error_deg", num(m.yaw_rms_error_deg)},
-        {"settling_time_s", m.settling_time_s >= 0.0 ? num(m.settling_time_s) : nlohmann::json(nullptr)},
-        {"rise_time_s", m.rise_time_s >= 0.0 ? num(m.rise_time_s) : nlohmann::json(nullptr)},
-        {"overshoot_percent", num(m.overshoot_percent)},
-        {"mean_input_per_rotor", to_json_vector(m.mean_input_per_rotor)},
-        {"reallocated", r.reallocated},
-        {"message", r.message},
-        {"dt_s", so.dt_s},
-        {"motor_time_constant_s", so.motor_time_constant_s},
-        {"wake", {{"enabled", r.wake_enabled},
-                  {"loss_per_overlap", so.wake.loss_per_overlap},
-                  {"effectiveness", to_json_vector(r.wake_effectiveness)}}},
-        {"gains", {{"k_att", vec(g.k_att)}, {"k_rate", vec(g.k_rate)}, {"ki_rate", vec(g.ki_rate)},
-                   {"kp_pos", vec(g.kp_pos)}, {"kd_pos", vec(g.kd_pos)}, {"ki_pos", vec(g.ki_pos)},
-                   {"rate_bandwidth", vec(g.rate_bandwidth)}, {"position_bandwidth", vec(g.position_bandwidth)},
-                   {"torque_authority_nm", vec(g.torque_authority)},
-                   {"torque_limited", {g.torque_limited[0], g.torque_limited[1], g.torque_limited[2]}}}},
-    };
+    nlohmann::json j = api::to_json(rep);
     if (!o.csv.empty()) j["csv"] = o.csv;
     if (!o.plot.empty()) j["plot"] = o.plot;
     print_json(j);
@@ -192,7 +143,10 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--csv", o->csv, "write the time series (100 Hz) to this CSV file");
   cmd->add_option("--plot", o->plot, "write a fig. 18-style plot (.png or .svg)");
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->callback([o, code] { run(*o, code); });
+  cmd->callback([o, code, cmd] {
+    o->duration_given = cmd->count("--duration") > 0;
+    run(*o, code);
+  });
 }
 
 DODECA_REGISTER_COMMAND("simulate", setup);

@@ -14,6 +14,7 @@
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip.hpp"
+#include "dodeca/api/optimize.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/render/vehicle_render.hpp"
 
@@ -74,36 +75,42 @@ std::string row(const std::string& what, const optimize::Score& s, const optimiz
 }
 
 void write(const ReportContext& ctx, std::ostream& html) {
-  optimize::SearchOptions o;
-  o.modules = kModules;
-  o.constraints.dof = 6;
-  o.threads = kThreads;
-  o.iterations = ctx.quick ? kQuickIterations : kFullIterations;
-  o.time_limit = ctx.quick ? kQuickTimeLimit : kFullTimeLimit;
-  o.seed = 1;
-  const optimize::SearchResult r = optimize::search(o);
+  api::OptimizeRequest q;
+  q.modules = kModules;
+  q.dof = 6;
+  q.threads = kThreads;
+  q.iterations = ctx.quick ? kQuickIterations : kFullIterations;
+  q.time_limit = ctx.quick ? kQuickTimeLimit : kFullTimeLimit;
+  q.seed = 1;
+  std::optional<api::OptimizeReport> run;
+  std::string failure;
+  try {
+    run = api::optimize(q);
+  } catch (const std::exception& e) {  // nothing found: the row says why, the section goes on
+    failure = e.what();
+  }
+  const optimize::Constraints constraints;  // the request's: 6DOF, wake exclusion, min-norm hover
   const ModuleParams params;
   html << "<p>Program V.1: 12 modules, 6DOF, maximise the radius of the largest torque ball around hover "
           "(Program III.3 with Q = S<sub>torque</sub>, u<sup>h</sup> = M<sub>tt</sub><sup>+</sup> t<sup>h</sup>), "
           "with wake exclusion (eq. 38, docs/optimize.md). Search: simulated annealing, "
-       << o.threads << " threads, seed " << o.seed << ", "
-       << (ctx.quick ? std::to_string(o.iterations) + " iterations per thread (quick mode)"
-                     : "a " + fmt(o.time_limit, 0) + " s time limit")
+       << q.threads << " threads, seed " << q.seed << ", "
+       << (ctx.quick ? std::to_string(q.iterations) + " iterations per thread (quick mode)"
+                     : "a " + fmt(q.time_limit, 0) + " s time limit")
        << ". Values in N m; the recheck column is the allocation library's Ipopt solution of Program III.3 for "
           "the same configuration. The heuristic search proves no bound; the MIP "
           "(<code>dodeca optimize --method mip</code>) gives one, see docs/optimize.md.</p>\n";
   html << "<table><tr><th>configuration</th><th>torque authority</th><th>recheck</th><th>wake pairs</th>"
           "<th>status</th><th>seconds</th></tr>\n";
-  if (!r.best.empty()) {
-    const auto v = optimize::verify(r.best, params, optimize::Objective::kTorque, o.constraints);
-    html << row("search result", r.score, v, to_string(r.status), r.seconds);
+  if (run && !run->best.empty()) {
+    html << row("search result", run->score, run->recheck.verification, to_string(run->status), run->seconds);
   } else {
-    html << "<tr><td>search result</td><td colspan=5>" << r.message << "</td></tr>\n";
+    html << "<tr><td>search result</td><td colspan=5>" << html_escape(run ? run->message : failure) << "</td></tr>\n";
   }
   const Configuration omni = builtin("omni-12");
   {
-    const auto sc = optimize::score(omni.modules(), omni.params(), optimize::Objective::kTorque, o.constraints);
-    const auto v = optimize::verify(omni.modules(), omni.params(), optimize::Objective::kTorque, o.constraints);
+    const auto sc = optimize::score(omni.modules(), omni.params(), optimize::Objective::kTorque, constraints);
+    const auto v = optimize::verify(omni.modules(), omni.params(), optimize::Objective::kTorque, constraints);
     html << row("built-in omni-12 (best found)", sc, v, "built-in", 0.0);
   }
   html << "</table>\n";
@@ -111,9 +118,9 @@ void write(const ReportContext& ctx, std::ostream& html) {
   html << "<p>Hover deflection &#8214;K<sup>+</sup>c&#8214;<sub>2</sub> (eqs. 40&ndash;44; c the hover load at "
           "u<sup>h</sup> = M<sub>tt</sub><sup>+</sup> t<sup>h</sup>, all 6 DOF of every joint): built-in omni-12 "
        << fmt(optimize::hover_deflection(omni.modules(), omni.params(), optimize::HoverMode::kMinNorm), 4) << " m";
-  if (!r.best.empty())
+  if (run && !run->best.empty())
     html << ", this run's result "
-         << fmt(optimize::hover_deflection(r.best, params, optimize::HoverMode::kMinNorm), 4) << " m";
+         << fmt(optimize::hover_deflection(run->best, params, optimize::HoverMode::kMinNorm), 4) << " m";
   html << ". The authority optimum is a soft cantilever; <code>dodeca optimize --max-hover-deflection M</code> "
           "bounds it in the search and in the MIP (docs/optimize.md).</p>\n";
   html << "<p>The mixed-integer model (Sections V.A&ndash;V.E, Cbc with tangent cuts for the cones in one branch "
@@ -127,8 +134,8 @@ void write(const ReportContext& ctx, std::ostream& html) {
   const fs::path best_pic = ctx.out_dir / "optimize_omni12_iso.png";
   render::render_vehicle(omni, ro, best_pic.string());
   html << "<p><img src=\"" << best_pic.filename().string() << "\" alt=\"built-in omni-12\">";
-  if (!r.best.empty()) {
-    const Configuration c = Configuration::create("optimized-12", r.best, params);
+  if (run && run->config) {
+    const Configuration& c = *run->config;
     ro.title = "this run's search result";
     const fs::path pic = ctx.out_dir / "optimize_v1_iso.png";
     render::render_vehicle(c, ro, pic.string());

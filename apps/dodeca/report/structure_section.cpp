@@ -8,6 +8,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "dodeca/api/structure.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/structure/frame_render.hpp"
 #include "dodeca/structure/load_cases.hpp"
@@ -35,16 +36,6 @@ constexpr PaperRow kTableI[] = {{"quadrotor", "Quadrotor", 1.0, 1.0},
                                 {"tetra-deca", "Tetrahedron Decarotor", 0.544, 0.831}};
 
 std::string num(double v, int digits) { return std::isfinite(v) ? fmt(v, digits) : "&ndash;"; }
-
-FrameFields fields_for(const FrameAnalysis& fa, const VectorX& forces) {
-  const int nj = fa.num_joints();
-  const MatrixX v = fa.displacements(fa.forces_to_load(forces));
-  FrameFields f;
-  f.displacement = Eigen::Map<const MatrixX>(fa.translations(v).eval().data(), 3, nj);
-  f.axial_load = fa.axial_loads(v).col(0);
-  f.force = Eigen::Map<const MatrixX>(forces.data(), 3, nj);
-  return f;
-}
 
 void write_structure(const ReportContext& ctx, std::ostream& html) {
   html << "<p>Space-frame analysis of Section IV: every module edge is a 3-D Euler&ndash;Bernoulli beam "
@@ -85,9 +76,9 @@ void write_structure(const ReportContext& ctx, std::ostream& html) {
   ro.width_px = kFigureWidthPx;
   ro.height_px = kFigureHeightPx;
   ro.title = "fig. 12: quadrotor under the sigma1 worst-case unit forces";
-  render_frame((ctx.out_dir / "structure_fig12_quadrotor.png").string(), fa->frame(), fields_for(*fa, r.sigma1_forces), ro);
+  render_frame((ctx.out_dir / "structure_fig12_quadrotor.png").string(), fa->frame(), api::fields_for_forces(*fa, r.sigma1_forces), ro);
   ro.title = "fig. 13: quadrotor under the sigma2 worst-case unit forces";
-  render_frame((ctx.out_dir / "structure_fig13_quadrotor.png").string(), fa->frame(), fields_for(*fa, r.sigma2_forces), ro);
+  render_frame((ctx.out_dir / "structure_fig13_quadrotor.png").string(), fa->frame(), api::fields_for_forces(*fa, r.sigma2_forces), ro);
   html << "<figure><img src=\"structure_fig12_quadrotor.png\" alt=\"fig. 12\"><figcaption>Fig. 12: deformed quadrotor "
           "under the unit force vector maximising the translational displacement (eq. 28), unloaded frame in grey, "
           "forces as green arrows; displacements exaggerated.</figcaption></figure>\n"

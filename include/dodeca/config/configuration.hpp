@@ -19,6 +19,7 @@ struct ModuleSpec {
   LatticePoint lattice{0, 0, 0};
   int rotor = 0;           ///< index into geometry::rotor_directions()
   Spin spin = Spin::kCW;
+  bool operator==(const ModuleSpec&) const = default;
 };
 
 /// A validated configuration. Construct with `Configuration::create`.
@@ -55,6 +56,9 @@ class Configuration {
   [[nodiscard]] Configuration rotated_120() const;
   /// A copy without module `i` (may throw InputError if the rest is disconnected).
   [[nodiscard]] Configuration without_module(int i) const;
+  /// A copy with one more module, appended last (index size()). @throws InputError naming
+  /// `modules[size()]` if the site is occupied, has odd parity or is not adjacent to the rest.
+  [[nodiscard]] Configuration with_module(const ModuleSpec& module) const;
 
  private:
   Configuration() = default;
@@ -66,6 +70,11 @@ class Configuration {
   int min_layer_ = 0;
   int num_layers_ = 0;
 };
+
+/// The free sites of `c`: every lattice point not occupied that is a neighbour of a module, so
+/// that one more module there keeps the configuration valid (Definition II.10). Sorted
+/// lexicographically, each listed once.
+[[nodiscard]] std::vector<LatticePoint> free_sites(const Configuration& c);
 
 /// Connected components of a set of lattice points (index lists), by neighbour adjacency.
 [[nodiscard]] std::vector<std::vector<int>> connected_components(const std::vector<LatticePoint>& points);

@@ -53,6 +53,9 @@ struct MipOptions {
   /// Refuse models with more sites than this (the model grows as sites × rotors × spins).
   int max_sites = 200;
   double time_limit = 60.0;       ///< seconds (Cbc maximumSeconds)
+  /// Requested cancellation stops Cbc at its next event (between nodes and cut passes; a single
+  /// LP cannot be interrupted); the incumbent so far is returned with status kInterrupted.
+  CancelToken cancel;
   /// Validated but not passed to Cbc: its threaded tree search aborts with lazy cuts (mip.cpp).
   int threads = 1;
   /// Bound on |C_f| entries (force columns), in units of 1/k_th: 6DOF vehicles whose force

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "dodeca/cancel.hpp"
 #include "dodeca/optimize/scoring.hpp"
 
 namespace dodeca::optimize {
@@ -71,6 +72,9 @@ struct SearchOptions {
   int search_lawson_iterations = 400;
   /// Wall-clock limit in seconds (0: none). Hitting it ends the chains early (status kLimit).
   double time_limit = 0.0;
+  /// Requested cancellation ends the chains at their next time check; the best found so far is
+  /// returned with status kInterrupted.
+  CancelToken cancel;
   /// Stop a chain early when the target value is reached (objective units; 0: none).
   double target = 0.0;
   /// Starting configuration (optional); otherwise a random valid one is grown.
@@ -83,7 +87,7 @@ struct SearchOptions {
 
 /// Result of a search.
 struct SearchResult {
-  SolveStatus status = SolveStatus::kInfeasible;  ///< kFeasible (heuristic), kLimit, kInfeasible
+  SolveStatus status = SolveStatus::kInfeasible;  ///< kFeasible (heuristic), kLimit, kInfeasible, kInterrupted
   std::string message;
   std::vector<ModuleSpec> best;  ///< empty if nothing feasible was found
   Score score;                   ///< exact score of `best`

@@ -1,0 +1,61 @@
+#pragma once
+/// @file Capability "simulate": closed-loop flight of a configuration (eqs. 7–9, Sections II.C and
+/// VI) in one scenario, with the controller tuned from the vehicle and the allocation library's
+/// matrices in the loop; the summary metrics, the time series, and its CSV and fig. 18 plot.
+
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "dodeca/config/configuration.hpp"
+#include "dodeca/sim/simulator.hpp"
+
+namespace dodeca::api {
+
+/// Default durations: hover long enough for Table II-like statistics, manoeuvres to settle.
+inline constexpr double kDefaultHoverDuration = 30.0;
+inline constexpr double kDefaultManoeuvreDuration = 20.0;
+
+struct SimulateRequest {
+  std::string scenario = "hover";      ///< hover | step | yaw-step | translate | failure
+  std::optional<double> duration;      ///< seconds (> 0); default kDefaultHoverDuration / kDefaultManoeuvreDuration
+  bool wake = false;                   ///< rotor-wake thrust-loss model
+  double wake_loss = sim::kDefaultWakeLoss;
+  std::string allocation = "pinv";     ///< pinv | sphere | ellipse | power (allocation library)
+  std::string allocator = "matrix";    ///< matrix | sequential | wls (real-time allocator in the loop)
+  double motor_tau = sim::kDefaultMotorTimeConstant;
+  double dt = 0.001;                   ///< integration step (s)
+  int failed_rotor = 0;                ///< failure scenario
+  double event_time = 1.0;             ///< step / failure time (s)
+  bool noise = false;
+  std::uint64_t seed = 1;
+  std::optional<Vector3> wind;         ///< constant wind force (N, inertial frame)
+  double payload_kg = 0.0;             ///< added at payload_time (0: none)
+  double payload_time = 1.0;
+};
+
+struct SimulateReport {
+  std::string name;
+  SimulateRequest request;
+  sim::SimOptions options;  ///< as run (duration resolved)
+  sim::SimResult result;
+};
+
+/// Runs the scenario. @throws InputError for bad options (naming the option); InfeasibleError
+/// when the vehicle cannot be flown at all (no sample recorded: the message says why).
+[[nodiscard]] SimulateReport simulate(const Configuration& c, const SimulateRequest& request = {});
+
+/// The `dodeca simulate --json` summary: name, scenario, duration_s, stable, mean_motor_input,
+/// motor_input_std, max_position_error_m, max_attitude_error_deg, saturated_fraction,
+/// failed_rotors, dof, control_mode, allocator, ..., wake, gains.
+[[nodiscard]] nlohmann::json to_json(const SimulateReport& r);
+
+/// The recorded time series decimated to at most `max_points` samples (first and last kept):
+/// {t, position (k × 3), position_ref, rpy_deg (k × 3), yaw_ref_deg, inputs (k × n), saturated}.
+[[nodiscard]] nlohmann::json series_json(const SimulateReport& r, int max_points);
+
+/// Unit quaternion [w, x, y, z] of the attitude R = Rz(yaw) Ry(pitch) Rx(roll) of a sample
+/// (angles in degrees as recorded).
+[[nodiscard]] Eigen::Vector4d attitude_quaternion(const sim::SimSample& s);
+
+}  // namespace dodeca::api

@@ -1,0 +1,124 @@
+#include "dodeca/api/allocate.hpp"
+
+#include "dodeca/allocation/sweep.hpp"
+#include "dodeca/api/json.hpp"
+#include "dodeca/status.hpp"
+
+namespace dodeca::api {
+
+nlohmann::json authority_json(const allocation::Authority& a) {
+  nlohmann::json j = nlohmann::json::object();
+  for (int k = 0; k < allocation::kNumSubspaces; ++k)
+    j[allocation::subspace_names()[static_cast<std::size_t>(k)]] = num(a.radius[static_cast<std::size_t>(k)]);
+  return j;
+}
+
+Matrix6 sigma_from_list(const std::vector<double>& v) {
+  Matrix6 S = Matrix6::Zero();
+  if (v.size() == 6) {
+    for (int i = 0; i < 6; ++i) S(i, i) = v[static_cast<std::size_t>(i)];
+  } else if (v.size() == 36) {
+    for (int i = 0; i < 36; ++i) S(i / 6, i % 6) = v[static_cast<std::size_t>(i)];
+  } else {
+    throw InputError("--sigma: expected 6 variances (diagonal) or 36 entries (row-major 6x6), got " +
+                     std::to_string(v.size()) + " numbers");
+  }
+  return S;
+}
+
+AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
+  allocation::AllocateOptions ao;
+  ao.method = allocation::method_from_string(q.method);
+  ao.s = q.s;
+  if (ao.method == allocation::Method::kEllipse) (void)allocation::ellipse_Qs(q.s);  // validates s
+  ao.program.solver = allocation::backend_from_string(q.solver);
+  ao.program.max_iterations = q.max_iterations;
+  if (const std::string why = ao.program.validate(); !why.empty()) throw InputError("--max-iter: " + why);
+  ao.sigma = q.sigma;
+  AllocateReport out{c.name(), q, allocation::prepare(allocation::make_problem(c, q.hover_input)), {}, {}, {}, {}};
+  const allocation::PreparedProblem& p = out.problem;
+  out.summary = allocation::allocate(p, ao);
+  const auto& r = out.summary.result;
+  if (r.status == SolveStatus::kInfeasible)
+    throw InfeasibleError("allocate --method " + q.method + ": " + r.solver + " reports the program infeasible (" +
+                          r.solver_status + ")");
+  if (r.status == SolveStatus::kLimit || r.status == SolveStatus::kFailure)
+    throw SolverError("allocate --method " + q.method + ": " + r.solver + " status " + r.solver_status +
+                      (r.message.empty() ? "" : " (" + r.message + ")"));
+  if (q.global_authority) out.global = allocation::global_authority(p);
+  if (q.failures) {
+    allocation::FailureOptions fo;
+    fo.program = ao.program;
+    out.failures = allocation::rotor_failures(p, fo);
+  }
+  if (!q.sweep_dir.empty()) {
+    allocation::SweepOptions so;
+    so.points = q.sweep_points;
+    so.program = ao.program;
+    so.sigma = out.summary.sigma;
+    if (const std::string why = so.validate(); !why.empty()) throw InputError("--sweep-points: " + why);
+    allocation::write_sweep(allocation::allocation_sweep(p, so), q.sweep_dir, c.name());
+    out.sweep_files = {"fig8_authority.csv", "fig8_authority.svg", "fig8_authority.png",
+                       "fig9_power.csv",     "fig9_power.svg",     "fig9_power.png",
+                       "fig10_sets.json",    "fig10_reachable.svg", "fig10_reachable.png"};
+  }
+  return out;
+}
+
+namespace {
+
+nlohmann::json failures_json(const std::vector<allocation::FailureCase>& fails) {
+  nlohmann::json a = nlohmann::json::array();
+  for (const auto& f : fails)
+    a.push_back({{"failed", f.failed}, {"dof", f.dof}, {"hover_feasible", f.hover_feasible},
+                 {"reoptimised", f.reoptimised}, {"sphere_radius", num(f.sphere_radius)},
+                 {"global_sphere_radius", num(f.global_sphere_radius)}, {"authority", authority_json(f.authority)},
+                 {"status", to_string(f.status)}, {"message", f.message}});
+  return a;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const AllocateReport& rep) {
+  const auto& p = rep.problem;
+  const auto& s = rep.summary;
+  const auto& r = s.result;
+  nlohmann::json j = {
+      {"name", rep.name},
+      {"method", rep.request.method},
+      {"dof", p.rank},
+      {"allocation_matrix", matrix_json(r.C)},
+      {"projector", matrix_json(p.H)},
+      {"hover_input", vector_json(p.u_h)},
+      {"radius", num(s.radius)},
+      {"authority", authority_json(s.authority)},
+      {"max_avg_power", num(s.max_avg_power)},
+      {"solver", {{"name", r.solver}, {"status", to_string(r.status)}, {"solver_status", r.solver_status},
+                  {"seconds", r.seconds}, {"iterations", r.iterations}, {"gap", num(r.gap)}}},
+      {"fact_iii1", {{"allocation_residual", r.proper.allocation_residual},
+                     {"proper_residual", r.proper.proper_residual}}},
+      {"sigma", matrix_json(s.sigma)},
+      {"units", {{"thrust", "N"}, {"torque", "N m"},
+                 {"max_avg_power", "E|u|^1.5: average module power / power at u = 1"}}},
+  };
+  if (s.method == allocation::Method::kEllipse) j["s"] = rep.request.s;
+  nlohmann::json global = nullptr, ratio = nullptr;
+  if (rep.global && rep.global->status == SolveStatus::kOptimal) {
+    global = authority_json(rep.global->authority);
+    global["sphere"] = rep.global->sphere_radius;
+    ratio = nlohmann::json::object();
+    for (int k = 0; k < allocation::kNumSubspaces; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      const double g = rep.global->authority.radius[kk];
+      ratio[allocation::subspace_names()[kk]] = g > 0.0 ? num(s.authority.radius[kk] / g) : nlohmann::json(nullptr);
+    }
+  }
+  j["global_authority"] = global;
+  j["authority_ratio"] = ratio;
+  if (rep.request.failures) j["failures"] = failures_json(rep.failures);
+  if (!rep.request.sweep_dir.empty())
+    j["sweep"] = {{"dir", rep.request.sweep_dir}, {"points", rep.request.sweep_points}, {"files", rep.sweep_files}};
+  return j;
+}
+
+}  // namespace dodeca::api

@@ -1,0 +1,81 @@
+#include "dodeca/api/export.hpp"
+
+#include "dodeca/allocation/allocate.hpp"
+#include "dodeca/allocation/problem.hpp"
+#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/vehicle_model.hpp"
+#include "dodeca/io/exports.hpp"
+#include "dodeca/status.hpp"
+
+namespace dodeca::api {
+namespace {
+
+/// The allocation matrix for the ArduPilot factors: pinv, or a method of the allocation library.
+AllocationMatrix allocation_for(const Configuration& c, const std::string& method_name) {
+  const allocation::Method method = allocation::method_from_string(method_name);
+  if (method == allocation::Method::kPinv) return allocation::pseudo_inverse(actuation_matrix(c));
+  allocation::AllocateOptions ao;
+  ao.method = method;
+  const allocation::AllocationSummary s = allocation::allocate(allocation::prepare(allocation::make_problem(c)), ao);
+  if (s.result.status == SolveStatus::kInfeasible)
+    throw InfeasibleError("export --allocation " + method_name + ": the program is infeasible (" +
+                          s.result.solver_status + ")");
+  if (s.result.status == SolveStatus::kLimit || s.result.status == SolveStatus::kFailure)
+    throw SolverError("export --allocation " + method_name + ": " + s.result.solver + " status " +
+                      s.result.solver_status);
+  return s.result.C;
+}
+
+/// A file-name stem from a configuration name: letters, digits, '-', '_' and '.' kept.
+std::string file_stem(const std::string& name) {
+  std::string s;
+  for (unsigned char ch : name) s += (std::isalnum(ch) || ch == '-' || ch == '_' || ch == '.') ? static_cast<char>(ch) : '_';
+  return s.empty() ? "vehicle" : s;
+}
+
+}  // namespace
+
+const std::vector<std::string>& export_formats() {
+  static const std::vector<std::string> kFormats{"ardupilot-lua", "px4-params", "urdf", "gltf"};
+  return kFormats;
+}
+
+ExportReport export_config(const Configuration& c, const ExportRequest& q) {
+  ExportReport r;
+  r.name = c.name();
+  r.format = q.format;
+  r.modules = c.size();
+  r.dof = degrees_of_freedom(actuation_matrix(c));
+  std::string ext;
+  if (q.format == "ardupilot-lua") {
+    r.text = io::ardupilot_lua(c, allocation_for(c, q.allocation), r.dof, q.allocation);
+    r.validation = "FRAME_CLASS " + std::string(r.dof >= 6 ? "16 (Motors_6DoF)" : "15 (MotorsMatrix)");
+    ext = ".lua";
+  } else if (q.format == "px4-params") {
+    r.text = io::px4_params(c, &r.warnings);
+    r.validation = "CA_ROTOR_COUNT " + std::to_string(c.size());
+    ext = ".params";
+  } else if (q.format == "urdf") {
+    r.text = io::urdf(c);
+    const io::UrdfSummary s = io::parse_urdf(r.text);
+    r.validation = "parsed by liburdfdom: " + std::to_string(s.links) + " links, " + std::to_string(s.joints) + " joints";
+    ext = ".urdf";
+  } else if (q.format == "gltf") {
+    r.text = io::gltf(c);
+    const io::GltfSummary s = io::parse_gltf(r.text);
+    r.validation = "loaded by tinygltf: " + std::to_string(s.triangles) + " triangles";
+    ext = ".gltf";
+  } else {
+    throw InputError("--format: unknown format '" + q.format + "' (expected ardupilot-lua, px4-params, urdf or gltf)");
+  }
+  r.filename = file_stem(c.name()) + ext;
+  return r;
+}
+
+nlohmann::json to_json(const ExportReport& r, const std::string& file) {
+  return {{"name", r.name},         {"format", r.format},   {"file", file},         {"bytes", r.text.size()},
+          {"dof", r.dof},           {"modules", r.modules}, {"validation", r.validation},
+          {"warnings", r.warnings}};
+}
+
+}  // namespace dodeca::api

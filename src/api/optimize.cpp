@@ -1,0 +1,253 @@
+#include "dodeca/api/optimize.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dodeca/api/json.hpp"
+#include "dodeca/config/config_io.hpp"
+#include "dodeca/status.hpp"
+
+namespace dodeca::api {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+/// The request's constraints, validated. @throws InputError / InfeasibleError.
+optimize::Constraints constraints_of(const OptimizeRequest& q) {
+  optimize::Constraints k;
+  k.dof = q.dof;
+  k.max_layers = q.layers;
+  k.wake = q.wake;
+  k.min_authority = q.min_authority;
+  if (q.hover == "uniform") {
+    k.hover = optimize::HoverMode::kUniform;
+  } else if (q.hover != "min-norm") {
+    throw InputError("--hover-input: expected min-norm or uniform, got '" + q.hover + "'");
+  }
+  if (std::string w = k.validate(); !w.empty()) throw InputError(w);
+  (void)optimize::objective_from_string(q.objective);
+  if (q.method != "search" && q.method != "mip")
+    throw InputError("--method: expected mip or search, got '" + q.method + "'");
+  if (!(std::isfinite(q.max_hover_deflection) && q.max_hover_deflection >= 0.0))
+    throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " +
+                     plain(q.max_hover_deflection));
+  if (q.modules < 1 || q.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(q.modules));
+  if (!(q.time_limit > 0.0) || !std::isfinite(q.time_limit))
+    throw InputError("--time-limit: must be finite and > 0, got " + plain(q.time_limit));
+  if (q.threads < 1 || q.threads > 64) throw InputError("--threads: expected 1..64, got " + std::to_string(q.threads));
+  if (q.start && static_cast<int>(q.start->size()) != q.modules)
+    throw InputError("start: has " + std::to_string(q.start->size()) + " modules, --modules is " +
+                     std::to_string(q.modules));
+  if (std::string why = optimize::infeasibility_reason(q.modules, k, q.params); !why.empty())
+    throw InfeasibleError("optimize: infeasible request: " + why);
+  return k;
+}
+
+optimize::ScoreOptions score_options(const OptimizeRequest& q) {
+  optimize::ScoreOptions so;
+  so.ellipse_s = q.s;
+  return so;
+}
+
+/// The search's options from the request (the MIP's warm start changes hover and limit).
+optimize::SearchOptions search_options(const OptimizeRequest& q, const optimize::Constraints& k, double time_limit) {
+  optimize::SearchOptions s;
+  s.modules = q.modules;
+  s.objective = optimize::objective_from_string(q.objective);
+  s.constraints = k;
+  s.constraints.max_hover_deflection_m = q.max_hover_deflection;
+  s.score = score_options(q);
+  s.threads = q.threads;
+  s.seed = q.seed;
+  s.iterations = q.iterations;
+  s.time_limit = time_limit;
+  s.start = q.start;
+  s.cancel = q.cancel;
+  if (std::string w = s.validate(); !w.empty()) throw InputError(w);
+  return s;
+}
+
+void run_search(const OptimizeRequest& q, const optimize::Constraints& k, const optimize::ProgressCallback& progress,
+                OptimizeReport& out) {
+  const optimize::SearchResult r = optimize::search(search_options(q, k, q.time_limit), q.params, progress);
+  out.status = r.status;
+  out.message = r.message;
+  out.best = r.best;
+  out.score = r.score;
+  out.seconds = r.seconds;
+  if (r.score.feasible && optimize::is_maximised(optimize::objective_from_string(q.objective)) &&
+      std::isfinite(r.score.upper))
+    out.extra["value_upper_bound"] = r.score.upper;
+  out.extra["evaluations"] = r.evaluations;
+  out.extra["time_to_best_s"] = r.time_to_best;
+  if (q.max_hover_deflection > 0.0 && !out.best.empty()) {
+    // Recomputed at the hover input the search scored with (min-norm, or uniform).
+    out.hover_deflection = optimize::hover_deflection(out.best, q.params, k.hover);
+    out.extra["hover_deflection_m"] = num(out.hover_deflection);
+    out.extra["max_hover_deflection_m"] = q.max_hover_deflection;
+  }
+  if (r.status == SolveStatus::kInfeasible)
+    throw InfeasibleError("optimize: " + r.message + " (the heuristic search cannot prove infeasibility; try --method mip)");
+}
+
+/// The MIP's warm start: the search under the MIP's restrictions (uniform hover input) for the
+/// first share of the time, then the C3v-symmetric sampler if it found nothing. Returns the
+/// seconds spent and sets mo.start.
+double warm_start(const OptimizeRequest& q, const optimize::Constraints& k, double warm,
+                  const optimize::ProgressCallback& progress, optimize::MipOptions& mo, nlohmann::json& ws) {
+  double spent = 0.0;
+  if (q.start) {
+    mo.start = q.start;
+    ws["given"] = true;
+  } else {
+    optimize::Constraints uniform = k;
+    uniform.hover = optimize::HoverMode::kUniform;
+    const optimize::SearchResult sr = optimize::search(search_options(q, uniform, warm), q.params, progress);
+    spent = sr.seconds;
+    ws["search_status"] = to_string(sr.status);
+    ws["search_value"] = num(sr.best.empty() ? kNaN : sr.score.value);
+    if (!sr.best.empty()) mo.start = sr.best;
+  }
+  if (!mo.start && !q.cancel.requested()) {
+    // No configuration with a uniform hover input: sample C3v-symmetric ones (uniform hover by
+    // construction) for the rest of the warm-start share.
+    std::string note;
+    const double left = std::max(warm - spent, kMinSymmetricSeconds);
+    mo.start = optimize::symmetric_start(mo, q.params, left, q.seed, &note);
+    spent += left;
+    ws["fallback"] = note;
+  }
+  return spent;
+}
+
+void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const optimize::ProgressCallback& progress,
+             OptimizeReport& out) {
+  optimize::MipOptions mo;
+  mo.modules = q.modules;
+  mo.objective = optimize::objective_from_string(q.objective);
+  mo.constraints = k;
+  mo.score = score_options(q);
+  mo.time_limit = q.time_limit;
+  mo.threads = q.threads;
+  mo.graph_radius = q.graph_radius;
+  mo.max_hover_deflection = q.max_hover_deflection;
+  mo.cancel = q.cancel;
+  if (std::string w = mo.validate(); !w.empty()) throw InputError(w);
+  if (!std::isfinite(q.warm_start) || (q.warm_start < 0.0 && q.warm_start != -1.0))
+    throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(q.warm_start));
+  const double warm = q.warm_start < 0.0 ? kWarmStartShare * q.time_limit : q.warm_start;
+  if (warm >= q.time_limit)
+    throw InputError("--warm-start: " + plain(warm) + " s leaves no time for the MIP within --time-limit " +
+                     plain(q.time_limit) + " s");
+  nlohmann::json ws = {{"seconds", warm}};
+  const double spent = warm > 0.0 || q.start ? warm_start(q, k, warm, progress, mo, ws) : 0.0;
+  mo.time_limit = q.time_limit - std::max(spent, 0.0);
+  if (!(mo.time_limit > 0.0)) mo.time_limit = q.time_limit * (1.0 - kWarmStartShare);
+  optimize::MipResult r = optimize::solve_mip(mo, q.params, progress);
+  r.seconds += spent;
+  ws["used"] = r.start_used;
+  ws["message"] = r.start_message.empty() ? std::string(warm > 0.0 ? "search found nothing" : "off") : r.start_message;
+  if (r.start_used) ws["model_value"] = num(r.start_model_value);
+  out.extra["warm_start"] = ws;
+  out.status = r.status;
+  out.message = r.message;
+  out.best = r.best;
+  out.score = r.score;
+  out.seconds = r.seconds;
+  if (r.found && r.has_bound) {
+    out.bound = r.bound;
+    out.gap = r.gap;
+  }
+  out.extra["nodes"] = r.nodes;
+  out.extra["sites"] = r.sites;
+  out.extra["rows"] = r.rows;
+  out.extra["columns"] = r.columns;
+  out.extra["cone_cuts"] = r.cuts_added;
+  out.extra["model_value"] = num(r.model_value);
+  out.extra["hover_input"] = "uniform";
+  if (r.has_hover_deflection) {
+    // ‖K⁺c‖₂ of eqs. (43)–(44) recomputed by the structure library on the result's own frame.
+    out.hover_deflection = r.hover_deflection;
+    out.extra["hover_deflection_m"] = num(r.hover_deflection);
+    out.extra["model_hover_deflection_m"] = num(r.model_hover_deflection);
+    out.extra["max_hover_deflection_m"] = q.max_hover_deflection;
+  }
+  if (r.status == SolveStatus::kInfeasible) throw InfeasibleError("optimize --method mip: " + r.message);
+}
+
+}  // namespace
+
+optimize::MinAuthority parse_min_authority(const std::string& kv) {
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos) throw InputError("--min-authority " + kv + ": expected AXIS=VALUE (e.g. tz=2.5)");
+  const std::string axis = kv.substr(0, eq), value = kv.substr(eq + 1);
+  optimize::MinAuthority m;
+  bool found = false;
+  for (int k = 0; k < allocation::kNumSubspaces; ++k)
+    if (axis == allocation::subspace_names()[static_cast<std::size_t>(k)]) {
+      m.axis = static_cast<allocation::Subspace>(k);
+      found = true;
+    }
+  if (!found)
+    throw InputError("--min-authority " + kv + ": unknown axis '" + axis +
+                     "' (expected thrust_3d, torque_3d, fx, fy, fz, tx, ty or tz)");
+  try {
+    std::size_t used = 0;
+    m.value = std::stod(value, &used);
+    if (used != value.size()) throw std::invalid_argument("trailing");
+  } catch (const std::exception&) {
+    throw InputError("--min-authority " + kv + ": '" + value + "' is not a number");
+  }
+  if (!std::isfinite(m.value) || m.value < 0.0) throw InputError("--min-authority " + kv + ": must be finite and >= 0");
+  return m;
+}
+
+OptimizeReport optimize(const OptimizeRequest& q, const optimize::ProgressCallback& progress) {
+  const optimize::Constraints k = constraints_of(q);
+  OptimizeReport out;
+  out.request = q;
+  out.bound = out.gap = out.hover_deflection = kNaN;
+  if (q.method == "search")
+    run_search(q, k, progress, out);
+  else
+    run_mip(q, k, progress, out);
+  if (out.best.empty()) {
+    if (out.status == SolveStatus::kInterrupted) return out;
+    throw SolverError("optimize: " + out.message);
+  }
+  // Re-check outside the model, under the hover convention the method optimised with.
+  const optimize::Objective objective = optimize::objective_from_string(q.objective);
+  optimize::Constraints kv = k;
+  if (q.method == "mip") kv.hover = optimize::HoverMode::kUniform;
+  const optimize::ScoreOptions so = score_options(q);
+  out.recheck.verification = optimize::verify(out.best, q.params, objective, kv, so);
+  const auto& v = out.recheck.verification;
+  out.recheck.agrees = v.valid && v.dof == q.dof &&
+                       std::abs(v.value - out.score.value) <= kRecheckRelative * std::max(1.0, std::abs(out.score.value));
+  out.config = Configuration::create("optimized-" + std::to_string(q.modules) + "-" + q.objective, out.best, q.params);
+  return out;
+}
+
+nlohmann::json to_json(const OptimizeReport& r) {
+  const auto& v = r.recheck.verification;
+  nlohmann::json j = {
+      {"objective", r.request.objective},
+      {"method", r.request.method},
+      {"value", r.best.empty() ? nlohmann::json(nullptr) : num(r.score.value)},
+      {"status", to_string(r.status)},
+      {"bound", num(r.bound)},
+      {"gap", num(r.gap)},
+      {"seconds", r.seconds},
+      {"modules", r.request.modules},
+      {"dof", r.request.dof},
+      {"message", r.message},
+      {"config", r.config ? config_to_json(*r.config) : nlohmann::json(nullptr)},
+      {"recheck", {{"valid", v.valid}, {"dof", v.dof}, {"wake_violations", v.wake_violations},
+                   {"value", num(v.value)}, {"agrees", r.recheck.agrees},
+                   {"program_status", to_string(v.program_status)}}},
+  };
+  j.update(r.extra);
+  return j;
+}
+
+}  // namespace dodeca::api
