@@ -1,7 +1,9 @@
 #include "cli_common.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <csignal>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -25,6 +27,24 @@ void add_config_args(CLI::App* cmd, ConfigArgs& args) {
 }
 
 Configuration load_config_args(const ConfigArgs& args) { return api::load(args); }
+
+namespace {
+std::atomic<bool>* g_interrupt_flag = nullptr;
+extern "C" void on_sigint(int) {
+  if (g_interrupt_flag) g_interrupt_flag->store(true, std::memory_order_relaxed);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process
+}
+}  // namespace
+
+const CancelToken& interrupt_token() {
+  static const CancelToken token;
+  return token;
+}
+
+void install_interrupt_handler() {
+  g_interrupt_flag = interrupt_token().flag();
+  std::signal(SIGINT, on_sigint);
+}
 
 void print_json(const nlohmann::json& j) { std::cout << j.dump(2) << std::endl; }
 

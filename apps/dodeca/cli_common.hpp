@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dodeca/api/config_source.hpp"
+#include "dodeca/cancel.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
@@ -21,6 +22,13 @@ void add_config_args(CLI::App* cmd, ConfigArgs& args);
 
 /// Loads CONFIG (built-in or file) and applies overrides. @throws InputError.
 Configuration load_config_args(const ConfigArgs& args);
+
+/// The token every long-running verb passes to the library: Ctrl-C (SIGINT) requests it once the
+/// handler is installed; a second Ctrl-C ends the process at once.
+[[nodiscard]] const CancelToken& interrupt_token();
+/// Installs the SIGINT handler that requests interrupt_token() (async-signal-safe: it only stores
+/// to a lock-free atomic and restores the default action).
+void install_interrupt_handler();
 
 /// Prints `j` as one JSON object on stdout (the --json contract).
 void print_json(const nlohmann::json& j);

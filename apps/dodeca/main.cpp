@@ -6,6 +6,7 @@
 #include <exception>
 #include <iostream>
 
+#include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/status.hpp"
 
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   auto& registry = dodeca::cli::command_registry();
   std::sort(registry.begin(), registry.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   for (const auto& entry : registry) entry.setup(app, &code);
+  dodeca::cli::install_interrupt_handler();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <sstream>
 #include <nlohmann/json.hpp>
@@ -199,3 +200,47 @@ TEST(OptimizeCli, BadInputExitTwo) {
 }
 
 }  // namespace
+
+namespace dodeca {
+namespace {
+
+// Ctrl-C during `optimize`: the run stops at the search's next time check, writes the best
+// configuration found so far, reports status "interrupted" and exits 130. The signal is sent once
+// a progress line shows an incumbent (no timing assumption beyond a generous bound on waiting for
+// that first line).
+TEST(OptimizeCli, SigintWritesTheBestSoFarAndExits130) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("dodeca_sigint_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / "out.json", err = dir / "err.txt", cfg = dir / "best.json";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(out.c_str(), "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    ::execl(DODECA_CLI, DODECA_CLI, "optimize", "--modules", "4", "--dof", "4", "--threads", "1", "--iterations",
+            "1000000000", "--time-limit", "100000", "--json", "-o", cfg.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  constexpr int kMaxWaitSeconds = 300;  // for the first progress line with an incumbent
+  bool seen = false;
+  for (int k = 0; k < kMaxWaitSeconds * 10 && !seen; ++k) {
+    ::usleep(100000);
+    const std::string e = dodeca::testing::read_file(err);
+    seen = e.find("incumbent ") != std::string::npos && e.find("incumbent -") == std::string::npos;
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(seen) << dodeca::testing::read_file(err);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << dodeca::testing::read_file(err);
+  const auto j = nlohmann::json::parse(dodeca::testing::read_file(out));
+  EXPECT_EQ(j["status"].get<std::string>(), "interrupted");
+  EXPECT_TRUE(j["recheck"]["valid"].get<bool>());
+  EXPECT_EQ(config_from_json(nlohmann::json::parse(dodeca::testing::read_file(cfg))).size(), 4);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace dodeca

@@ -215,3 +215,31 @@ TEST(Configuration, WithModuleAppendsAndNamesTheNewModuleOnError) {
 
 }  // namespace
 }  // namespace dodeca
+
+namespace dodeca {
+namespace {
+
+// The annotated example of docs/configuration.md is a real file: with its comments removed it
+// reads to the built-in hexarotor-6dof (same sites, rotors and spins), with the overridden wall.
+TEST(ConfigDocs, AnnotatedExampleReadsAsDocumented) {
+  std::ifstream in(std::string(DODECA_SOURCE_DIR) + "/docs/configuration.md");
+  ASSERT_TRUE(in) << "docs/configuration.md";
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  const auto a = doc.find("```jsonc\n");
+  ASSERT_NE(a, std::string::npos);
+  const auto b = doc.find("```", a + 9);
+  std::string text;
+  std::istringstream lines(doc.substr(a + 9, b - a - 9));
+  for (std::string line; std::getline(lines, line);) text += line.substr(0, line.find("//")) + "\n";
+  const Configuration c = config_from_json(nlohmann::json::parse(text));
+  const Configuration ref = builtin("hexarotor-6dof");
+  EXPECT_EQ(c.name(), "tilted-hexa");
+  EXPECT_EQ(c.modules(), ref.modules());
+  EXPECT_DOUBLE_EQ(c.params().tube.wall_m, 0.0015);
+  EXPECT_DOUBLE_EQ(c.params().mass_kg, ref.params().mass_kg);
+}
+
+}  // namespace
+}  // namespace dodeca

@@ -68,6 +68,7 @@ api::OptimizeRequest request_of(const OptimizeCli& o) {
   q.graph_radius = o.graph_radius;
   q.warm_start = o.warm_start;
   q.max_hover_deflection = o.max_hover_deflection;
+  q.cancel = interrupt_token();
   if (!o.start.empty()) {
     const Configuration start = load_config(o.start);
     q.start = start.modules();
@@ -118,7 +119,12 @@ void run(const OptimizeCli& o, ExitCode* code) {
     if (std::isfinite(r.bound)) std::cerr << ", bound " << fmt(r.bound, 6) << ", gap " << fmt(100.0 * r.gap, 3) << "%";
     std::cerr << ", " << fmt(r.seconds, 2) << " s\n";
   }
-  if (r.best.empty()) throw SolverError("optimize: " + r.message);
+  if (r.best.empty()) {
+    if (r.status != SolveStatus::kInterrupted) throw SolverError("optimize: " + r.message);
+    std::cerr << "dodeca: interrupted: optimize: " << r.message << "\n";
+    *code = ExitCode::kInterrupted;
+    return;
+  }
   if (!o.output.empty()) save_config_file(*r.config, o.output);
   if (o.json) {
     nlohmann::json j = api::to_json(r);
