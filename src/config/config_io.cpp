@@ -268,7 +268,7 @@ Configuration load_config_file(const std::string& path, double rotor_tol_deg) {
   json j;
   try {
     j = json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
     throw InputError(path + ": not valid JSON: " + e.what());
   }
   try {

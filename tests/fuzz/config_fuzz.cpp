@@ -1,6 +1,7 @@
 // libFuzzer target for the configuration parser (docs/configuration.md): any byte string must either parse to a
 // valid configuration or raise InputError with a message — never crash, hang or raise anything else.
-// Build and run: scripts/fuzz-config.sh [seconds]. Seeds: examples/ and tests/data/bad/.
+// Target config_fuzz of a clang build with DODECA_BUILD_FUZZ=ON; `make fuzz [FUZZ_SECONDS=N]` builds and runs
+// it. Seeds: tests/fuzz/corpus/, examples/*.json and tests/data/bad/.
 
 #include <cstddef>
 #include <cstdint>
@@ -15,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error&) {
+  } catch (const nlohmann::json::exception&) {  // not JSON, or a number beyond double (as load_config_file)
     return 0;
   }
   try {
