@@ -1,20 +1,35 @@
-cmake_minimum_required(VERSION 3.20)
+cmake_minimum_required(VERSION 3.21)
 project(dodeca VERSION 0.1.0 LANGUAGES C CXX)
 
 # dodeca: design, analysis and flight of modular Dodecacopter vehicles.
 # One static library per architectural module (docs/architecture.md), combined into dodeca::dodeca.
+# Used from another CMake project by find_package(dodeca) after `cmake --install`, or by
+# add_subdirectory(); see docs/cpp_api.md.
 
+# A parent project keeps its own build type and language settings; the libraries ask for C++20
+# through their targets (cxx_std_20).
+if(PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (default Release)" FORCE)
+endif()
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE Release)
+if(PROJECT_IS_TOP_LEVEL)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 endif()
-set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# The tools around the libraries are built by default only when dodeca is the top-level project.
+option(DODECA_BUILD_CLI "Build the dodeca command-line tool" ${PROJECT_IS_TOP_LEVEL})
+option(DODECA_BUILD_TESTS "Build the GoogleTest suites and the packaging tests (needs the CLI)"
+       ${PROJECT_IS_TOP_LEVEL})
+option(DODECA_BUILD_BENCH "Build the Google Benchmark drivers" ${PROJECT_IS_TOP_LEVEL})
+option(DODECA_BUILD_EXAMPLES "Build the C++ examples of examples/cpp and run them as tests" ${PROJECT_IS_TOP_LEVEL})
+option(DODECA_BUILD_FUZZ "Build the libFuzzer target of the configuration parser (clang only)" OFF)
 option(DODECA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
-option(DODECA_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(DODECA_BUILD_BENCH "Build the Google Benchmark drivers" ON)
+option(DODECA_INSTALL "Generate the install rules (headers, libraries, CLI, CMake package)" ${PROJECT_IS_TOP_LEVEL})
+if(DODECA_BUILD_TESTS AND NOT DODECA_BUILD_CLI)
+  message(FATAL_ERROR "DODECA_BUILD_TESTS=ON needs DODECA_BUILD_CLI=ON: the CLI and packaging tests run the dodeca tool")
+endif()
 
 add_library(dodeca_warnings INTERFACE)
 target_compile_options(dodeca_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -22,11 +37,16 @@ if(DODECA_SANITIZE)
   target_compile_options(dodeca_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer)
   target_link_options(dodeca_warnings INTERFACE -fsanitize=address,undefined)
 endif()
+if(DODECA_BUILD_FUZZ)
+  include(cmake/DodecaFuzz.cmake)
+endif()
 
-find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(PkgConfig REQUIRED)
-find_package(Threads REQUIRED)
+include(GNUInstallDirs)
+list(PREPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(cmake/DodecaDependencies.cmake)
+dodeca_find_package(Eigen3 3.4 NO_MODULE)
+dodeca_find_package(nlohmann_json 3)
+dodeca_find_package(Threads)
 
 include(cmake/DodecaModule.cmake)
 
@@ -50,12 +70,25 @@ foreach(m IN LISTS DODECA_MODULES)
   target_link_libraries(dodeca INTERFACE dodeca_${m})
 endforeach()
 
-add_subdirectory(apps/dodeca)
+if(DODECA_BUILD_CLI)
+  add_subdirectory(apps/dodeca)
+endif()
+if(DODECA_INSTALL)
+  include(cmake/DodecaInstall.cmake)
+endif()
 
-if(DODECA_BUILD_TESTS)
+if(DODECA_BUILD_TESTS OR DODECA_BUILD_EXAMPLES OR DODECA_BUILD_FUZZ)
   enable_testing()
+endif()
+if(DODECA_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(DODECA_BUILD_EXAMPLES)
+  add_subdirectory(examples/cpp)
 endif()
 if(DODECA_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(DODECA_BUILD_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -29,8 +29,9 @@ bench: build
 	@bash scripts/run-benchmarks.sh $(BUILD)
 
 clean:
-	@rm -rf $(BUILD) out
+	@rm -rf $(BUILD) build-fuzz out
 
-# Fuzz the configuration parser (libFuzzer); FUZZ_SECONDS=60 by default.
+# Fuzz the configuration parser (libFuzzer): a clang build in build-fuzz/ (its own folder, so
+# `make test` never needs clang), target fuzz_config_run; FUZZ_SECONDS=60 by default.
 fuzz: deps
 	@bash scripts/fuzz-config.sh $(or $(FUZZ_SECONDS),60)

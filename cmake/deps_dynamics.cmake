@@ -1,3 +1,3 @@
 # Clp (COIN-OR LP) for the hover-feasibility and thrust-to-weight LPs.
-pkg_check_modules(DODECA_CLP REQUIRED IMPORTED_TARGET clp)
-target_link_libraries(${DODECA_TARGET} PUBLIC PkgConfig::DODECA_CLP)
+dodeca_find_pkg(DODECA_CLP clp)
+target_link_libraries(${DODECA_TARGET} PRIVATE PkgConfig::DODECA_CLP)

@@ -1,5 +1,5 @@
 # dodeca_io: liburdfdom validates the URDF export (parse_urdf), tinygltf (Debian's shared library)
 # reloads the glTF export (parse_gltf).
-pkg_check_modules(DODECA_URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
-find_library(DODECA_TINYGLTF_LIB tinygltf REQUIRED)
-target_link_libraries(${DODECA_TARGET} PUBLIC PkgConfig::DODECA_URDFDOM ${DODECA_TINYGLTF_LIB})
+dodeca_find_pkg(DODECA_URDFDOM urdfdom)
+dodeca_find_package(TinyGLTF CONFIG)
+target_link_libraries(${DODECA_TARGET} PRIVATE PkgConfig::DODECA_URDFDOM TinyGLTF::TinyGLTF)

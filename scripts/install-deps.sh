@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian package dodeca's build, tests, benchmarks and demo need.
 # Idempotent: quiet (and offline) when everything is already present.
+# With --fuzz, also the clang toolchain of `make fuzz` (libFuzzer); the ordinary build needs no clang.
 set -euo pipefail
 
 PACKAGES=(
@@ -23,6 +24,12 @@ PACKAGES=(
   # export parsers used by tests (flight stacks, URDF, glTF)
   lua5.4 liburdfdom-dev libtinygltf-dev
 )
+
+# `make fuzz` only: clang++ and its runtime libraries (libFuzzer, sanitizers).
+FUZZ_PACKAGES=(clang libclang-rt-dev)
+if [ "${1:-}" = "--fuzz" ]; then
+  PACKAGES=("${FUZZ_PACKAGES[@]}")
+fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

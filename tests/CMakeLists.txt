@@ -10,13 +10,16 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli)
   set(t dodeca_${m}_tests)
   add_executable(${t} ${tsrcs})
   # A module's tests link only that module (and what it depends on), so work in progress in
-  # another module cannot break them; the CLI tests link everything.
+  # another module cannot break them; the CLI tests link everything. A module's third-party
+  # libraries are private to it, so its (white-box) tests link them too, e.g. to read back a PNG.
   if(NOT m STREQUAL "cli" AND TARGET dodeca_${m})
-    set(lib dodeca_${m})
+    get_target_property(module_libs dodeca_${m} LINK_LIBRARIES)
+    list(FILTER module_libs EXCLUDE REGEX "^\\$<")  # $<BUILD_INTERFACE:dodeca_warnings>, linked below
+    target_link_libraries(${t} PRIVATE dodeca_${m} ${module_libs})
   else()
-    set(lib dodeca::dodeca)
+    target_link_libraries(${t} PRIVATE dodeca::dodeca)
   endif()
-  target_link_libraries(${t} PRIVATE ${lib} GTest::gtest GTest::gtest_main GTest::gmock dodeca_warnings)
+  target_link_libraries(${t} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock dodeca_warnings)
   target_compile_definitions(${t} PRIVATE DODECA_TEST_DATA="${DODECA_TEST_DATA}"
                                           DODECA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           DODECA_CLI="$<TARGET_FILE:dodeca_cli>")
@@ -25,3 +28,37 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli)
   endif()
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Packaging: install this build into a prefix inside the build tree, configure and build the
+# consumer project tests/packaging against it, run it and compare with the installed tool
+# (check_consumer.py); and configure a parent project that adds this tree as a subproject.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/packaging)
+set(pkg_prefix ${pkg_dir}/prefix)
+set(pkg_consumer ${pkg_dir}/consumer)
+set(pkg_cmake_args -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                   -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER})
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  list(APPEND pkg_cmake_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()
+add_test(NAME packaging_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${pkg_prefix})
+add_test(NAME packaging_consumer_configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/packaging -B ${pkg_consumer} ${pkg_cmake_args}
+                 -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${pkg_prefix}
+                 -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
+add_test(NAME packaging_consumer_build COMMAND ${CMAKE_COMMAND} --build ${pkg_consumer})
+add_test(NAME packaging_consumer_run
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_consumer.py
+                 --consumer ${pkg_consumer}/dodeca_consumer --cli ${pkg_prefix}/${CMAKE_INSTALL_BINDIR}/dodeca
+                 --cache ${pkg_consumer}/CMakeCache.txt --prefix ${pkg_prefix} --workdir ${pkg_dir})
+set_tests_properties(packaging_install PROPERTIES FIXTURES_SETUP dodeca_prefix)
+set_tests_properties(packaging_consumer_configure PROPERTIES FIXTURES_REQUIRED dodeca_prefix
+                                                             FIXTURES_SETUP consumer_configured)
+set_tests_properties(packaging_consumer_build PROPERTIES FIXTURES_REQUIRED consumer_configured
+                                                         FIXTURES_SETUP consumer_built)
+set_tests_properties(packaging_consumer_run PROPERTIES FIXTURES_REQUIRED "dodeca_prefix;consumer_built")
+add_test(NAME packaging_subproject
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/packaging/subproject -B ${pkg_dir}/subproject
+                 ${pkg_cmake_args} -DCMAKE_BUILD_TYPE=Debug -DDODECA_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+set_tests_properties(packaging_install packaging_consumer_configure packaging_consumer_build
+                     packaging_consumer_run packaging_subproject PROPERTIES LABELS packaging TIMEOUT 600)
