@@ -10,7 +10,7 @@
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/status.hpp"
+#include "dodeca/status.hpp"  // SolveStatus
 #include "dodeca/structure/indicators.hpp"
 
 namespace {
@@ -48,8 +48,8 @@ int main() {
     const dodeca::VehicleSummary s = dodeca::summarize(c);
     const dodeca::structure::StructureResult r = dodeca::structure::analyze_structure(c);
     if (r.status != dodeca::SolveStatus::kOptimal) {
-      std::fprintf(stderr, "structure: %s\n", r.message.c_str());
-      return 4;
+      std::fprintf(stderr, "dodeca_consumer: structure: %s\n", r.message.c_str());
+      return 1;
     }
     std::printf("configuration %s: %d modules\n", c.name().c_str(), c.size());
     std::printf("dof %d\n", s.dof);
@@ -57,11 +57,8 @@ int main() {
     std::printf("thrust_to_weight %.17g\n", s.hover.thrust_to_weight);
     std::printf("sigma1 %.17g m/N\n", r.sigma1);
     return 0;
-  } catch (const dodeca::InputError& e) {
-    std::fprintf(stderr, "bad input: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 4;
+  } catch (const std::exception& e) {  // dodeca::InputError for bad input, with the field at fault
+    std::fprintf(stderr, "dodeca_consumer: %s\n", e.what());
+    return 1;
   }
 }
