@@ -53,7 +53,9 @@ void BM_BaselineIpoptProgramIII3(benchmark::State& st) {
   const Matrix6 S = allocation::subspace_projector(allocation::Subspace::kTorque3d);
   for (auto _ : st) {
     const auto p = allocation::prepare(allocation::make_problem(c));
-    benchmark::DoNotOptimize(allocation::largest_ellipse(p, S));
+    allocation::ProgramOptions ipopt;
+    ipopt.solver = allocation::Backend::kIpopt;
+    benchmark::DoNotOptimize(allocation::largest_ellipse(p, S, ipopt));
   }
 }
 BENCHMARK(BM_BaselineIpoptProgramIII3)->Unit(benchmark::kMicrosecond);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <csignal>
 #include <iomanip>
@@ -89,6 +91,33 @@ std::string fmt(double v, int digits) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(digits) << v;
   return s.str();
+}
+
+std::function<void(std::uint64_t, std::uint64_t)> stderr_progress(std::string label, std::string unit) {
+  using Clock = std::chrono::steady_clock;
+  struct State {
+    Clock::time_point start = Clock::now();
+    Clock::time_point last{};
+    bool shown = false;
+    bool ended = false;
+  };
+  auto st = std::make_shared<State>();
+  return [st, label = std::move(label), unit = std::move(unit)](std::uint64_t done, std::uint64_t total) {
+    const auto now = Clock::now();
+    const bool finished = total > 0 && done >= total;
+    if (st->ended || (!finished && now - st->start < std::chrono::seconds(1))) return;
+    if (finished && !st->shown) return;  // quick: never shown
+    if (!finished && st->shown && now - st->last < std::chrono::milliseconds(500)) return;
+    const double pct = total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 0.0;
+    std::cerr << "\r" << label << ": " << std::fixed << std::setprecision(0) << pct << "% (" << done << " of " << total
+              << " " << unit << ")" << std::flush;
+    st->shown = true;
+    st->last = now;
+    if (finished) {
+      std::cerr << "\n";
+      st->ended = true;
+    }
+  };
 }
 
 }  // namespace dodeca::cli

@@ -3,6 +3,8 @@
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -50,5 +52,10 @@ std::string html_escape(const std::string& s);
 
 /// Fixed-point formatting with `digits` decimals.
 std::string fmt(double v, int digits = 3);
+
+/// A progress callback for long library calls: prints "label: 37% (1234 of 3333 unit)" on one
+/// stderr line, refreshed at most every 0.5 s, starting once the call has run 1 s (quick calls stay
+/// quiet), and ends the line at 100 %.
+std::function<void(std::uint64_t, std::uint64_t)> stderr_progress(std::string label, std::string unit);
 
 }  // namespace dodeca::cli

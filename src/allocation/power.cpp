@@ -94,7 +94,8 @@ double max_avg_power(const PreparedProblem& p, const AllocationMatrix& C, const 
 
 ProgramResult power_optimal(const PreparedProblem& p, const Matrix6& Sigma, const ProgramOptions& options) {
   if (const std::string why = options.validate(); !why.empty()) throw InputError(why);
-  if (options.solver != Backend::kIpopt) {
+  // Program III.4 is not conic and has no Lawson form: the default back-end (lawson) means Ipopt here.
+  if (options.solver == Backend::kCsdp) {
     throw InputError("--solver: Program III.4 (power) needs ipopt; csdp solves only the conic Programs III.2/III.3");
   }
   (void)psd_pseudo_inverse(Sigma, "Sigma");

@@ -1,5 +1,6 @@
 #include "dodeca/allocation/programs.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -10,18 +11,27 @@
 
 namespace dodeca::allocation {
 
-const char* to_string(Backend b) noexcept { return b == Backend::kIpopt ? "ipopt" : "csdp"; }
+const char* to_string(Backend b) noexcept {
+  switch (b) {
+    case Backend::kIpopt: return "ipopt";
+    case Backend::kCsdp: return "csdp";
+    case Backend::kLawson: return "lawson";
+  }
+  return "unknown";
+}
 
 Backend backend_from_string(const std::string& name) {
+  if (name == "lawson") return Backend::kLawson;
   if (name == "ipopt") return Backend::kIpopt;
   if (name == "csdp") return Backend::kCsdp;
-  throw InputError("--solver: expected ipopt or csdp, got '" + name + "'");
+  throw InputError("--solver: expected lawson, ipopt or csdp, got '" + name + "'");
 }
 
 std::string ProgramOptions::validate() const {
   std::ostringstream m;
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) m << "tolerance: must be > 0, got " << tolerance;
   else if (max_iterations <= 0) m << "max_iterations: must be > 0, got " << max_iterations;
+  else if (lawson_max_iterations <= 0) m << "lawson_max_iterations: must be > 0, got " << lawson_max_iterations;
   else if (!(max_seconds > 0.0)) m << "max_seconds: must be > 0, got " << max_seconds;
   return m.str();
 }
@@ -39,6 +49,38 @@ Matrix6 ellipse_Qs(double s) {
 
 namespace {
 
+/// Program III.3 by the Lawson iteration: its C is proper by construction and its radius a
+/// certified lower bound; kOptimal once the certified gap is within the tolerance, else kLimit.
+ProgramResult solve_lawson(const PreparedProblem& p, const Matrix6& Q, const ProgramOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  LawsonOptions lo;
+  lo.tolerance = options.tolerance;
+  lo.max_iterations = options.lawson_max_iterations;
+  const MinimaxResult m = minimax_ellipse(p, Q, lo);
+  ProgramResult res;
+  res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  res.solver = p.n() == p.rank ? "closed-form" : "lawson";
+  res.C = m.C;
+  res.iterations = m.iterations;
+  res.upper = m.upper;
+  res.gap = std::isfinite(m.upper) && m.upper > 0.0 ? (m.upper - m.radius) / m.upper : 0.0;
+  res.status = m.converged ? SolveStatus::kOptimal : SolveStatus::kLimit;
+  std::ostringstream st;
+  st << (m.converged ? "converged" : "iteration limit") << ": certified gap " << res.gap << " after " << m.iterations
+     << " iterations";
+  res.solver_status = p.n() == p.rank ? "unique allocation (n = rank)" : st.str();
+  if (!m.converged) {
+    std::ostringstream msg;
+    msg << "Lawson iteration stopped at lawson_max_iterations = " << options.lawson_max_iterations
+        << " with the optimum radius in [" << m.radius << ", " << m.upper << "]; use --solver ipopt";
+    res.message = msg.str();
+  }
+  res.proper = check_proper(p.M_tt, res.C);
+  res.radius = ellipse_radius(p, res.C, Q);
+  res.s = 1.0 / res.radius;
+  return res;
+}
+
 /// Program III.3 on a validated problem with Q⁺ given (Q = I for Program III.2).
 ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, const Matrix6& Qp,
                                  const ProgramOptions& options) {
@@ -50,6 +92,7 @@ ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, con
   if (W.norm() <= tol::kRankRelative * Qp.norm()) {
     throw InputError("Q: range(Q) is orthogonal to range(M_tt); the ellipse would not constrain any command");
   }
+  if (options.solver == Backend::kLawson) return solve_lawson(p, Q, options);
   ProgramResult res;
   detail::RowSolution sol;
   const int n = p.n();

@@ -1,13 +1,24 @@
 #include "dodeca/allocation/zonotope.hpp"
 
+#include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
 #include <vector>
 
+#include "dodeca/allocation/pseudo_inverse.hpp"
 #include "dodeca/tolerances.hpp"
 
 namespace dodeca::allocation {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 std::uint64_t binomial(int n, int k) {
   if (k < 0 || k > n) return 0;
@@ -16,11 +27,22 @@ std::uint64_t binomial(int n, int k) {
   return b > 1.8e19L ? std::numeric_limits<std::uint64_t>::max() : static_cast<std::uint64_t>(b + 0.5L);
 }
 
-}  // namespace
+/// The merged generators in range coordinates and what every candidate normal is scored with.
+/// Vectors are padded to 6 entries (rows ≥ r are zero) so that all work is fixed-size.
+struct Setup {
+  int r = 0;
+  int m = 0;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor> G;  ///< 6 × m, rows ≥ r zero
+  Vec6 xc = Vec6::Zero();                                       ///< Kᵀ t^h − c
+  Matrix6 K = Matrix6::Zero();                                  ///< columns ≥ r zero
+  std::array<Vec6, kNumSubspaces> rows{};  ///< diagonal of each subspace projector (0/1)
+  std::array<bool, kNumSubspaces> in_range{};
+  double scale = 0.0;  ///< magnitude of the data for the hover-feasibility test
+};
 
-GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions& options) {
-  GlobalAuthority out;
-  const int r = p.rank;
+Setup make_setup(const PreparedProblem& p) {
+  Setup s;
+  s.r = p.rank;
   const double half = 0.5 * (p.u_max - p.u_min);
   const Eigen::MatrixXd Gfull = p.K.transpose() * p.M_tt * half;  // r × n generators in range coordinates
   const Eigen::VectorXd c = p.K.transpose() * p.M_tt * Eigen::VectorXd::Constant(p.n(), 0.5 * (p.u_min + p.u_max));
@@ -42,69 +64,309 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
     }
     if (!merged) gens.push_back(g);
   }
-  const int m = static_cast<int>(gens.size());
-  Eigen::MatrixXd G(r, m);
-  for (int i = 0; i < m; ++i) G.col(i) = gens[static_cast<std::size_t>(i)];
-  std::array<Eigen::MatrixXd, kNumSubspaces> SK;
-  for (int k = 0; k < kNumSubspaces; ++k) SK[static_cast<std::size_t>(k)] = subspace_projector(static_cast<Subspace>(k)) * p.K;
-  std::array<bool, kNumSubspaces> in_range{};
+  s.m = static_cast<int>(gens.size());
+  s.G = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>::Zero(6, s.m);
+  for (int i = 0; i < s.m; ++i) s.G.col(i).head(s.r) = gens[static_cast<std::size_t>(i)];
+  s.xc.head(s.r) = x - c;
+  s.K.leftCols(s.r) = p.K;
   for (int k = 0; k < kNumSubspaces; ++k) {
     const Matrix6 S = subspace_projector(static_cast<Subspace>(k));
-    in_range[static_cast<std::size_t>(k)] = ((Matrix6::Identity() - p.H) * S).norm() <= kSubspaceInRange * S.norm();
+    s.rows[static_cast<std::size_t>(k)] = S.diagonal();
+    s.in_range[static_cast<std::size_t>(k)] = ((Matrix6::Identity() - p.H) * S).norm() <= kSubspaceInRange * S.norm();
   }
-  std::array<double, kNumSubspaces> best;
-  best.fill(std::numeric_limits<double>::infinity());
+  s.scale = s.G.colwise().norm().sum() + x.norm();
+  return s;
+}
+
+/// Running minima over candidate normals (one per thread, merged at the end).
+struct Minima {
+  std::array<double, kNumSubspaces> sub;
   double sphere = std::numeric_limits<double>::infinity();
-
-  auto consider = [&](const Eigen::VectorXd& nu) {
-    const double dist = (G.transpose() * nu).cwiseAbs().sum() - std::abs(nu.dot(x - c));
+  std::uint64_t subsets = 0;
+  std::uint64_t facets = 0;
+  Minima() { sub.fill(std::numeric_limits<double>::infinity()); }
+  /// Scores a unit normal ν (range coordinates) with support distance `dist` and K ν.
+  void consider(double dist, const Vec6& Knu, const Setup& s) {
     sphere = std::min(sphere, dist);
-    for (int k = 0; k < kNumSubspaces; ++k) {
-      const double w = (SK[static_cast<std::size_t>(k)] * nu).norm();
-      if (w > 0.0) best[static_cast<std::size_t>(k)] = std::min(best[static_cast<std::size_t>(k)], dist / w);
+    const Vec6 sq = Knu.cwiseAbs2();
+    for (std::size_t k = 0; k < sub.size(); ++k) {
+      const double w = std::sqrt(s.rows[k].dot(sq));
+      if (w > 0.0) sub[k] = std::min(sub[k], dist / w);
     }
-    ++out.facets;
-  };
+    ++facets;
+  }
+  void merge(const Minima& o) {
+    for (std::size_t k = 0; k < sub.size(); ++k) sub[k] = std::min(sub[k], o.sub[k]);
+    sphere = std::min(sphere, o.sphere);
+    subsets += o.subsets;
+    facets += o.facets;
+  }
+};
 
-  if (r == 1) {
-    Eigen::VectorXd nu = Eigen::VectorXd::Ones(1);
-    consider(nu);
-    out.subsets = 1;
+/// Fills `out` from the minima; `complete` = every candidate was examined.
+void finish(const PreparedProblem& p, const Setup& s, const Minima& mn, bool complete, GlobalAuthority& out) {
+  out.subsets = mn.subsets;
+  out.facets = mn.facets;
+  out.sphere_upper = std::max(0.0, mn.sphere);
+  for (int k = 0; k < kNumSubspaces; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    out.upper.radius[kk] = s.in_range[kk] && std::isfinite(mn.sub[kk]) ? std::max(0.0, mn.sub[kk]) : 0.0;
+  }
+  if (complete) {
+    out.authority = out.upper;
+    out.sphere_radius = out.sphere_upper;
   } else {
-    const std::uint64_t total = binomial(m, r - 1);
-    if (total > options.max_subsets) {
+    // T ⊇ T_C for the pseudo-inverse C (Fact III.2): its closed-form authority is a lower bound.
+    const AllocationMatrix C = pseudo_inverse(p.M_tt);
+    out.authority = authority(p, C);
+    for (int k = 0; k < kNumSubspaces; ++k) {
+      const auto kk = static_cast<std::size_t>(k);
+      out.authority.radius[kk] = std::min(out.authority.radius[kk], out.upper.radius[kk]);
+    }
+    out.sphere_radius = std::min(ball_radius(p, C, Matrix6::Identity()), out.sphere_upper);
+  }
+  // t^h on the boundary (radius 0 up to round-off) is hover-feasible; clearly outside is not.
+  if (mn.sphere < -tol::kLpFeasibility * s.scale) {
+    out.status = SolveStatus::kInfeasible;
+    out.message = "t^h lies outside the global reachable set T: the vehicle cannot hover";
+  }
+}
+
+/// Orthonormal basis of the plane of range coordinates orthogonal to the generators `idx`
+/// (r − 2 of them), by modified Gram–Schmidt with one re-orthogonalisation. Returns false when the
+/// generators are dependent: min/max of the Gram–Schmidt lengths (the |R_kk| of a QR) at most
+/// tol::kRankRelative. Since σ_min ≤ min |R_kk| and σ_max ≥ max |R_kk|, a subset skipped here also
+/// fails the SVD test of the direct route. `rmin`, `rmax` receive the extreme lengths.
+bool plane_basis(const Setup& s, const int* idx, int k, Vec6& e1, Vec6& e2, double& rmin, double& rmax) {
+  std::array<Vec6, 6> b;
+  rmin = std::numeric_limits<double>::infinity();
+  rmax = 0.0;
+  auto orthogonalise = [&](Vec6& v, int upto) {
+    for (int pass = 0; pass < 2; ++pass)
+      for (int l = 0; l < upto; ++l) v -= b[static_cast<std::size_t>(l)].dot(v) * b[static_cast<std::size_t>(l)];
+  };
+  for (int l = 0; l < k; ++l) {
+    Vec6 v = s.G.col(idx[l]);
+    orthogonalise(v, l);
+    const double len = v.norm();
+    rmin = std::min(rmin, len);
+    rmax = std::max(rmax, len);
+    if (!(len > 0.0)) return false;
+    b[static_cast<std::size_t>(l)] = v / len;
+  }
+  if (k > 0 && !(rmin > tol::kRankRelative * rmax)) return false;
+  // Complete with the two coordinate axes that keep the most after projection.
+  for (int extra = 0; extra < 2; ++extra) {
+    double best = -1.0;
+    Vec6 pick = Vec6::Zero();
+    for (int a = 0; a < s.r; ++a) {
+      Vec6 v = Vec6::Unit(a);
+      orthogonalise(v, k + extra);
+      const double len = v.norm();
+      if (len > best) {
+        best = len;
+        pick = v / len;
+      }
+    }
+    b[static_cast<std::size_t>(k + extra)] = pick;
+  }
+  e1 = b[static_cast<std::size_t>(k)];
+  e2 = b[static_cast<std::size_t>(k + 1)];
+  return true;
+}
+
+/// Scores every completion j > idx[k−1] of the (r − 2)-subset idx: ν ⊥ idx ∪ {j}. Work arrays
+/// qx, qy (size m) hold the projections of all generators on the plane.
+void score_group(const Setup& s, const int* idx, int k, std::vector<double>& qx, std::vector<double>& qy, Minima& mn) {
+  const int first = k > 0 ? idx[k - 1] + 1 : 0;
+  mn.subsets += static_cast<std::uint64_t>(s.m - first);
+  Vec6 e1, e2;
+  double rmin = 0.0, rmax = 0.0;
+  if (!plane_basis(s, idx, k, e1, e2, rmin, rmax)) return;
+  const int m = s.m;
+  qx.assign(static_cast<std::size_t>(m), 0.0);
+  qy.assign(static_cast<std::size_t>(m), 0.0);
+  for (int a = 0; a < s.r; ++a) {
+    const double* row = s.G.row(a).data();
+    const double c1 = e1(a), c2 = e2(a);
+    for (int i = 0; i < m; ++i) {
+      qx[static_cast<std::size_t>(i)] += c1 * row[i];
+      qy[static_cast<std::size_t>(i)] += c2 * row[i];
+    }
+  }
+  const double wx = e1.dot(s.xc), wy = e2.dot(s.xc);
+  Eigen::Matrix<double, 6, 2> KE;
+  KE.col(0) = s.K * e1;
+  KE.col(1) = s.K * e2;
+  const double* px = qx.data();
+  const double* py = qy.data();
+  const Eigen::Map<const Eigen::ArrayXd> X(px, m), Y(py, m);
+  for (int j = first; j < m; ++j) {
+    const double len = std::hypot(px[j], py[j]);
+    // The (r − 1)-subset's last Gram–Schmidt length is |q_j|: the same rank test as above.
+    if (!(len > tol::kRankRelative * std::max(rmax, len)) ||
+        (k > 0 && !(rmin > tol::kRankRelative * std::max(rmax, len))))
+      continue;
+    const double ax = -py[j] / len, ay = px[j] / len;  // ν in plane coordinates
+    const double h = (ax * X + ay * Y).abs().sum();  // Σ_i |νᵀ g_i| (Eigen vectorises the sum)
+    const double dist = h - std::abs(ax * wx + ay * wy);
+    mn.consider(dist, KE * Eigen::Vector2d(ax, ay), s);
+  }
+}
+
+/// Next k-combination of {lo, …, m − 1} in lexicographic order; false after the last.
+bool next_combination(int* idx, int k, int lo, int m) {
+  int i = k - 1;
+  while (i >= 0 && idx[i] == m - k + i) --i;
+  if (i < 0 || idx[i] < lo) return false;
+  ++idx[i];
+  for (int l = i + 1; l < k; ++l) idx[l] = idx[l - 1] + 1;
+  return true;
+}
+
+}  // namespace
+
+std::string ZonotopeOptions::validate() const {
+  std::ostringstream os;
+  if (!(max_seconds >= 0.0) || !std::isfinite(max_seconds)) os << "global authority max_seconds: must be finite and >= 0, got " << max_seconds;
+  else if (threads < 0) os << "global authority threads: must be >= 0, got " << threads;
+  return os.str();
+}
+
+GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions& options) {
+  if (const std::string why = options.validate(); !why.empty()) throw InputError(why);
+  const auto t0 = Clock::now();
+  GlobalAuthority out;
+  const Setup s = make_setup(p);
+  const int r = s.r;
+  Minima total;
+  if (r == 1) {
+    const double dist = s.G.row(0).cwiseAbs().sum() - std::abs(s.xc(0));
+    total.consider(dist, s.K.col(0), s);
+    total.subsets = 1;
+    out.total_subsets = 1;
+    finish(p, s, total, true, out);
+    out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+    return out;
+  }
+  out.total_subsets = binomial(s.m, r - 1);
+  if (out.total_subsets > options.max_subsets) {
+    out.status = SolveStatus::kLimit;
+    out.message = "global authority: C(" + std::to_string(s.m) + ", " + std::to_string(r - 1) +
+                  ") generator subsets exceed max_subsets";
+    return out;
+  }
+  const int k = r - 2;  // size of the groups sharing one plane
+  // Work items: the first generator of the group (all groups when k ≤ 1 are one item each).
+  const int items = k == 0 ? 1 : s.m;
+  std::atomic<int> next_item{0};
+  std::atomic<std::uint64_t> done{0};
+  std::atomic<bool> stop{false};
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const int nthreads = std::max(1, std::min(options.threads > 0 ? options.threads : static_cast<int>(hw), items));
+  std::vector<Minima> local(static_cast<std::size_t>(nthreads));
+  std::mutex mu;
+  std::condition_variable cv;
+  int running = nthreads;
+  auto worker = [&](int t) {
+    std::vector<double> qx, qy;
+    Minima& mn = local[static_cast<std::size_t>(t)];
+    std::array<int, 6> idx{};
+    for (int item = next_item++; item < items && !stop.load(std::memory_order_relaxed); item = next_item++) {
+      const std::uint64_t before = mn.subsets;
+      if (k == 0) {
+        score_group(s, idx.data(), 0, qx, qy, mn);
+      } else {
+        idx[0] = item;
+        for (int l = 1; l < k; ++l) idx[static_cast<std::size_t>(l)] = item + l;
+        if (idx[static_cast<std::size_t>(k - 1)] < s.m) {
+          std::uint64_t count = 0;
+          do {
+            score_group(s, idx.data(), k, qx, qy, mn);
+            if ((++count & 255u) == 0 && options.max_seconds > 0.0 &&
+                std::chrono::duration<double>(Clock::now() - t0).count() > options.max_seconds) {
+              stop = true;
+              break;
+            }
+          } while (next_combination(idx.data(), k, item + 1, s.m) && idx[0] == item);
+        }
+      }
+      done += mn.subsets - before;
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    --running;
+    cv.notify_all();
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker, t);
+  if (nthreads == 1 && !options.progress) {
+    worker(0);
+  } else {
+    std::thread own(worker, 0);
+    std::unique_lock<std::mutex> lock(mu);
+    while (running > 0) {
+      cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return running == 0; });
+      if (options.progress) {
+        lock.unlock();
+        options.progress(done.load(), out.total_subsets);
+        lock.lock();
+      }
+    }
+    lock.unlock();
+    own.join();
+  }
+  for (auto& th : pool) th.join();
+  for (const auto& mn : local) total.merge(mn);
+  const bool complete = total.subsets >= out.total_subsets;
+  finish(p, s, total, complete, out);
+  if (!complete && out.status == SolveStatus::kOptimal) {
+    out.status = SolveStatus::kLimit;
+    std::ostringstream os;
+    os << "global authority: time budget of " << options.max_seconds << " s reached after " << total.subsets
+       << " of " << out.total_subsets << " generator subsets; authority is the certified lower bound and upper the "
+       << "certified upper bound";
+    out.message = os.str();
+  }
+  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  return out;
+}
+
+GlobalAuthority global_authority_by_subsets(const PreparedProblem& p, const ZonotopeOptions& options) {
+  const auto t0 = Clock::now();
+  GlobalAuthority out;
+  const Setup s = make_setup(p);
+  const int r = s.r, m = s.m;
+  Minima mn;
+  auto consider = [&](const Eigen::VectorXd& nu) {
+    Vec6 nu6 = Vec6::Zero();
+    nu6.head(r) = nu;
+    const double dist = (s.G.transpose() * nu6).cwiseAbs().sum() - std::abs(nu6.dot(s.xc));
+    mn.consider(dist, s.K * nu6, s);
+  };
+  if (r == 1) {
+    consider(Eigen::VectorXd::Ones(1));
+    mn.subsets = out.total_subsets = 1;
+  } else {
+    out.total_subsets = binomial(m, r - 1);
+    if (out.total_subsets > options.max_subsets) {
       out.status = SolveStatus::kLimit;
-      out.message = "global authority: C(" + std::to_string(m) + ", " + std::to_string(r - 1) + ") generator subsets exceed max_subsets";
+      out.message = "global authority: C(" + std::to_string(m) + ", " + std::to_string(r - 1) +
+                    ") generator subsets exceed max_subsets";
       return out;
     }
     std::vector<int> idx(static_cast<std::size_t>(r - 1));
     for (int i = 0; i < r - 1; ++i) idx[static_cast<std::size_t>(i)] = i;
     Eigen::MatrixXd sub(r, r - 1);
-    while (true) {
-      for (int i = 0; i < r - 1; ++i) sub.col(i) = G.col(idx[static_cast<std::size_t>(i)]);
+    do {
+      for (int i = 0; i < r - 1; ++i) sub.col(i) = s.G.col(idx[static_cast<std::size_t>(i)]).head(r);
       Eigen::JacobiSVD<Eigen::MatrixXd> svd(sub, Eigen::ComputeFullU);
       const auto& sv = svd.singularValues();
-      ++out.subsets;
+      ++mn.subsets;
       if (sv(r - 2) > tol::kRankRelative * sv(0)) consider(svd.matrixU().col(r - 1));
-      // next combination
-      int i = r - 2;
-      while (i >= 0 && idx[static_cast<std::size_t>(i)] == m - (r - 1) + i) --i;
-      if (i < 0) break;
-      ++idx[static_cast<std::size_t>(i)];
-      for (int k = i + 1; k < r - 1; ++k) idx[static_cast<std::size_t>(k)] = idx[static_cast<std::size_t>(k - 1)] + 1;
-    }
+    } while (next_combination(idx.data(), r - 1, 0, m));
   }
-  out.sphere_radius = std::max(0.0, sphere);
-  for (int k = 0; k < kNumSubspaces; ++k) {
-    const auto kk = static_cast<std::size_t>(k);
-    out.authority.radius[kk] = in_range[kk] && std::isfinite(best[kk]) ? std::max(0.0, best[kk]) : 0.0;
-  }
-  // t^h on the boundary (radius 0 up to round-off) is hover-feasible; clearly outside is not.
-  const double scale = G.colwise().norm().sum() + x.norm();
-  if (sphere < -tol::kLpFeasibility * scale) {
-    out.status = SolveStatus::kInfeasible;
-    out.message = "t^h lies outside the global reachable set T: the vehicle cannot hover";
-  }
+  finish(p, s, mn, true, out);
+  out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return out;
 }
 

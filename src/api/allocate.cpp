@@ -45,7 +45,12 @@ AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
   if (r.status == SolveStatus::kLimit || r.status == SolveStatus::kFailure)
     throw SolverError("allocate --method " + q.method + ": " + r.solver + " status " + r.solver_status +
                       (r.message.empty() ? "" : " (" + r.message + ")"));
-  if (q.global_authority) out.global = allocation::global_authority(p);
+  if (q.global_authority) {
+    allocation::ZonotopeOptions zo;
+    zo.max_seconds = q.global_max_seconds;
+    zo.progress = q.global_progress;
+    out.global = allocation::global_authority(p, zo);
+  }
   if (q.failures) {
     allocation::FailureOptions fo;
     fo.program = ao.program;
@@ -103,9 +108,18 @@ nlohmann::json to_json(const AllocateReport& rep) {
   };
   if (s.method == allocation::Method::kEllipse) j["s"] = rep.request.s;
   nlohmann::json global = nullptr, ratio = nullptr;
-  if (rep.global && rep.global->status == SolveStatus::kOptimal) {
+  // A run stopped by its time budget reports the certified bracket: the lower bound here (with
+  // exact = false) and the upper bound under global_authority_upper.
+  const bool bracket = rep.global && rep.global->status == SolveStatus::kLimit && rep.global->subsets > 0;
+  if (bracket) {
+    j["global_authority_upper"] = authority_json(rep.global->upper);
+    j["global_authority_upper"]["sphere"] = rep.global->sphere_upper;
+  }
+  if (rep.global && (rep.global->status == SolveStatus::kOptimal || bracket)) {
     global = authority_json(rep.global->authority);
     global["sphere"] = rep.global->sphere_radius;
+    global["exact"] = rep.global->status == SolveStatus::kOptimal;
+    global["seconds"] = rep.global->seconds;
     ratio = nlohmann::json::object();
     for (int k = 0; k < allocation::kNumSubspaces; ++k) {
       const auto kk = static_cast<std::size_t>(k);

@@ -43,6 +43,33 @@ TEST(ProgramIII2, IpoptAndCsdpAgreeOnSyntheticVehicles) {
   }
 }
 
+// The default back-end (certified Lawson bracket) against Ipopt on Programs III.2 and III.3,
+// including the built-in omni-12 (n = 12) and larger synthetic vehicles; its bracket must contain
+// Ipopt's optimum.
+TEST(ProgramIII3, LawsonAgreesWithIpoptAndBracketsIt) {
+  std::vector<PreparedProblem> problems;
+  for (unsigned seed : {1u, 2u}) problems.push_back(prepare(testing::synthetic_problem(10, seed)));
+  problems.push_back(prepare(testing::synthetic_problem(30, 5)));
+  problems.push_back(prepare(make_problem(builtin("omni-12"))));
+  for (const auto& p : problems) {
+    for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), ellipse_Qs(0.5),
+                             subspace_projector(Subspace::kTorque3d)}) {
+      const ProgramResult l = largest_ellipse(p, Q, with(Backend::kLawson));
+      const ProgramResult i = largest_ellipse(p, Q, with(Backend::kIpopt));
+      ASSERT_EQ(l.status, SolveStatus::kOptimal) << l.solver_status;
+      ASSERT_EQ(i.status, SolveStatus::kOptimal) << i.solver_status;
+      EXPECT_EQ(l.solver, "lawson");
+      EXPECT_NEAR(l.radius, i.radius, kSolverAgreement * i.radius) << "n " << p.n();
+      EXPECT_LE(l.radius, i.radius * (1 + 1e-8));  // a lower bound (achieved by a proper C)
+      EXPECT_GE(l.upper, i.radius * (1 - 1e-8));   // and a certified upper bound
+      EXPECT_LE(l.gap, ProgramOptions{}.tolerance);
+      EXPECT_TRUE(l.proper.ok(kFactTol)) << l.proper.allocation_residual << " " << l.proper.proper_residual;
+    }
+  }
+  // Largest sphere (Program III.2) is the default back-end's Q = I.
+  EXPECT_EQ(ProgramOptions{}.solver, Backend::kLawson);
+}
+
 // Perturbation check of optimality: every proper matrix is C* + E with M_tt E = 0 and E H = E;
 // random small such E never enlarge the sphere (the program is convex, so local = global).
 TEST(ProgramIII2, NoProperPerturbationImprovesTheRadius) {

@@ -49,5 +49,84 @@ TEST(GlobalAuthority, QuadrotorAgainstQhullAndUniqueAllocation) {
   EXPECT_EQ(g.authority[Subspace::kFx], 0.0);  // a flat quadrotor cannot push sideways
 }
 
+/// Fast route (plane per (r − 2)-subset, threads) against the direct SVD per (r − 1)-subset.
+void expect_same(const GlobalAuthority& a, const GlobalAuthority& b) {
+  ASSERT_EQ(a.status, b.status);
+  EXPECT_EQ(a.total_subsets, b.total_subsets);
+  EXPECT_NEAR(a.sphere_radius, b.sphere_radius, 1e-10 * (1 + b.sphere_radius));
+  for (int k = 0; k < kNumSubspaces; ++k)
+    EXPECT_NEAR(a.authority.radius[k], b.authority.radius[k], 1e-10 * (1 + b.authority.radius[k])) << k;
+}
+
+TEST(GlobalAuthority, FastRouteMatchesDirectEnumeration) {
+  for (unsigned seed : {2u, 3u, 5u}) {
+    for (int n : {7, 11, 16}) {
+      const PreparedProblem p = prepare(testing::synthetic_problem(n, seed));
+      const GlobalAuthority ref = global_authority_by_subsets(p);
+      ZonotopeOptions one;
+      one.threads = 1;
+      ZonotopeOptions two;
+      two.threads = 2;
+      const GlobalAuthority a = global_authority(p, one), b = global_authority(p, two);
+      expect_same(a, ref);
+      // Threads only split the enumeration: the minima are the same numbers.
+      EXPECT_EQ(a.sphere_radius, b.sphere_radius);
+      EXPECT_EQ(a.authority.radius, b.authority.radius);
+      EXPECT_EQ(a.subsets, a.total_subsets);
+    }
+  }
+  // Rank-deficient and symmetric vehicles (rank 4 with parallel generators; degenerate facets).
+  for (const char* name : {"quadrotor", "hexarotor", "hexarotor-6dof", "tetra-deca", "array-4x4", "omni-12"}) {
+    const PreparedProblem p = prepare(make_problem(builtin(name)));
+    SCOPED_TRACE(name);
+    expect_same(global_authority(p), global_authority_by_subsets(p));
+  }
+}
+
+TEST(GlobalAuthority, TimeBudgetGivesCertifiedBracket) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(40, 9));
+  const GlobalAuthority exact = global_authority(p);
+  ASSERT_EQ(exact.status, SolveStatus::kOptimal);
+  ZonotopeOptions o;
+  o.max_seconds = 1e-9;  // stops at the first time check
+  o.threads = 1;
+  const GlobalAuthority b = global_authority(p, o);
+  ASSERT_EQ(b.status, SolveStatus::kLimit);
+  EXPECT_GT(b.subsets, 0u);
+  EXPECT_LT(b.subsets, b.total_subsets);
+  EXPECT_LE(b.sphere_radius, exact.sphere_radius * (1 + 1e-12));
+  EXPECT_GE(b.sphere_upper, exact.sphere_radius * (1 - 1e-12));
+  for (int k = 0; k < kNumSubspaces; ++k) {
+    EXPECT_LE(b.authority.radius[k], exact.authority.radius[k] * (1 + 1e-12) + 1e-300) << k;
+    EXPECT_GE(b.upper.radius[k], exact.authority.radius[k] * (1 - 1e-12)) << k;
+  }
+}
+
+TEST(GlobalAuthority, ProgressReportsEveryCandidate) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(30, 4));
+  std::uint64_t last_done = 0, last_total = 0;
+  ZonotopeOptions o;
+  o.progress = [&](std::uint64_t d, std::uint64_t t) {
+    EXPECT_GE(d, last_done);  // monotone
+    last_done = d;
+    last_total = t;
+  };
+  const GlobalAuthority g = global_authority(p, o);
+  EXPECT_EQ(last_total, g.total_subsets);
+  EXPECT_EQ(last_done, g.total_subsets);  // the last call comes after the enumeration ended
+}
+
+TEST(GlobalAuthority, InvalidOptionsNamed) {
+  const PreparedProblem p = prepare(testing::synthetic_problem(8, 1));
+  ZonotopeOptions o;
+  o.max_seconds = -1;
+  try {
+    (void)global_authority(p, o);
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("max_seconds"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace dodeca::allocation

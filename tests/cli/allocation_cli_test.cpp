@@ -40,8 +40,27 @@ TEST(AllocateCli, SphereJsonContractAndIndependentRadius) {
     radius = std::min(radius, std::min(1.0 - u, u) / C.row(i).norm());
   }
   EXPECT_NEAR(j["radius"].get<double>(), radius, 1e-9 * radius);
-  EXPECT_EQ(j["solver"]["name"], "ipopt");
+  EXPECT_EQ(j["solver"]["name"], "lawson");  // the default back-end
   EXPECT_EQ(j["solver"]["status"], "optimal");
+}
+
+TEST(AllocateCli, LawsonIpoptAndCsdpAgree) {
+  // The default certified Lawson bracket, Ipopt's QCQP and CSDP's SOCP on the same problems.
+  for (const char* method : {"sphere", "ellipse --s 2"}) {
+    const auto l = run_cli(std::string("allocate omni-12 --method ") + method + " --json");
+    const auto i = run_cli(std::string("allocate omni-12 --method ") + method + " --solver ipopt --json");
+    const auto c = run_cli(std::string("allocate omni-12 --method ") + method + " --solver csdp --json");
+    ASSERT_EQ(l.exit_code, 0) << l.err;
+    ASSERT_EQ(i.exit_code, 0) << i.err;
+    ASSERT_EQ(c.exit_code, 0) << c.err;
+    const double rl = nlohmann::json::parse(l.out)["radius"], ri = nlohmann::json::parse(i.out)["radius"],
+                 rc = nlohmann::json::parse(c.out)["radius"];
+    EXPECT_NEAR(rl, ri, 1e-7 * ri) << method;
+    EXPECT_NEAR(rl, rc, 1e-6 * rc) << method;
+    EXPECT_EQ(nlohmann::json::parse(i.out)["solver"]["name"], "ipopt");
+    // The global authority is exact (not a bracket) at this size.
+    EXPECT_TRUE(nlohmann::json::parse(l.out)["global_authority"]["exact"].get<bool>());
+  }
 }
 
 TEST(AllocateCli, CsdpAgreesWithIpopt) {
@@ -76,7 +95,7 @@ TEST(AllocateCli, BadInputExitCodesAndMessages) {
   EXPECT_NE(r.err.find("--method: expected pinv, sphere, ellipse or power, got 'magic'"), std::string::npos) << r.err;
   r = run_cli("allocate omni-12 --solver gurobi");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--solver: expected ipopt or csdp, got 'gurobi'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--solver: expected lawson, ipopt or csdp, got 'gurobi'"), std::string::npos) << r.err;
   r = run_cli("allocate omni-12 --hover-input 0.5,0.5");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("hover_input: expected 12 entries (one per module), got 2"), std::string::npos) << r.err;

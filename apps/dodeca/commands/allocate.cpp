@@ -16,7 +16,8 @@ struct AllocateCli {
   ConfigArgs config;
   std::string method = "sphere";
   double s = 1.0;
-  std::string solver = "ipopt";
+  std::string solver = "lawson";
+  double global_seconds = 0.0;
   std::vector<double> hover_input;
   std::vector<double> sigma;
   int max_iter = 1000;
@@ -50,8 +51,11 @@ void print_human(const api::AllocateReport& rep) {
     tc.add_row(rr);
   }
   std::cout << tc.str();
-  if (rep.global && rep.global->status == SolveStatus::kOptimal) {
-    std::cout << "\nglobal reachable set T (ideal real-time allocation, exact):\n";
+  if (rep.global && (rep.global->status == SolveStatus::kOptimal ||
+                     (rep.global->status == SolveStatus::kLimit && rep.global->subsets > 0))) {
+    std::cout << "\nglobal reachable set T (ideal real-time allocation, "
+              << (rep.global->status == SolveStatus::kOptimal ? "exact" : "certified lower bound: " + rep.global->message)
+              << "):\n";
     Table tg({"thrust_3d", "torque_3d", "fx", "fy", "fz", "tx", "ty", "tz"});
     std::vector<std::string> g;
     for (double v : rep.global->authority.radius) g.push_back(fmt(v, 3));
@@ -79,6 +83,8 @@ void run(const AllocateCli& o, ExitCode* code) {
   q.s = o.s;
   q.solver = o.solver;
   q.max_iterations = o.max_iter;
+  q.global_max_seconds = o.global_seconds;
+  q.global_progress = stderr_progress("global authority", "generator subsets");
   if (!o.sigma.empty()) q.sigma = api::sigma_from_list(o.sigma);
   q.failures = o.failures;
   q.sweep_dir = o.sweep_dir;
@@ -109,7 +115,13 @@ void setup(CLI::App& app, ExitCode* code) {
   add_config_args(cmd, o->config);
   cmd->add_option("--method", o->method, "pinv | sphere | ellipse | power (default sphere)");
   cmd->add_option("--s", o->s, "ellipse parameter s > 0 of Q_s (default 1; thrust N vs torque N m weighting)");
-  cmd->add_option("--solver", o->solver, "ipopt (default) | csdp (conic back-end; sphere and ellipse only)");
+  cmd->add_option("--solver", o->solver,
+                  "lawson (default: certified bracket of the optimum, Programs III.2/III.3; power uses ipopt) | "
+                  "ipopt | csdp (conic back-end; sphere and ellipse only)");
+  cmd->add_option("--global-seconds", o->global_seconds,
+                  "time budget of the exact global authority (0 = none, the default; progress is shown on stderr "
+                  "after 1 s); when reached, a certified bracket is reported (global_authority = lower bound, "
+                  "global_authority_upper)");
   cmd->add_option("--hover-input", o->hover_input,
                   "hover input u^h, n comma-separated values with M_tt u^h = t^h (default M_tt+ t^h)")
       ->delimiter(',');

@@ -18,25 +18,29 @@
 #include <string>
 
 #include "dodeca/allocation/authority.hpp"
+#include "dodeca/allocation/lawson.hpp"
 #include "dodeca/allocation/problem.hpp"
 #include "dodeca/allocation/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::allocation {
 
-/// Which solver runs a program.
-enum class Backend { kIpopt, kCsdp };
+/// Which solver runs a program. kLawson (lawson.hpp, a certified bracket of the optimum) is the
+/// fastest and the default for Programs III.2/III.3; Ipopt and CSDP are independent cross-checks.
+/// Program III.4 has no Lawson form and always uses Ipopt unless kCsdp is asked (an error).
+enum class Backend { kIpopt, kCsdp, kLawson };
 [[nodiscard]] const char* to_string(Backend b) noexcept;
-/// "ipopt" or "csdp". @throws InputError naming `--solver` otherwise.
+/// "lawson", "ipopt" or "csdp". @throws InputError naming `--solver` otherwise.
 [[nodiscard]] Backend backend_from_string(const std::string& name);
 
 /// Options of Programs III.2–III.4.
 struct ProgramOptions {
-  Backend solver = Backend::kIpopt;
-  /// Ipopt `tol` (scaled NLP error) and CSDP `objtol`/`axtol`/`atytol`. The programs are scaled by
-  /// σ_max(M_tt) so this is relative.
+  Backend solver = Backend::kLawson;
+  /// Ipopt `tol` (scaled NLP error), CSDP `objtol`/`axtol`/`atytol` and the Lawson relative gap
+  /// (upper − lower)/upper. The programs are scaled by σ_max(M_tt) so this is relative.
   double tolerance = 1e-10;
-  int max_iterations = 1000;       ///< iteration limit of either solver
+  int max_iterations = 1000;       ///< iteration limit of Ipopt and CSDP
+  int lawson_max_iterations = 20000;  ///< iteration limit of the Lawson iteration (linear convergence)
   double max_seconds = 120.0;      ///< Ipopt CPU-time limit
   /// Reason the options are invalid, or empty.
   [[nodiscard]] std::string validate() const;
@@ -49,12 +53,13 @@ struct ProgramResult {
   double s = 0.0;                  ///< objective s of Program III.2/III.3 (λ for Program III.4)
   double radius = 0.0;             ///< closed-form radius of the returned C (= 1/s at the optimum)
   SolveStatus status = SolveStatus::kFailure;
-  std::string solver;              ///< "ipopt", "csdp" or "closed-form" (unique allocation)
+  std::string solver;              ///< "lawson", "ipopt", "csdp" or "closed-form" (unique allocation)
   std::string solver_status;       ///< the solver's own status text
   std::string message;             ///< human explanation when not optimal
   double seconds = 0.0;
   int iterations = 0;
-  double gap = 0.0;                ///< CSDP relative duality gap; Ipopt final dual infeasibility
+  double gap = 0.0;                ///< CSDP relative duality gap; Ipopt final dual infeasibility; Lawson (upper − radius)/upper
+  double upper = 0.0;              ///< Lawson: certified upper bound on the optimal radius (0 for the others)
   ProperCheck proper;              ///< Fact III.1 residuals of C
 };
 

@@ -5,6 +5,8 @@
 /// failures and the data of Figs. 8–10.
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,11 +21,13 @@ namespace dodeca::api {
 struct AllocateRequest {
   std::string method = "sphere";        ///< pinv | sphere | ellipse | power
   double s = 1.0;                       ///< Q_s = diag(I/s, s I) of the ellipse method
-  std::string solver = "ipopt";         ///< back-end of Programs III.2–III.4 (allocation::backend_from_string)
+  std::string solver = "lawson";        ///< back-end of Programs III.2–III.4 (allocation::backend_from_string)
   int max_iterations = 1000;            ///< solver iteration limit
   std::optional<VectorX> hover_input;   ///< u^h (n values, M_tt u^h = t^h); default M_tt⁺ t^h
   std::optional<Matrix6> sigma;         ///< command covariance Σ of eq. (12); default default_command_covariance
   bool global_authority = true;         ///< also the exact authority of the reachable set T (zonotope)
+  double global_max_seconds = 0.0;      ///< time budget of the global authority (0 = none; see ZonotopeOptions)
+  std::function<void(std::uint64_t, std::uint64_t)> global_progress;  ///< its progress callback, or empty
   bool failures = false;                ///< every single rotor failure (and pair when n ≥ 8)
   std::string sweep_dir;                ///< non-empty: write the data and pictures of Figs. 8–10 here
   int sweep_points = 41;                ///< s values of the sweep

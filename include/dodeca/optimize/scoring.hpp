@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "dodeca/allocation/authority.hpp"
+#include "dodeca/allocation/lawson.hpp"
 #include "dodeca/allocation/problem.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/config/module_params.hpp"
@@ -91,34 +92,15 @@ struct ScoreOptions {
   [[nodiscard]] std::string validate() const;
 };
 
-/// Result of the Lawson iteration for Program III.3 at fixed configuration.
-struct MinimaxResult {
-  AllocationMatrix C;      ///< proper allocation matrix achieving `radius`
-  double radius = 0.0;     ///< ellipse radius of C: a certified lower bound on the optimum 1/s*
-  double upper = 0.0;      ///< certified upper bound on the optimum radius
-  int iterations = 0;
-  bool converged = false;  ///< (upper − radius) ≤ tolerance · upper
-  bool cut_off = false;    ///< stopped early: `upper` fell below LawsonHint::stop_below
-  VectorX weights;         ///< final Lawson weights (a warm start for a neighbouring candidate)
-};
+/// The Lawson iteration lives in the allocation module (it is also the default back-end of
+/// `dodeca allocate`); the search uses its result and warm-start types.
+using allocation::LawsonHint;
+using allocation::MinimaxResult;
 
-/// Warm start and early exit of the Lawson iteration, used by the search where most candidates
-/// are rejected: a neighbouring candidate's weights cut the iterations, and a candidate whose
-/// certified upper bound drops below the acceptance threshold need not be solved further.
-struct LawsonHint {
-  VectorX weights;           ///< initial weights (size n, ≥ 0), or empty for uniform
-  double stop_below = 0.0;   ///< stop as soon as the certified upper bound < this (0: never)
-};
-
-/// Program III.3 by Lawson's iteratively reweighted least squares for the group minimax
-///   min_D max_j ‖d_j L‖ / margin_j  s.t.  P D = I_r   (C = D Kᵀ, W = L Lᵀ = Kᵀ Q⁺ K).
-/// For weights v ≥ 0, Σ v = 1, the weighted least-squares value √(Σ_j v_j e_j²) at its minimiser
-/// (closed form D = V⁻¹Pᵀ(PV⁻¹Pᵀ)⁻¹, optimal for every PSD W) is a lower bound on s*, and
-/// max_j e_j an upper bound, so every iterate brackets the optimal radius. When n = rank the
-/// allocation is unique and the result is exact after one step.
-/// @throws InputError if Q is not symmetric PSD (naming "Q").
+/// Program III.3 by the certified Lawson iteration (allocation/lawson.hpp) with the scoring's
+/// tolerance and iteration limit. @throws InputError if Q is not symmetric PSD (naming "Q").
 [[nodiscard]] MinimaxResult minimax_ellipse(const allocation::PreparedProblem& p, const Matrix6& Q,
-                                            const ScoreOptions& options = {}, const LawsonHint* hint = nullptr);
+                                            const ScoreOptions& options, const LawsonHint* hint = nullptr);
 
 /// Wake model (Section V.D, eq. 38). The wake of the module at p_y with rotor η is its rotor disc
 /// (radius R, centre p_y, normal η) swept along −η: a half-infinite solid cylinder. The module at
