@@ -125,6 +125,7 @@ std::pair<double, double> run_cvxopt(const PreparedProblem& p, int n, double cap
     const auto j = nlohmann::json::parse(out);
     return {j["seconds"].get<double>(), j["radius"].is_null() ? 0.0 : j["radius"].get<double>()};
   } catch (const std::exception&) {
+    if (!out.empty()) std::fprintf(stderr, "cvxopt n = %d: unexpected output: %s\n", n, out.c_str());
     return {-1.0, 0.0};
   }
 }
@@ -224,7 +225,7 @@ void wls_table() {
   std::printf("\nWLS allocator (γ = 1e6), 20 000 calls of a 1 kHz trajectory (20 s of flight), per call\n");
   std::printf("%6s %11s %11s %11s %8s %11s %11s %8s %9s %10s\n", "n", "median(us)", "p99(us)", "max(us)", "max it",
               "dense med", "dense p99", "dense it", "speed-up", "saturated");
-  for (int n : {6, 12, 24, 48, 100}) {
+  for (int n : {12, 24, 48, 100}) {
     const PreparedProblem p = prepare(lattice_block(n));
     const std::vector<Wrench> ts = trajectory(p, 20000);
     WlsAllocator fast(p.M_tt, p.u_h, p.u_min, p.u_max);
@@ -246,11 +247,13 @@ void global_authority_table() {
   for (int n : {12, 24, 48, 100}) {
     const PreparedProblem p = prepare(lattice_block(n));
     ZonotopeOptions o;
-    o.progress = [](std::uint64_t d, std::uint64_t t) {
-      std::fprintf(stderr, "\rglobal authority: %.0f%%", 100.0 * static_cast<double>(d) / static_cast<double>(t));
+    int shown = -1;
+    o.progress = [&shown, n](std::uint64_t d, std::uint64_t t) {
+      const int pct = static_cast<int>(100.0 * static_cast<double>(d) / static_cast<double>(t));
+      if (pct / 10 != shown / 10) std::fprintf(stderr, "global authority n = %d: %d%%\n", n, pct);
+      shown = pct;
     };
     const GlobalAuthority g = global_authority(p, o);
-    std::fprintf(stderr, "\r                         \r");
     // The direct route costs about 5.6 µs per subset on this machine: run it only below the cap.
     const bool run_direct = static_cast<double>(g.total_subsets) * 6e-6 < cap;
     if (run_direct) {

@@ -64,6 +64,9 @@ Setup make_setup(const PreparedProblem& p) {
     }
     if (!merged) gens.push_back(g);
   }
+  // Longest first: the pruned support sums of global_authority reach their threshold sooner.
+  std::stable_sort(gens.begin(), gens.end(),
+                   [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.norm() > b.norm(); });
   s.m = static_cast<int>(gens.size());
   s.G = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>::Zero(6, s.m);
   for (int i = 0; i < s.m; ++i) s.G.col(i).head(s.r) = gens[static_cast<std::size_t>(i)];
@@ -79,13 +82,24 @@ Setup make_setup(const PreparedProblem& p) {
 }
 
 /// Running minima over candidate normals (one per thread, merged at the end).
-struct Minima {
+struct alignas(64) Minima {
   std::array<double, kNumSubspaces> sub;
   double sphere = std::numeric_limits<double>::infinity();
   std::uint64_t subsets = 0;
   std::uint64_t facets = 0;
   Minima() { sub.fill(std::numeric_limits<double>::infinity()); }
-  /// Scores a unit normal ν (range coordinates) with support distance `dist` and K ν.
+  /// The support distance below which a unit normal ν with K ν = Knu lowers some reported
+  /// minimum: max(sphere, best_k ‖S_k K ν‖ over the subspaces inside range(M_tt); the others are
+  /// reported as 0).
+  [[nodiscard]] double threshold(const Setup& s, const Vec6& Knu) const {
+    const Vec6 sq = Knu.cwiseAbs2();
+    double t = sphere;
+    for (std::size_t k = 0; k < sub.size(); ++k)
+      if (s.in_range[k]) t = std::max(t, sub[k] * std::sqrt(s.rows[k].dot(sq)));
+    return t;
+  }
+  /// Scores a unit normal ν (range coordinates) with support distance `dist` and K ν (the caller
+  /// counts `facets`).
   void consider(double dist, const Vec6& Knu, const Setup& s) {
     sphere = std::min(sphere, dist);
     const Vec6 sq = Knu.cwiseAbs2();
@@ -93,7 +107,6 @@ struct Minima {
       const double w = std::sqrt(s.rows[k].dot(sq));
       if (w > 0.0) sub[k] = std::min(sub[k], dist / w);
     }
-    ++facets;
   }
   void merge(const Minima& o) {
     for (std::size_t k = 0; k < sub.size(); ++k) sub[k] = std::min(sub[k], o.sub[k]);
@@ -200,17 +213,33 @@ void score_group(const Setup& s, const int* idx, int k, std::vector<double>& qx,
   KE.col(1) = s.K * e2;
   const double* px = qx.data();
   const double* py = qy.data();
-  const Eigen::Map<const Eigen::ArrayXd> X(px, m), Y(py, m);
+  constexpr int kChunk = 16;
   for (int j = first; j < m; ++j) {
-    const double len = std::hypot(px[j], py[j]);
+    const double len = std::sqrt(px[j] * px[j] + py[j] * py[j]);
     // The (r − 1)-subset's last Gram–Schmidt length is |q_j|: the same rank test as above.
     if (!(len > tol::kRankRelative * std::max(rmax, len)) ||
         (k > 0 && !(rmin > tol::kRankRelative * std::max(rmax, len))))
       continue;
     const double ax = -py[j] / len, ay = px[j] / len;  // ν in plane coordinates
-    const double h = (ax * X + ay * Y).abs().sum();  // Σ_i |νᵀ g_i| (Eigen vectorises the sum)
-    const double dist = h - std::abs(ax * wx + ay * wy);
-    mn.consider(dist, KE * Eigen::Vector2d(ax, ay), s);
+    const double off = std::abs(ax * wx + ay * wy);
+    // dist = Σ_i |νᵀ g_i| − |νᵀ(x − c)|, a sum of non-negative terms minus `off`. This normal
+    // lowers radius k only if dist < best_k ‖S_k K ν‖ (and the sphere only if dist < best), so once
+    // a partial sum reaches the largest of those the rest of the sum is skipped (exact pruning).
+    // Generators are sorted by decreasing length, so partial sums grow fast.
+    const Vec6 Knu = KE * Eigen::Vector2d(ax, ay);
+    const double stop = mn.threshold(s, Knu) + off;
+    double h = 0.0;
+    int i0 = 0;
+    using Chunk = Eigen::Array<double, kChunk, 1>;
+    for (; i0 + kChunk <= m && h < stop; i0 += kChunk)
+      h += (ax * Eigen::Map<const Chunk>(px + i0) + ay * Eigen::Map<const Chunk>(py + i0)).abs().sum();
+    if (h < stop && i0 < m)
+      h += (ax * Eigen::Map<const Eigen::ArrayXd>(px + i0, m - i0) + ay * Eigen::Map<const Eigen::ArrayXd>(py + i0, m - i0))
+               .abs()
+               .sum();
+    ++mn.facets;
+    if (h >= stop) continue;
+    mn.consider(h - off, Knu, s);
   }
 }
 
@@ -243,6 +272,7 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
   if (r == 1) {
     const double dist = s.G.row(0).cwiseAbs().sum() - std::abs(s.xc(0));
     total.consider(dist, s.K.col(0), s);
+    ++total.facets;
     total.subsets = 1;
     out.total_subsets = 1;
     finish(p, s, total, true, out);
@@ -342,6 +372,7 @@ GlobalAuthority global_authority_by_subsets(const PreparedProblem& p, const Zono
     nu6.head(r) = nu;
     const double dist = (s.G.transpose() * nu6).cwiseAbs().sum() - std::abs(nu6.dot(s.xc));
     mn.consider(dist, s.K * nu6, s);
+    ++mn.facets;
   };
   if (r == 1) {
     consider(Eigen::VectorXd::Ones(1));
