@@ -4,4 +4,9 @@
 dodeca_find_package(CHOLMOD)
 dodeca_find_package(spectra CONFIG)
 dodeca_find_pkg(DODECA_CAIRO cairo)
-target_link_libraries(${DODECA_TARGET} PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra PkgConfig::DODECA_CAIRO)
+# OpenBLAS for the dense kernels of CHOLMOD's supernodal factorisation and multi-RHS solves (the
+# reference BLAS is ~10x slower there): linked explicitly so that it provides the BLAS symbols
+# whatever the system's libblas.so.3 alternative points to.
+set(BLA_VENDOR OpenBLAS)
+dodeca_find_package(BLAS)
+target_link_libraries(${DODECA_TARGET} PRIVATE SuiteSparse::CHOLMOD Spectra::Spectra PkgConfig::DODECA_CAIRO BLAS::BLAS)

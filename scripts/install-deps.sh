@@ -7,8 +7,9 @@ set -euo pipefail
 PACKAGES=(
   # toolchain
   build-essential cmake pkg-config
-  # linear algebra and sparse / eigen solvers
-  libeigen3-dev libsuitesparse-dev libspectra-dev
+  # linear algebra and sparse / eigen solvers; OpenBLAS is the BLAS/LAPACK of CHOLMOD's supernodal
+  # factorisation and solves (linked explicitly by cmake/deps_structure.cmake) and of numpy/scipy
+  libeigen3-dev libsuitesparse-dev libspectra-dev libopenblas-dev
   # optimisation back-ends (Sections III and V)
   coinor-libipopt-dev libsdp-dev coinor-libcbc-dev coinor-libclp-dev coinor-libcoinutils-dev coinor-libosi-dev coinor-libcgl-dev
   # special functions, geometry
@@ -20,7 +21,7 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # independent oracles used by tests and benchmarks
-  python3 python3-numpy python3-cvxopt
+  python3 python3-numpy python3-scipy python3-cvxopt
   # export parsers used by tests (flight stacks, URDF, glTF)
   lua5.4 liburdfdom-dev libtinygltf-dev
 )

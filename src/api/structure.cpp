@@ -73,6 +73,7 @@ StructureReport structure(const Configuration& c, const StructureRequest& q) {
   StructureOptions so;
   so.balanced_forces_only = q.balanced_only;
   so.compliance.backend = q.backend == "ldlt" ? SparseBackend::kEigenLdlt : SparseBackend::kCholmod;
+  so.progress = q.progress;
   StructureReport out;
   out.name = c.name();
   out.modules = c.size();
@@ -87,7 +88,9 @@ StructureReport structure(const Configuration& c, const StructureRequest& q) {
   if (r.status != SolveStatus::kOptimal) throw SolverError(r.message);
   out.sigma1_rel_quadrotor = out.sigma2_rel_quadrotor = std::numeric_limits<double>::quiet_NaN();
   if (q.relative) {
-    const StructureResult ref = analyze_structure(builtin("quadrotor", c.params()), so);
+    StructureOptions ro = so;
+    ro.progress = nullptr;  // the 4-module reference is instantaneous
+    const StructureResult ref = analyze_structure(builtin("quadrotor", c.params()), ro);
     if (ref.status != SolveStatus::kOptimal) throw SolverError("quadrotor reference: " + ref.message);
     out.sigma1_rel_quadrotor = r.sigma1 / ref.sigma1;
     out.sigma2_rel_quadrotor = r.sigma2 / ref.sigma2;

@@ -3,8 +3,15 @@
 #include <cholmod.h>
 
 #include <Eigen/SparseCholesky>
+#include <dlfcn.h>
+
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <cstring>
+#include <mutex>
+#include <thread>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -220,6 +227,140 @@ MatrixX CompliancePseudoInverse::apply(const MatrixX& P) const {
   MatrixX u = MatrixX::Zero(n_, k);
   for (int r = 0; r < nr; ++r) u.row(global_of_[static_cast<std::size_t>(r)]) = ur.row(r);
   return u - B_ * (B_.transpose() * u);  // step 3
+}
+
+namespace {
+
+/// OpenBLAS's own thread count, found at run time (no link-time dependency on OpenBLAS): while
+/// dodeca runs its own solver threads, BLAS must not start more on the same cores.
+class BlasThreadsGuard {
+ public:
+  explicit BlasThreadsGuard(int threads) {
+    set_ = reinterpret_cast<void (*)(int)>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"));
+    auto get = reinterpret_cast<int (*)()>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+    if (set_ != nullptr && get != nullptr && threads > 1) {
+      old_ = get();
+      set_(1);
+    }
+  }
+  ~BlasThreadsGuard() {
+    if (old_ > 0) set_(old_);
+  }
+  BlasThreadsGuard(const BlasThreadsGuard&) = delete;
+  BlasThreadsGuard& operator=(const BlasThreadsGuard&) = delete;
+
+ private:
+  void (*set_)(int) = nullptr;
+  int old_ = 0;
+};
+
+}  // namespace
+
+VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
+                                                    int threads,
+                                                    const std::function<void(std::uint64_t, std::uint64_t)>& progress) const {
+  if (!ok()) throw std::logic_error("CompliancePseudoInverse::translation_norms2: " + message_);
+  if (loads.rows() != n_)
+    throw InputError("loads: expected " + std::to_string(n_) + " rows, got " + std::to_string(loads.rows()));
+  if (block < 1) throw InputError("block: must be >= 1, got " + std::to_string(block));
+  const int nr = n_ - 6;
+  const auto m = static_cast<int>(ids.size());
+  VectorX out(m);
+  if (m == 0) return out;
+  // Rigid modes on the reduced DOFs and on the pinned joint's translations: v = u − B Bᵀu with
+  // u = 0 on the pinned joint (step 3), so ‖M^tr v‖² = Σ_tr,r (x − B_r c)² + ‖B_pin,tr c‖², c = B_rᵀ x.
+  MatrixX Br(nr, 6);
+  for (int r = 0; r < nr; ++r) Br.row(r) = B_.row(global_of_[static_cast<std::size_t>(r)]);
+  const MatrixX Bpin = B_.middleRows(6 * pin_, 3);
+  std::vector<int> tr;  // reduced indices of translational DOFs
+  for (int r = 0; r < nr; ++r)
+    if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) tr.push_back(r);
+  const int nblocks = (m + block - 1) / block;
+  const int nthreads = std::max(1, std::min(threads, nblocks));
+  std::atomic<int> next{0};
+  std::atomic<std::uint64_t> done{0};
+  std::atomic<bool> failed{false};
+  std::string failure;
+  std::mutex mu;
+  std::condition_variable cv;
+  int running = nthreads;
+  auto worker = [&] {
+    cholmod_common common{};
+    const bool chol = impl_->backend == SparseBackend::kCholmod;
+    if (chol) {
+      cholmod_start(&common);
+      common.print = 0;
+      common.error_handler = nullptr;
+    }
+    MatrixX rhs(nr, block), x(nr, block), c(6, block);
+    cholmod_dense *X = nullptr, *Y = nullptr, *E = nullptr;
+    for (int b = next++; b < nblocks && !failed; b = next++) {
+      const int q0 = b * block, k = std::min(block, m - q0);
+      rhs.leftCols(k).setZero();
+      for (int q = 0; q < k; ++q)
+        for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(q0 + q)]); it; ++it) {
+          const int r = reduced_of_[static_cast<std::size_t>(it.row())];
+          if (r >= 0) rhs(r, q) = it.value();
+        }
+      if (chol) {
+        cholmod_dense bd{};
+        bd.nrow = static_cast<std::size_t>(nr);
+        bd.ncol = static_cast<std::size_t>(k);
+        bd.nzmax = static_cast<std::size_t>(nr) * static_cast<std::size_t>(k);
+        bd.d = static_cast<std::size_t>(nr);
+        bd.x = rhs.data();
+        bd.xtype = CHOLMOD_REAL;
+        bd.dtype = CHOLMOD_DOUBLE;
+        if (!cholmod_solve2(CHOLMOD_A, impl_->L, &bd, nullptr, &X, nullptr, &Y, &E, &common)) {
+          std::lock_guard<std::mutex> lock(mu);
+          failure = "structure: CHOLMOD solve failed (status " + std::to_string(common.status) + ")";
+          failed = true;
+          break;
+        }
+        x.leftCols(k) = Eigen::Map<const MatrixX>(static_cast<const double*>(X->x), nr, k);
+      } else {
+        x.leftCols(k) = impl_->ldlt.solve(rhs.leftCols(k));
+      }
+      c.leftCols(k).noalias() = Br.transpose() * x.leftCols(k);
+      x.leftCols(k).noalias() -= Br * c.leftCols(k);
+      for (int q = 0; q < k; ++q) {
+        double s2 = (Bpin * c.col(q)).squaredNorm();
+        for (int r : tr) s2 += x(r, q) * x(r, q);
+        out(q0 + q) = s2;
+      }
+      done += static_cast<std::uint64_t>(k);
+    }
+    if (chol) {
+      cholmod_free_dense(&X, &common);
+      cholmod_free_dense(&Y, &common);
+      cholmod_free_dense(&E, &common);
+      cholmod_finish(&common);
+    }
+    std::lock_guard<std::mutex> lock(mu);
+    --running;
+    cv.notify_all();
+  };
+  {
+    // The Eigen back-end's solve is not documented as thread-safe: it runs on one thread.
+    const int use = impl_->backend == SparseBackend::kCholmod ? nthreads : 1;
+    running = use;
+    BlasThreadsGuard guard(use);
+    std::vector<std::thread> pool;
+    for (int t = 0; t < use; ++t) pool.emplace_back(worker);
+    std::unique_lock<std::mutex> lock(mu);
+    while (running > 0) {
+      cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return running == 0; });
+      if (progress) {
+        lock.unlock();
+        progress(done.load(), static_cast<std::uint64_t>(m));
+        lock.lock();
+      }
+    }
+    lock.unlock();
+    for (auto& th : pool) th.join();
+  }
+  if (failed) throw SolverError(failure);
+  return out;
 }
 
 }  // namespace dodeca::structure

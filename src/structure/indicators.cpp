@@ -9,6 +9,7 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <thread>
 
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/tolerances.hpp"
@@ -101,6 +102,7 @@ std::string StructureOptions::validate() const {
   else if (!(sigma2_screen_sigmas >= 0.0 && std::isfinite(sigma2_screen_sigmas))) os << "structure.sigma2_screen_sigmas: must be finite and >= 0, got " << sigma2_screen_sigmas;
   else if (sigma2_max_screened_solves < 1) os << "structure.sigma2_max_screened_solves: must be >= 1, got " << sigma2_max_screened_solves;
   else if (solve_block < 1) os << "structure.solve_block: must be >= 1, got " << solve_block;
+  else if (threads < 0) os << "structure.threads: must be >= 0 (0 = all cores), got " << threads;
   return os.str();
 }
 
@@ -206,14 +208,21 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
   const SparseMatrix At = fa.axial_rows().transpose();  // 6n^jt × n^mb, column i = a_i
   const int nm = fa.num_members();
   VectorX row_norm2 = VectorX::Constant(nm, -1.0);
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   auto solve_members = [&](const std::vector<int>& ids) {
+    if (!bal) {
+      // One right-hand side per member, blocked and threaded on the shared factorisation.
+      const VectorX r2 = fa.solver().translation_norms2(At, ids, o.solve_block, threads, o.progress);
+      for (std::size_t q = 0; q < ids.size(); ++q) row_norm2[ids[q]] = r2(static_cast<Eigen::Index>(q));
+      res.sigma2_members_solved += static_cast<int>(ids.size());
+      return;
+    }
     for (std::size_t b0 = 0; b0 < ids.size(); b0 += static_cast<std::size_t>(o.solve_block)) {
       const std::size_t b1 = std::min(ids.size(), b0 + static_cast<std::size_t>(o.solve_block));
       MatrixX rhs = MatrixX::Zero(At.rows(), static_cast<Eigen::Index>(b1 - b0));
       for (std::size_t q = b0; q < b1; ++q)
         for (SparseMatrix::InnerIterator it(At, ids[q]); it; ++it) rhs(it.row(), static_cast<Eigen::Index>(q - b0)) = it.value();
-      MatrixX r = fa.translations(fa.displacements(rhs));
-      if (bal) r = fa.balance_forces(r);
+      const MatrixX r = fa.balance_forces(fa.translations(fa.displacements(rhs)));
       for (std::size_t q = b0; q < b1; ++q)
         row_norm2[ids[q]] = r.col(static_cast<Eigen::Index>(q - b0)).squaredNorm();
       res.sigma2_members_solved += static_cast<int>(b1 - b0);
@@ -226,10 +235,9 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
     res.sigma2_method = "exact-all-members";
     res.sigma2_certified = true;
   } else {
-    // Deviation: eq. (31) is a max over all members; above sigma2_exact_limit members the maximum
-    // is searched with a randomised screening (exact values for the solved candidates, a
-    // statistical certificate for the rest, see sigma2_certified) because one solve per member
-    // costs too much for ~30k members.
+    // Deviation (only when asked for: sigma2_exact_limit below n^mb): eq. (31) is a max over all
+    // members; here the maximum is searched with a randomised screening (exact values for the
+    // solved candidates, a statistical certificate for the rest, see sigma2_certified).
     // Screening: for Gaussian z, (A K⁺ M^trᵀ z)_i = r_i · z, so ‖W_i‖²/k estimates ‖r_i‖² with
     // ‖r_i‖² χ²_k/k statistics. Members are then solved exactly in decreasing order of the estimate
     // until no remaining one can exceed the best exact value (at the chosen confidence).

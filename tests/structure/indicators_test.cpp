@@ -127,6 +127,33 @@ TEST(Indicators, ScreenedSigma2EqualsExact) {
   EXPECT_NEAR(a.sigma2, b.sigma2, 1e-12 * a.sigma2);
 }
 
+TEST(Indicators, BlockedThreadedMemberSolvesMatchOneByOne) {
+  // The σ2 route (translation_norms2: multi-RHS blocks, several threads, step 1 skipped because
+  // member loads are balanced) against K⁺ applied one member at a time with both projections.
+  auto fa = make_frame_analysis(builtin("tetra-hexadeca"));
+  const SparseMatrix At = fa->axial_rows().transpose();
+  std::vector<int> ids;
+  for (int i = 0; i < fa->num_members(); i += 7) ids.push_back(i);
+  const VectorX one = fa->solver().translation_norms2(At, ids, 1, 1);
+  const VectorX many = fa->solver().translation_norms2(At, ids, 5, 2);
+  double scale = 0.0;
+  for (std::size_t q = 0; q < ids.size(); ++q) {
+    const MatrixX v = fa->displacements(MatrixX(At.col(ids[q])));
+    const double ref = fa->translations(v).squaredNorm();
+    scale = std::max(scale, ref);
+    EXPECT_NEAR(one(static_cast<Eigen::Index>(q)), ref, 1e-9 * ref) << ids[q];
+  }
+  // Blocking and threads change the order of round-off only.
+  EXPECT_LT((one - many).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  StructureOptions t1, t2;
+  t1.threads = 1;
+  t2.threads = 2;
+  t2.solve_block = 7;
+  const StructureResult a = analyze(*fa, t1), b = analyze(*fa, t2);
+  EXPECT_NEAR(a.sigma2, b.sigma2, 1e-12 * a.sigma2);
+  EXPECT_EQ(a.worst_member, b.worst_member);
+}
+
 TEST(Indicators, BackendsAgree) {
   StructureOptions a, b;
   b.compliance.backend = SparseBackend::kEigenLdlt;

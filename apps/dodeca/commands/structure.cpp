@@ -97,6 +97,7 @@ void setup(CLI::App& app, ExitCode* code) {
     q.balanced_only = opt->balanced;
     q.relative = !opt->no_relative;
     q.modal = opt->modal;
+    q.progress = stderr_progress("structure: sigma2", "members");
     const api::StructureReport rep = api::structure(c, q);
     api::write_structure_files(rep, opt->render, opt->vtu, opt->frame3dd);
     if (opt->json)

@@ -6,6 +6,8 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <cstdint>
+#include <functional>
 #include <string>
 
 #include "dodeca/config/configuration.hpp"
@@ -22,6 +24,8 @@ struct StructureRequest {
   bool balanced_only = false;           ///< Deviation from eqs. (28)/(31): balanced force vectors only
   bool relative = true;                 ///< also the ratios to the quadrotor (one analysis more)
   bool modal = false;                   ///< also the lowest natural frequencies
+  /// Progress of the σ2 member solves (members done, total), or empty (StructureOptions::progress).
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
 };
 
 /// The frame fields of a load case: displacements, rotations, member axial loads and applied forces.

@@ -19,6 +19,8 @@
 /// null(K)). ∎
 /// The pinned joint is the one nearest the centroid (a well-conditioned, central "support").
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -74,6 +76,16 @@ class CompliancePseudoInverse {
   [[nodiscard]] MatrixX apply(const MatrixX& P) const;
   /// The orthogonal projection (I − Π) P on range(K) (the balanced part of a load, eq. 22).
   [[nodiscard]] MatrixX project(const MatrixX& P) const;
+
+  /// ‖M^tr K⁺ l‖² (eq. 27) for the balanced loads l = columns `ids` of `loads` (6n × m sparse,
+  /// Bᵀ l = 0, so step 1 is the identity), solved `block` right-hand sides at a time (one
+  /// supernodal multi-RHS solve each) on `threads` threads, each with its own CHOLMOD workspace
+  /// (the factor is shared read-only). Entry q of the result belongs to ids[q]. `progress`, if
+  /// set, is called from the calling thread with (columns done, total) about every 0.2 s.
+  /// @throws std::logic_error if !ok(), InputError on size, SolverError if a solve fails.
+  [[nodiscard]] VectorX translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
+                                           int threads,
+                                           const std::function<void(std::uint64_t, std::uint64_t)>& progress = {}) const;
 
  private:
   struct Impl;

@@ -9,6 +9,8 @@
 /// an unbalanced load on range(K) and the rigid-motion-free displacement (eq. 21) both depend on
 /// that metric, so σ1 and σ2 depend on the length unit (see docs/structure.md).
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -35,9 +37,11 @@ struct StructureOptions {
   /// Deviation switch (off = the paper): maximise σ1, σ2 over balanced force vectors only
   /// (Σf = 0, Σ j × f = 0) instead of all unit force vectors. Used to study Table I.
   bool balanced_forces_only = false;
-  /// σ2 is computed exactly over all members when n^mb ≤ this; above it, a randomised screening
-  /// (`sigma2_probes` Gaussian probes) selects the candidate members, which are then computed exactly.
-  int sigma2_exact_limit = 6000;
+  /// σ2 is computed exactly over all members when n^mb ≤ this (the default: always, one
+  /// right-hand side per member in multi-RHS supernodal solves on `threads` threads); above it, a
+  /// randomised screening (`sigma2_probes` Gaussian probes) selects the candidate members, which
+  /// are then computed exactly.
+  int sigma2_exact_limit = 100'000'000;
   int sigma2_probes = 64;
   /// Screening confidence: a member is skipped only if its estimated row norm² is below the best
   /// exact one times the Wilson–Hilferty lower quantile of χ²_k/k at this many standard deviations.
@@ -48,6 +52,11 @@ struct StructureOptions {
   int sigma2_max_screened_solves = 512;
   /// Number of right-hand sides solved together.
   int solve_block = 64;
+  /// Threads of the σ2 member solves (0 = std::thread::hardware_concurrency()).
+  int threads = 0;
+  /// Called about every 0.2 s during the σ2 member solves with (members done, members to solve);
+  /// may be empty.
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
   /// Seed of the screening probes (reproducible).
   unsigned sigma2_seed = 12345u;
   /// Reason the options are invalid, or empty.
