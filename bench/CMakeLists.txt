@@ -5,5 +5,7 @@ foreach(src IN LISTS bsrcs)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE dodeca::dodeca benchmark::benchmark dodeca_warnings)
+  # Baseline scripts beside the drivers (__FILE__ is relative under ccache's CCACHE_BASEDIR).
+  target_compile_definitions(${name} PRIVATE DODECA_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

@@ -100,8 +100,7 @@ BENCHMARK(BM_SequentialAllocator)->Arg(12)->Arg(24)->Arg(48)->Arg(100)->Unit(ben
 /// Runs the cvxopt baseline on instance p with a wall-clock cap; returns seconds and radius, or
 /// seconds < 0 when the cap was hit.
 std::pair<double, double> run_cvxopt(const PreparedProblem& p, int n, double cap) {
-  // The driver sits next to this file (CMake passes absolute source paths, so __FILE__ locates it).
-  const std::string script = (std::filesystem::path(__FILE__).parent_path() / "cvxopt_program_iii2.py").string();
+  const std::string script = (std::filesystem::path(DODECA_BENCH_DIR) / "cvxopt_program_iii2.py").string();
   nlohmann::json inst = {{"M_tt", nlohmann::json::array()}, {"K", nlohmann::json::array()},
                          {"u_h", std::vector<double>(p.u_h.data(), p.u_h.data() + p.n())},
                          {"u_min", p.u_min}, {"u_max", p.u_max}};
@@ -157,7 +156,7 @@ void program_iii2_table() {
     // CSDP's dense Schur complement grows as (n r)³: above n = 100 it is the "> cap" case.
     double tc = -1.0, rc = 0.0;
     if (n <= 100) {
-      const auto [t, r] = time_program(p, Backend::kCsdp, 3);
+      const auto [t, r] = time_program(p, Backend::kCsdp, n >= 100 ? 1 : 3);
       tc = t;
       rc = r.radius;
     }

@@ -1,32 +1,40 @@
-// σ1 + σ2 (eqs. 28, 31) by the sparse route (CHOLMOD + Lanczos + block solves) and by the dense
-// pseudo-inverse baseline (eigendecomposition of K, dense products) on lattice blocks of growing
-// size, in the same run; prints the speed-up and the growth of time with size. The 1000-module
-// block (10 × 10 × 10) runs first so that its peak memory is measured alone.
+// σ1 + σ2 (eqs. 28, 31) at scale: dodeca's sparse route (CHOLMOD supernodal factorisation on
+// OpenBLAS, Lanczos for σ1, one right-hand side per member for σ2 in blocked multi-RHS solves on
+// all cores) against the dense numpy/scipy baseline bench/dense_sigma_numpy.py (Cholesky of K plus
+// a rigid-mode shift, OpenBLAS), in the same run, on the same matrices; the baseline's σ1, σ2 are
+// checked equal to dodeca's. Sizes: 100 modules (a 5 × 5 × 4 block and a random connected
+// vehicle), 1000 modules (10 × 10 × 10 block, σ2 exact over all 30 000 members), and with
+// DODECA_BENCH_3000=1 a random 3000-module vehicle. The 1000-module block runs first so that its
+// peak memory is measured alone (getrusage is a process-wide peak).
 //
-//   build/bench/structure_bench                     (all)
-//   build/bench/structure_bench --benchmark_filter=Sparse
-// The dense baseline is O(n³) (an eigendecomposition of the 6n^jt × 6n^jt stiffness): at 100 modules
-// (9180 DOFs) it needs tens of minutes on one core, so it runs up to DODECA_BENCH_DENSE_MAX modules
-// (default 50) and the table extrapolates larger sizes with the dense growth exponent measured
-// between the two largest dense sizes (marked "extrap.").
+//   build/bench/structure_bench
+//   DODECA_BENCH_CAP=120 build/bench/structure_bench   (cap of each baseline run, seconds)
+//   DODECA_BENCH_3000=1 build/bench/structure_bench    (also 3000 modules, several minutes)
+//   DODECA_BENCH_1000=0 build/bench/structure_bench    (skip 1000 modules: the 100-module rows only)
 
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <map>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <unsupported/Eigen/SparseExtra>
 
 #include "dodeca/config/configuration.hpp"
-#include "dodeca/structure/dense_reference.hpp"
+#include "dodeca/optimize/search.hpp"
 #include "dodeca/structure/indicators.hpp"
 
 namespace {
 
 using namespace dodeca;
 using namespace dodeca::structure;
+using Clock = std::chrono::steady_clock;
 
 /// An a × b × c block of modules: a × b rhombus per layer, c layers (lattice basis
 /// (1,−1,0), (1,0,−1) in the layer and (1,1,0) up).
@@ -39,26 +47,20 @@ Configuration block(int a, int b, int c) {
   return Configuration::create("block", m, ModuleParams{});
 }
 
-Configuration block_of(int n) {
-  switch (n) {
-    case 10: return block(5, 2, 1);
-    case 20: return block(5, 2, 2);
-    case 50: return block(5, 5, 2);
-    case 100: return block(5, 5, 4);
-    case 1000: return block(10, 10, 10);
-    default: return block(n, 1, 1);
-  }
+/// A random connected vehicle of n modules (optimize::random_animal, seeded), rotors up.
+Configuration random_vehicle(int n, unsigned long long seed) {
+  std::vector<ModuleSpec> m;
+  int k = 0;
+  for (const auto& p : optimize::random_animal(n, seed)) m.push_back({p, 0, (k++ % 2 == 0) ? Spin::kCW : Spin::kCCW});
+  return Configuration::create("random-" + std::to_string(n), m, ModuleParams{});
 }
 
-struct Record {
-  double seconds = 0.0;
-  double sigma1 = 0.0;
-  double sigma2 = 0.0;
-  int joints = 0;
-  long peak_rss_kb = 0;
-  bool certified = true;
-};
-std::map<int, Record> g_sparse, g_dense;
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 long peak_rss_kb() {
   rusage u{};
@@ -66,89 +68,132 @@ long peak_rss_kb() {
   return u.ru_maxrss;
 }
 
-void BM_Sparse(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  const Configuration c = block_of(n);
+double cap_seconds() {
+  const char* e = std::getenv("DODECA_BENCH_CAP");
+  return e != nullptr ? std::atof(e) : 120.0;
+}
+
+struct Row {
+  std::string name;
+  int modules = 0, joints = 0, members = 0;
+  double seconds = 0.0, cpu_seconds = 0.0, s_factor = 0.0, s_sigma1 = 0.0, s_sigma2 = 0.0;
+  double sigma1 = 0.0, sigma2 = 0.0;
+  long factor_nnz = 0;
+  int solved = 0;
+  bool certified = false;
+  long rss_mib = 0;
+  double np_seconds = -1.0, np_sigma1 = 0.0, np_sigma2 = 0.0;
+  std::string np_blas;
+};
+
+/// Dense matrix in Matrix Market array format (column-major), for scipy.io.mmread.
+void write_dense_market(const std::string& path, const MatrixX& M) {
+  std::ofstream f(path);
+  f << "%%MatrixMarket matrix array real general\n" << M.rows() << " " << M.cols() << "\n";
+  f.precision(17);
+  for (Eigen::Index c = 0; c < M.cols(); ++c)
+    for (Eigen::Index r = 0; r < M.rows(); ++r) f << M(r, c) << "\n";
+}
+
+/// Runs bench/dense_sigma_numpy.py on the frame's K, axial rows and rigid modes.
+void run_numpy(const FrameAnalysis& fa, Row& row) {
+  const std::string dir = "/tmp/dodeca_bench_structure_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  Eigen::saveMarket(fa.stiffness(), dir + "/K.mtx");
+  Eigen::saveMarket(fa.axial_rows(), dir + "/A.mtx");
+  write_dense_market(dir + "/B.mtx", fa.rigid_modes());
+  const std::string script = (std::filesystem::path(DODECA_BENCH_DIR) / "dense_sigma_numpy.py").string();
+  const double cap = cap_seconds();
+  const std::string cmd = "timeout " + std::to_string(static_cast<int>(std::ceil(cap)) + 30) + " /usr/bin/python3 " +
+                          script + " " + dir + "/K.mtx " + dir + "/A.mtx " + dir + "/B.mtx --cap " +
+                          std::to_string(cap) + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (pipe != nullptr && std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  if (pipe != nullptr) pclose(pipe);
+  std::filesystem::remove_all(dir);
+  try {
+    const auto j = nlohmann::json::parse(out);
+    row.np_blas = j.value("blas", "?");
+    if (j.value("capped", false)) return;
+    row.np_seconds = j["seconds"].get<double>();
+    row.np_sigma1 = j["sigma1"].get<double>();
+    row.np_sigma2 = j["sigma2"].get<double>();
+  } catch (const std::exception&) {
+    std::fprintf(stderr, "numpy baseline failed: %s\n", out.c_str());
+  }
+}
+
+Row measure(const std::string& name, const Configuration& c, bool baseline) {
+  Row row;
+  row.name = name;
+  row.modules = c.size();
   StructureOptions o;
   o.companions = false;
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto fa = make_frame_analysis(c, o);
-    const StructureResult r = analyze(*fa, o);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.SetIterationTime(s);
-    g_sparse[n] = {s, r.sigma1, r.sigma2, r.joints, peak_rss_kb(), r.sigma2_certified};
-    state.counters["joints"] = r.joints;
-    state.counters["factor_nnz"] = static_cast<double>(r.factor_nonzeros);
-    state.counters["member_solves"] = r.sigma2_members_solved;
-  }
+  int shown = -1;
+  o.progress = [&](std::uint64_t d, std::uint64_t t) {
+    const int pct = static_cast<int>(100.0 * static_cast<double>(d) / static_cast<double>(t));
+    if (pct / 10 != shown / 10) std::fprintf(stderr, "%s: sigma2 %d%% of %llu members\n", name.c_str(), pct,
+                                             static_cast<unsigned long long>(t));
+    shown = pct;
+  };
+  const auto t0 = Clock::now();
+  const double c0 = cpu_seconds();
+  auto fa = make_frame_analysis(c, o);
+  const StructureResult r = analyze(*fa, o);
+  row.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  row.cpu_seconds = cpu_seconds() - c0;
+  row.s_sigma1 = r.seconds_sigma1;
+  row.s_sigma2 = r.seconds_sigma2;
+  row.s_factor = row.seconds - r.seconds_sigma1 - r.seconds_sigma2;
+  row.joints = r.joints;
+  row.members = r.members;
+  row.sigma1 = r.sigma1;
+  row.sigma2 = r.sigma2;
+  row.factor_nnz = r.factor_nonzeros;
+  row.solved = r.sigma2_members_solved;
+  row.certified = r.sigma2_certified && r.sigma2_method == "exact-all-members";
+  row.rss_mib = peak_rss_kb() / 1024;
+  if (baseline) run_numpy(*fa, row);
+  return row;
 }
-
-int dense_max() {
-  const char* e = std::getenv("DODECA_BENCH_DENSE_MAX");
-  return e != nullptr ? std::atoi(e) : 50;
-}
-
-void BM_Dense(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  if (n > dense_max()) {
-    state.SkipWithError("dense baseline above DODECA_BENCH_DENSE_MAX");
-    for (auto _ : state) {
-    }
-    return;
-  }
-  const Configuration c = block_of(n);
-  for (auto _ : state) {
-    const auto t0 = std::chrono::steady_clock::now();
-    auto fa = make_frame_analysis(c);
-    const DenseIndicators d = dense_indicators(*fa, false, false);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    state.SetIterationTime(s);
-    g_dense[n] = {s, d.sigma1, d.sigma2, fa->num_joints(), peak_rss_kb(), true};
-    state.counters["joints"] = fa->num_joints();
-  }
-}
-
-BENCHMARK(BM_Sparse)->Arg(1000)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
-BENCHMARK(BM_Sparse)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Dense)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  std::printf("\n%8s %8s %12s %12s %9s %14s %14s %10s\n", "modules", "joints", "sparse (s)", "dense (s)", "speed-up",
-              "sigma1 rel.err", "sigma2 rel.err", "RSS (MiB)");
-  double prev_s = 0.0, prev_d = 0.0;
-  int prev_j = 0;
-  double dense_exp = 0.0;
-  for (const auto& [n, s] : g_sparse) {
-    const auto it = g_dense.find(n);
-    if (it == g_dense.end() && prev_d > 0.0 && dense_exp > 0.0 && n <= 100) {
-      const double d_est = prev_d * std::pow(static_cast<double>(s.joints) / prev_j, dense_exp);
-      std::printf("%8d %8d %12.3f %12.1f %8.1fx %14s %14s   (dense extrap., exponent %.2f)\n", n, s.joints, s.seconds,
-                  d_est, d_est / s.seconds, "-", "-", dense_exp);
-      continue;
+  benchmark::Initialize(&argc, argv);  // accepts the common flags of scripts/run-benchmarks.sh
+  std::vector<Row> rows;
+  if (const char* e = std::getenv("DODECA_BENCH_1000"); e == nullptr || std::string(e) != "0")
+    rows.push_back(measure("block 10x10x10", block(10, 10, 10), false));
+  rows.push_back(measure("block 5x5x4", block(5, 5, 4), true));
+  rows.push_back(measure("random (seed 1)", random_vehicle(100, 1), true));
+  if (const char* e = std::getenv("DODECA_BENCH_3000"); e != nullptr && std::string(e) == "1")
+    rows.push_back(measure("random (seed 1)", random_vehicle(3000, 1), false));
+  std::printf("\nsigma1 + sigma2 (eqs. 28, 31), dodeca sparse vs numpy/scipy dense (%s), same run, same matrices\n",
+              rows.back().np_blas.c_str());
+  std::printf("%-16s %7s %7s %7s %10s %8s %8s %8s %8s %9s %11s %8s %10s %10s %9s\n", "vehicle", "modules", "joints",
+              "members", "dodeca(s)", "cpu(s)", "asm+fac", "sigma1", "sigma2", "nnz(L)", "sigma2 over", "RSS MiB", "numpy(s)",
+              "speed-up", "max rel.");
+  for (const Row& r : rows) {
+    const bool np = r.np_seconds > 0;
+    const double diff = np ? std::max(std::abs(r.np_sigma1 - r.sigma1) / r.sigma1, std::abs(r.np_sigma2 - r.sigma2) / r.sigma2)
+                           : 0.0;
+    char over[32];
+    std::snprintf(over, sizeof over, "%s%d", r.certified ? "all " : "", r.solved);
+    char nps[32] = "-", ratio[32] = "-", rel[32] = "-";
+    if (np) {
+      std::snprintf(nps, sizeof nps, "%.3f", r.np_seconds);
+      std::snprintf(ratio, sizeof ratio, "%.1fx", r.np_seconds / r.seconds);
+      std::snprintf(rel, sizeof rel, "%.1e", diff);
+    } else if (!r.np_blas.empty()) {
+      std::snprintf(nps, sizeof nps, "> cap");
     }
-    if (it == g_dense.end()) {
-      std::printf("%8d %8d %12.3f %12s %9s %14s %14s %10.0f%s\n", n, s.joints, s.seconds, "-", "-", "-", "-",
-                  s.peak_rss_kb / 1024.0, s.certified ? "" : "  (sigma2 screened, not certified)");
-      continue;
-    }
-    const Record& d = it->second;
-    std::printf("%8d %8d %12.3f %12.3f %8.1fx %14.2e %14.2e %10s\n", n, s.joints, s.seconds, d.seconds,
-                d.seconds / s.seconds, std::abs(s.sigma1 - d.sigma1) / d.sigma1, std::abs(s.sigma2 - d.sigma2) / d.sigma2,
-                "");
-    if (prev_j > 0) {
-      dense_exp = std::log(d.seconds / prev_d) / std::log(static_cast<double>(s.joints) / prev_j);
-      std::printf("%8s growth exponent vs joints: sparse %.2f, dense %.2f\n", "",
-                  std::log(s.seconds / prev_s) / std::log(static_cast<double>(s.joints) / prev_j), dense_exp);
-    }
-    prev_s = s.seconds;
-    prev_d = d.seconds;
-    prev_j = s.joints;
+    std::printf("%-16s %7d %7d %7d %10.3f %8.3f %8.3f %8.3f %8.3f %9ld %11s %8ld %10s %10s %9s\n", r.name.c_str(),
+                r.modules, r.joints, r.members, r.seconds, r.cpu_seconds, r.s_factor, r.s_sigma1, r.s_sigma2, r.factor_nnz, over, r.rss_mib, nps,
+                ratio, rel);
   }
+  std::printf("(dodeca(s): frame assembly, factorisation, sigma1 and sigma2 of the library call, companions off; "
+              "numpy(s): the dense computation after reading the matrices)\n");
   return 0;
 }
