@@ -23,6 +23,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <sys/wait.h>
 
 #include "../tests/allocation/wls_reference.hpp"
 #include "dodeca/allocation/programs.hpp"
@@ -113,19 +114,20 @@ std::pair<double, double> run_cvxopt(const PreparedProblem& p, int n, double cap
   const std::string file = "/tmp/dodeca_bench_iii2_" + std::to_string(n) + ".json";
   std::ofstream(file) << inst.dump();
   const std::string cmd = "timeout " + std::to_string(static_cast<int>(std::ceil(cap))) + " /usr/bin/python3 " +
-                          script + " " + file + " 2>/dev/null";
+                          script + " " + file + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
   while (pipe != nullptr && std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
-  if (pipe != nullptr) pclose(pipe);
+  const int status = pipe != nullptr ? pclose(pipe) : -1;
   std::remove(file.c_str());
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 124) return {-1.0, 0.0};  // timeout: "> cap"
   try {
     const auto j = nlohmann::json::parse(out);
     return {j["seconds"].get<double>(), j["radius"].is_null() ? 0.0 : j["radius"].get<double>()};
   } catch (const std::exception&) {
-    if (!out.empty()) std::fprintf(stderr, "cvxopt n = %d: unexpected output: %s\n", n, out.c_str());
-    return {-1.0, 0.0};
+    std::fprintf(stderr, "cvxopt n = %d failed (exit status %d): %s\n", n, status, out.c_str());
+    return {-2.0, 0.0};
   }
 }
 
@@ -153,10 +155,11 @@ void program_iii2_table() {
     const PreparedProblem p = prepare(lattice_block(n));
     const auto [tl, rl] = time_program(p, Backend::kLawson, 5);
     const auto [ti, ri] = time_program(p, Backend::kIpopt, 5);
-    // CSDP's dense Schur complement grows as (n r)³: above n = 100 it is the "> cap" case.
+    // CSDP's dense Schur complement grows as (n r)³: n = 100 took 67 s in a loaded run (over the
+    // cap), so above n = 48 it is the "> cap" case.
     double tc = -1.0, rc = 0.0;
-    if (n <= 100) {
-      const auto [t, r] = time_program(p, Backend::kCsdp, n >= 100 ? 1 : 3);
+    if (n <= 48) {
+      const auto [t, r] = time_program(p, Backend::kCsdp, 3);
       tc = t;
       rc = r.radius;
     }
@@ -164,7 +167,9 @@ void program_iii2_table() {
     double diff = std::abs(ri.radius - rl.radius) / ri.radius;
     if (tc > 0) diff = std::max(diff, std::abs(rc - rl.radius) / rl.radius);
     if (tx > 0) diff = std::max(diff, std::abs(rx - rl.radius) / rl.radius);
-    auto col = [&](double t) { return t > 0 ? std::to_string(t).substr(0, 8) : std::string("> cap"); };
+    auto col = [&](double t) {
+      return t > 0 ? std::to_string(t).substr(0, 8) : std::string(t < -1.5 ? "failed" : "> cap");
+    };
     auto ratio = [&](double t) { return t > 0 ? std::to_string(t / tl).substr(0, 7) + "x" : std::string("-"); };
     std::printf("%6d %12.5f %12.5f %12s %12s %9s %9s %9s %12.2e  (lawson %s, %d it)\n", n, tl, ti, col(tc).c_str(),
                 col(tx).c_str(), ratio(ti).c_str(), ratio(tc).c_str(), ratio(tx).c_str(), diff,
