@@ -92,7 +92,21 @@ ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, con
   if (W.norm() <= tol::kRankRelative * Qp.norm()) {
     throw InputError("Q: range(Q) is orthogonal to range(M_tt); the ellipse would not constrain any command");
   }
-  if (options.solver == Backend::kLawson) return solve_lawson(p, Q, options);
+  if (options.solver == Backend::kLawson) {
+    ProgramResult l = solve_lawson(p, Q, options);
+    if (l.status == SolveStatus::kOptimal) return l;
+    // Lawson converges linearly and can stall short of the tolerance on degenerate problems
+    // (e.g. after rotor failures): the certified bracket is then handed to Ipopt, which solves
+    // the program to its own tolerance (solver "ipopt", the message says why).
+    ProgramOptions io = options;
+    io.solver = Backend::kIpopt;
+    ProgramResult r = solve_program_iii3(p, Q, Qp, io);
+    r.seconds += l.seconds;
+    r.message = "lawson bracket [" + std::to_string(l.radius) + ", " + std::to_string(l.upper) + "] after " +
+                std::to_string(l.iterations) + " iterations; solved by ipopt" +
+                (r.message.empty() ? "" : "; " + r.message);
+    return r;
+  }
   ProgramResult res;
   detail::RowSolution sol;
   const int n = p.n();

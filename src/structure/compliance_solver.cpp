@@ -36,6 +36,22 @@ std::string ComplianceOptions::validate() const {
   return {};
 }
 
+namespace {
+/// A CHOLMOD view of the first `cols` columns of a column-major matrix with `rows` rows (no copy).
+cholmod_dense dense_view(MatrixX& m, int rows, int cols) {
+  cholmod_dense d{};
+  d.nrow = static_cast<std::size_t>(rows);
+  d.ncol = static_cast<std::size_t>(cols);
+  d.nzmax = static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols);
+  d.d = static_cast<std::size_t>(m.rows());
+  d.x = m.data();
+  d.z = nullptr;
+  d.xtype = CHOLMOD_REAL;
+  d.dtype = CHOLMOD_DOUBLE;
+  return d;
+}
+}  // namespace
+
 struct CompliancePseudoInverse::Impl {
   SparseBackend backend = SparseBackend::kCholmod;
   cholmod_common common{};
@@ -207,15 +223,7 @@ MatrixX CompliancePseudoInverse::apply(const MatrixX& P) const {
   for (int r = 0; r < nr; ++r) br.row(r) = Pt.row(global_of_[static_cast<std::size_t>(r)]);
   MatrixX ur(nr, k);
   if (impl_->backend == SparseBackend::kCholmod) {  // step 2
-    cholmod_dense b{};
-    b.nrow = static_cast<std::size_t>(nr);
-    b.ncol = static_cast<std::size_t>(k);
-    b.nzmax = static_cast<std::size_t>(nr) * static_cast<std::size_t>(k);
-    b.d = static_cast<std::size_t>(nr);
-    b.x = br.data();
-    b.z = nullptr;
-    b.xtype = CHOLMOD_REAL;
-    b.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense b = dense_view(br, nr, k);
     auto& common = impl_->common;  // not thread-safe: one solver per thread
     cholmod_dense* x = cholmod_solve(CHOLMOD_A, impl_->L, &b, &common);
     if (x == nullptr) throw SolverError("structure: CHOLMOD solve failed (status " + std::to_string(common.status) + ")");
@@ -303,14 +311,7 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
           if (r >= 0) rhs(r, q) = it.value();
         }
       if (chol) {
-        cholmod_dense bd{};
-        bd.nrow = static_cast<std::size_t>(nr);
-        bd.ncol = static_cast<std::size_t>(k);
-        bd.nzmax = static_cast<std::size_t>(nr) * static_cast<std::size_t>(k);
-        bd.d = static_cast<std::size_t>(nr);
-        bd.x = rhs.data();
-        bd.xtype = CHOLMOD_REAL;
-        bd.dtype = CHOLMOD_DOUBLE;
+        cholmod_dense bd = dense_view(rhs, nr, k);
         if (!cholmod_solve2(CHOLMOD_A, impl_->L, &bd, nullptr, &X, nullptr, &Y, &E, &common)) {
           std::lock_guard<std::mutex> lock(mu);
           failure = "structure: CHOLMOD solve failed (status " + std::to_string(common.status) + ")";

@@ -54,8 +54,12 @@ TEST(ProgramIII3, LawsonAgreesWithIpoptAndBracketsIt) {
   for (const auto& p : problems) {
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), ellipse_Qs(0.5),
                              subspace_projector(Subspace::kTorque3d)}) {
-      const ProgramResult l = largest_ellipse(p, Q, with(Backend::kLawson));
+      ProgramOptions lo = with(Backend::kLawson);
+      lo.lawson_max_iterations = 20000;  // the Lawson bracket itself, without the Ipopt hand-over
+      const ProgramResult l = largest_ellipse(p, Q, lo);
       const ProgramResult i = largest_ellipse(p, Q, with(Backend::kIpopt));
+      const ProgramResult d = largest_ellipse(p, Q);  // the default (Lawson, Ipopt if it stalls)
+      EXPECT_NEAR(d.radius, i.radius, kSolverAgreement * i.radius) << "n " << p.n();
       ASSERT_EQ(l.status, SolveStatus::kOptimal) << l.solver_status;
       ASSERT_EQ(i.status, SolveStatus::kOptimal) << i.solver_status;
       EXPECT_EQ(l.solver, "lawson");

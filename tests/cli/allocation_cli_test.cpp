@@ -109,7 +109,7 @@ TEST(AllocateCli, NonHoverableIsInfeasibleExit3) {
 }
 
 TEST(AllocateCli, SolverLimitExit4WithStatus) {
-  const auto r = run_cli("allocate omni-12 --method sphere --max-iter 1");
+  const auto r = run_cli("allocate omni-12 --method sphere --solver ipopt --max-iter 1");
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_NE(r.err.find("Maximum_Iterations_Exceeded"), std::string::npos) << r.err;
 }

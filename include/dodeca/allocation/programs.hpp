@@ -28,6 +28,8 @@ namespace dodeca::allocation {
 /// Which solver runs a program. kLawson (lawson.hpp, a certified bracket of the optimum) is the
 /// fastest and the default for Programs III.2/III.3; Ipopt and CSDP are independent cross-checks.
 /// Program III.4 has no Lawson form and always uses Ipopt unless kCsdp is asked (an error).
+/// When the Lawson iteration stops at lawson_max_iterations short of the tolerance, Programs
+/// III.2/III.3 are finished by Ipopt (the result then names "ipopt").
 enum class Backend { kIpopt, kCsdp, kLawson };
 [[nodiscard]] const char* to_string(Backend b) noexcept;
 /// "lawson", "ipopt" or "csdp". @throws InputError naming `--solver` otherwise.
@@ -40,7 +42,7 @@ struct ProgramOptions {
   /// (upper − lower)/upper. The programs are scaled by σ_max(M_tt) so this is relative.
   double tolerance = 1e-10;
   int max_iterations = 1000;       ///< iteration limit of Ipopt and CSDP
-  int lawson_max_iterations = 20000;  ///< iteration limit of the Lawson iteration (linear convergence)
+  int lawson_max_iterations = 5000;  ///< iteration limit of the Lawson iteration (linear convergence), then Ipopt
   double max_seconds = 120.0;      ///< Ipopt CPU-time limit
   /// Reason the options are invalid, or empty.
   [[nodiscard]] std::string validate() const;
