@@ -73,7 +73,7 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
   // to exhaustive enumeration over every 4-module lattice animal (its optimum, the rhombus, has
   // a module adjacent to all others, so it lies in G_1).
   // --threads 2 drives the warm-start search; Cbc's own tree search stays on one thread (its
-  // threaded mode aborts with lazy cuts, mip.cpp).
+  // threaded mode aborts with lazy cuts, src/optimize/mip/cbc_run.cpp).
   const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --threads 2 --time-limit 30 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -56,7 +56,7 @@ struct MipOptions {
   /// Requested cancellation stops Cbc at its next event (between nodes and cut passes; a single
   /// LP cannot be interrupted); the incumbent so far is returned with status kInterrupted.
   CancelToken cancel;
-  /// Validated but not passed to Cbc: its threaded tree search aborts with lazy cuts (mip.cpp).
+  /// Validated but not passed to Cbc: its threaded tree search aborts with lazy cuts (src/optimize/mip/cbc_run.cpp).
   int threads = 1;
   /// Bound on |C_f| entries (force columns), in units of 1/k_th: 6DOF vehicles whose force
   /// allocation needs larger entries are outside the model.
