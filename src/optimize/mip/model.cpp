@@ -70,10 +70,6 @@ void LinearModel::add_row(const Terms& terms, double lo, double hi) {
 
 double LinearModel::max_violation(const std::vector<double>& x) const {
   double worst = 0.0;
-  for (int j = 0; j < num_columns(); ++j) {
-    const double xj = x[static_cast<std::size_t>(j)];
-    worst = std::max({worst, lower(j) - xj, xj - upper(j)});
-  }
   std::vector<double> ax(static_cast<std::size_t>(num_rows()), 0.0);
   A_.times(x.data(), ax.data());
   for (int i = 0; i < num_rows(); ++i) {

@@ -86,7 +86,7 @@ class LinearModel {
   [[nodiscard]] const CoinPackedMatrix& matrix() const { return A_; }
   [[nodiscard]] double row_lower(int i) const { return rlb_[static_cast<std::size_t>(i)]; }
   [[nodiscard]] double row_upper(int i) const { return rub_[static_cast<std::size_t>(i)]; }
-  /// Largest violation of the rows and column bounds by the point x (0 when x is feasible).
+  /// Largest violation of the rows by the point x (0 when x satisfies every row).
   [[nodiscard]] double max_violation(const std::vector<double>& x) const;
   void load_into(OsiSolverInterface& solver) const;
 
