@@ -1,0 +1,97 @@
+#pragma once
+/// @file One annealing chain of the search (search.hpp) and the state the chains of a search
+/// share. Internal: used by src/optimize/search/ and its tests.
+
+#include <atomic>
+#include <chrono>
+#include <limits>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "dodeca/optimize/search.hpp"
+#include "dodeca/optimize/search/moves.hpp"
+
+namespace dodeca::optimize::annealing {
+
+using Clock = std::chrono::steady_clock;
+
+/// What the chains of one search share: the options, the clock, the progress report and the best
+/// value so far (guarded by `mutex`; the counters are atomic).
+class SearchContext {
+ public:
+  SearchContext(const SearchOptions& options, const ModuleParams& params, const ProgressCallback& progress);
+  const SearchOptions& options;
+  const ModuleParams& params;
+  std::vector<int> allowed;  ///< allowed rotors (default: upward_rotors())
+  ScoreOptions loose;        ///< the scorer inside the chains (search_tolerance, search_lawson_iterations)
+  bool maximise = true;      ///< the objective is maximised
+  std::atomic<long long> evaluations{0};
+  std::atomic<bool> out_of_time{false};
+  /// Seconds since the search started.
+  [[nodiscard]] double elapsed() const;
+  /// True (and remembered) once the time limit has passed.
+  bool time_up();
+  /// Reports progress (at most every kProgressPeriod seconds unless `force`).
+  void report(bool force);
+  /// Records a chain's new best for the progress reports.
+  void offer_best(const Score& s);
+
+ private:
+  const ProgressCallback& progress_;
+  Clock::time_point start_;
+  std::mutex mutex_;
+  double last_report_ = -1.0;
+  bool has_best_ = false;
+  double best_value_ = 0.0;
+  double best_merit_ = -std::numeric_limits<double>::infinity();
+};
+
+/// The outcome of one chain.
+struct ChainResult {
+  bool found = false;
+  std::vector<ModuleSpec> best;
+  Score score;
+  double time_to_best = 0.0;
+  bool hit_limit = false;
+  std::string start_failure;  ///< why the least violating start of the repair walks was infeasible
+};
+
+/// One chain: a start grown at random (or given) and repaired, `explore_starts` independent starts
+/// cooled briefly, then annealing with `restarts` restarts from the best. Chain t draws from the
+/// seed `seed + t · 0x9E3779B97F4A7C15`, so its result depends only on the options and t (as long
+/// as the time limit is not hit).
+class Chain {
+ public:
+  Chain(SearchContext& ctx, int index, ChainResult& result);
+  void run();
+
+ private:
+  /// The chain's current state; its Lawson weights warm-start the scoring of its neighbours.
+  struct State {
+    std::vector<ModuleSpec> cur;
+    Score score;
+    VectorX weights;
+  };
+  Score eval(const std::vector<ModuleSpec>& m, LawsonHint* hint);
+  void improve_best(const std::vector<ModuleSpec>& state, const Score& sc);
+  void note_violation(const Score& sc);
+  bool repair(std::vector<ModuleSpec>& cur, Score& cur_s, long long attempts);
+  std::optional<Move> repair_move(const std::vector<ModuleSpec>& cur, const std::vector<std::array<int, 2>>& wakes);
+  std::vector<ModuleSpec> random_rotors(const std::vector<LatticePoint>& pts);
+  State make_state(const std::vector<ModuleSpec>& m);
+  void step(State& rp, double temp);
+  void anneal(const std::vector<ModuleSpec>& start, long long iterations, int restarts);
+  bool grow_start(std::vector<ModuleSpec>& cur, Score& cur_s);
+  long long explore(std::vector<ModuleSpec>& cur, Score& cur_s, long long start_cost);
+
+  SearchContext& ctx_;
+  const SearchOptions& o_;
+  int t_;
+  ChainResult& res_;
+  Rng rng_;
+  long long evaluations_ = 0;  ///< this chain's own count (deterministic, unlike the shared one)
+  double least_violation_ = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace dodeca::optimize::annealing

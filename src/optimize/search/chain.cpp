@@ -1,0 +1,276 @@
+// One annealing chain of the search: start, repair walk, exploration and annealing.
+#include "dodeca/optimize/search/chain.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dodeca/geometry/rotor_directions.hpp"
+
+namespace dodeca::optimize::annealing {
+
+namespace {
+/// Check progress/time every this many iterations.
+constexpr long long kCheckEvery = 32;
+/// Seconds between progress reports.
+constexpr double kProgressPeriod = 0.5;
+/// Temperature (in violation units) of the feasibility-repair walk.
+constexpr double kRepairTemperature = 0.3;
+/// Floor of the violation that scales the repair temperature below one unit.
+constexpr double kMinRepairScale = 1e-3;
+/// A feasible candidate of the repair walk always improves on an infeasible state.
+constexpr double kFeasibleGain = -1e300;
+/// Smallest uniform draw of the Metropolis test (keeps log finite).
+constexpr double kMinUniform = 1e-300;
+/// Floor of |merit| in the temperature scale (a zero-merit start still gets a temperature).
+constexpr double kMinTemperatureScale = 1e-12;
+/// Fewest annealing iterations an exploration start gets (shorter coolings rank basins badly).
+constexpr long long kMinExploreIterations = 1000;
+/// Seed stride between chains (the 64-bit golden ratio).
+constexpr unsigned long long kChainSeedStride = 0x9E3779B97F4A7C15ULL;
+}  // namespace
+
+SearchContext::SearchContext(const SearchOptions& o, const ModuleParams& p, const ProgressCallback& progress)
+    : options(o), params(p), allowed(o.constraints.allowed_rotors.empty() ? upward_rotors() : o.constraints.allowed_rotors),
+      loose(o.score), maximise(is_maximised(o.objective)), progress_(progress), start_(Clock::now()) {
+  loose.minimax_tolerance = std::max(o.search_tolerance, o.score.minimax_tolerance);
+  loose.minimax_max_iterations = std::min(o.search_lawson_iterations, o.score.minimax_max_iterations);
+}
+
+double SearchContext::elapsed() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
+
+bool SearchContext::time_up() {
+  if (options.time_limit > 0.0 && elapsed() > options.time_limit) out_of_time = true;
+  if (options.cancel.requested()) out_of_time = true;
+  return out_of_time.load();
+}
+
+void SearchContext::report(bool force) {
+  if (!progress_) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const double t = elapsed();
+  if (!force && t - last_report_ < kProgressPeriod) return;
+  last_report_ = t;
+  Progress pr;
+  pr.seconds = t;
+  pr.has_incumbent = has_best_;
+  pr.incumbent = best_value_;
+  pr.nodes = evaluations.load();
+  pr.phase = "search";
+  progress_(pr);
+}
+
+void SearchContext::offer_best(const Score& s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (s.merit > best_merit_) {
+    best_merit_ = s.merit;
+    best_value_ = s.value;
+    has_best_ = true;
+  }
+}
+
+Chain::Chain(SearchContext& ctx, int index, ChainResult& result)
+    : ctx_(ctx), o_(ctx.options), t_(index), res_(result),
+      rng_(ctx.options.seed + static_cast<unsigned long long>(index) * kChainSeedStride) {}
+
+Score Chain::eval(const std::vector<ModuleSpec>& m, LawsonHint* hint) {
+  ++ctx_.evaluations;
+  ++evaluations_;
+  return score(m, ctx_.params, o_.objective, o_.constraints, ctx_.loose, hint);
+}
+
+void Chain::improve_best(const std::vector<ModuleSpec>& state, const Score& sc) {
+  if (res_.found && sc.merit <= res_.score.merit) return;
+  res_.found = true;
+  res_.best = state;
+  res_.score = sc;
+  res_.time_to_best = ctx_.elapsed();
+  ctx_.offer_best(sc);
+}
+
+void Chain::note_violation(const Score& sc) {
+  if (sc.feasible || sc.violation >= least_violation_) return;
+  least_violation_ = sc.violation;
+  res_.start_failure = sc.reason;
+}
+
+std::optional<Move> Chain::repair_move(const std::vector<ModuleSpec>& cur, const std::vector<std::array<int, 2>>& wakes) {
+  const auto& allowed = ctx_.allowed;
+  if (!wakes.empty() && rng_.below(2) == 0) {
+    // Targeted: re-aim the rotor of a module whose wake covers another (large n has many).
+    Move mv{cur, -1};
+    const int y = wakes[rng_.below(wakes.size())][1];
+    mv.candidate[static_cast<std::size_t>(y)].rotor = allowed[rng_.below(allowed.size())];
+    return mv;
+  }
+  return propose(cur, allowed, rng_);
+}
+
+bool Chain::repair(std::vector<ModuleSpec>& cur, Score& cur_s, long long attempts) {
+  // Constraint violations of a start are walked down by the annealing moves (infeasible
+  // candidates ranked by violation_measure) until it is feasible; false if that fails.
+  const auto& params = ctx_.params;
+  const auto& allowed = ctx_.allowed;
+  if (!cur_s.feasible) cur_s.violation = violation_measure(cur, params, o_.constraints);
+  note_violation(cur_s);
+  std::vector<std::array<int, 2>> wakes;
+  if (o_.constraints.wake) wakes = wake_violations(cur, params, o_.constraints.wake_disc_radius_m);
+  for (long long a = 0; !cur_s.feasible && a < attempts; ++a) {
+    if (a % kCheckEvery == 0 && ctx_.time_up()) break;
+    std::optional<Move> mv = repair_move(cur, wakes);
+    if (!mv) continue;
+    auto& cand = mv->candidate;
+    if (mv->refit >= 0 && rng_.below(2) == 0)
+      cand[static_cast<std::size_t>(mv->refit)].rotor = allowed[rng_.below(allowed.size())];
+    Score sc = eval(cand, nullptr);
+    if (!sc.feasible) sc.violation = violation_measure(cand, params, o_.constraints);
+    const double dv = sc.feasible ? kFeasibleGain : sc.violation - cur_s.violation;
+    // Below one violation unit only fractional terms remain (a relative authority shortfall,
+    // the deflection term 1 − λ/d): the temperature scales with them, or the walk would not
+    // feel their gradient.
+    const double temperature = kRepairTemperature * std::min(1.0, std::max(cur_s.violation, kMinRepairScale));
+    if (dv <= 0.0 || rng_.unit() < std::exp(-dv / temperature)) {
+      cur = std::move(cand);
+      cur_s = sc;
+      note_violation(cur_s);
+      if (o_.constraints.wake) wakes = wake_violations(cur, params, o_.constraints.wake_disc_radius_m);
+    }
+  }
+  return cur_s.feasible;
+}
+
+std::vector<ModuleSpec> Chain::random_rotors(const std::vector<LatticePoint>& pts) {
+  std::vector<ModuleSpec> m;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    m.push_back({pts[i], ctx_.allowed[rng_.below(ctx_.allowed.size())], i % 2 == 0 ? Spin::kCW : Spin::kCCW});
+  return m;
+}
+
+Chain::State Chain::make_state(const std::vector<ModuleSpec>& m) {
+  State rp;
+  rp.cur = m;
+  LawsonHint h;
+  rp.score = eval(m, &h);
+  rp.weights = h.weights;
+  return rp;
+}
+
+void Chain::step(State& rp, double temp) {
+  // One Metropolis step. The uniform is drawn first, so a candidate is accepted iff merit ≥
+  // threshold, and one whose certified upper bound falls below the threshold is cut off early
+  // (the same decision, fewer Lawson iterations).
+  auto mv = propose(rp.cur, ctx_.allowed, rng_);
+  if (!mv) return;
+  const double threshold = rp.score.merit + temp * std::log(std::max(rng_.unit(), kMinUniform));
+  LawsonHint hint;
+  std::vector<ModuleSpec> chosen;
+  Score chosen_s;
+  VectorX chosen_w;
+  auto try_candidate = [&](std::vector<ModuleSpec>& cand, double floor) {
+    hint.weights = rp.weights;
+    hint.stop_below = ctx_.maximise ? std::max(floor, 0.0) : 0.0;
+    const Score sc = eval(cand, &hint);
+    if (!sc.feasible || sc.cut_off || sc.merit < floor) return;
+    chosen = cand;
+    chosen_s = sc;
+    chosen_w = hint.weights;
+  };
+  if (mv->refit < 0) {
+    try_candidate(mv->candidate, threshold);
+  } else {
+    // Relocation: the best rotor and spin for the module at its new site.
+    auto& cand = mv->candidate;
+    ModuleSpec& m = cand[static_cast<std::size_t>(mv->refit)];
+    for (int a : ctx_.allowed)
+      for (Spin sp : {Spin::kCW, Spin::kCCW}) {
+        m.rotor = a;
+        m.spin = sp;
+        try_candidate(cand, chosen.empty() ? threshold : std::max(threshold, chosen_s.merit));
+      }
+  }
+  if (chosen.empty()) return;
+  rp.cur = std::move(chosen);
+  rp.score = chosen_s;
+  rp.weights = std::move(chosen_w);
+  improve_best(rp.cur, rp.score);
+}
+
+void Chain::anneal(const std::vector<ModuleSpec>& start, long long iterations, int restarts) {
+  // Geometric cooling from initial_temperature·|merit| by final_temperature_ratio, `restarts`
+  // times, each restart re-heated from the chain's best (`res_`, kept by improve_best for the
+  // start and every accepted state).
+  State rp = make_state(start);
+  const long long per = std::max<long long>(1, iterations / restarts);
+  for (int r = 0; r < restarts; ++r) {
+    if (r > 0) rp = make_state(res_.best);
+    const double T0 = o_.initial_temperature * std::max(std::abs(rp.score.merit), kMinTemperatureScale);
+    for (long long it = 0; it < per; ++it) {
+      if (it % kCheckEvery == 0) {
+        if (ctx_.time_up()) {
+          res_.hit_limit = true;
+          return;
+        }
+        if (t_ == 0) ctx_.report(false);
+      }
+      if (o_.target > 0.0 && res_.found &&
+          (ctx_.maximise ? res_.score.value >= o_.target : res_.score.value <= o_.target))
+        return;
+      step(rp, T0 * std::pow(o_.final_temperature_ratio, static_cast<double>(it) / per));
+    }
+  }
+}
+
+bool Chain::grow_start(std::vector<ModuleSpec>& cur, Score& cur_s) {
+  // Given, or grown at random, then repaired. Should half the repair budget not suffice (large
+  // n: a random multi-layer blob has many modules in wakes), restart from a flat animal with
+  // every rotor vertical, which has no wake pair and hovers, so the walk only has to tilt rotors
+  // until the DOF is reached.
+  cur = o_.start ? *o_.start : random_rotors(random_animal(o_.modules, rng_.g(), o_.constraints.max_layers));
+  cur_s = eval(cur, nullptr);
+  if (!repair(cur, cur_s, o_.start ? o_.start_attempts : o_.start_attempts / 2) && !o_.start &&
+      !ctx_.out_of_time.load()) {
+    const int up = geometry::up_direction();
+    if (std::find(ctx_.allowed.begin(), ctx_.allowed.end(), up) != ctx_.allowed.end()) {
+      cur = random_rotors(random_animal(o_.modules, rng_.g(), 1));
+      for (auto& m : cur) m.rotor = up;
+    } else {
+      cur = random_rotors(random_animal(o_.modules, rng_.g(), o_.constraints.max_layers));
+    }
+    cur_s = eval(cur, nullptr);
+    (void)repair(cur, cur_s, o_.start_attempts - o_.start_attempts / 2);
+  }
+  return cur_s.feasible;
+}
+
+long long Chain::explore(std::vector<ModuleSpec>& cur, Score& cur_s, long long start_cost) {
+  // `explore_starts` independent starts, each cooled once, share the first `explore_share` of the
+  // budget. The basin a chain settles in is set early, so sampling several basins first pays.
+  // Skipped when a start costs more candidates than its cooling would get (large n) or is given.
+  long long left = o_.iterations;
+  const long long per_start =
+      static_cast<long long>(o_.explore_share * static_cast<double>(o_.iterations)) / o_.explore_starts;
+  if (o_.start || o_.explore_starts <= 1 || per_start < kMinExploreIterations || start_cost > per_start) return left;
+  for (int k = 0; k < o_.explore_starts && !ctx_.out_of_time.load(); ++k) {
+    if (k > 0) {  // start 0 is the one grown by run()
+      if (!grow_start(cur, cur_s)) continue;
+      improve_best(cur, cur_s);
+    }
+    anneal(cur, per_start, 1);
+    left -= per_start;
+  }
+  return left;
+}
+
+void Chain::run() {
+  std::vector<ModuleSpec> cur;
+  Score cur_s;
+  if (!grow_start(cur, cur_s)) {
+    res_.hit_limit = ctx_.out_of_time.load();
+    return;
+  }
+  improve_best(cur, cur_s);
+  const long long left = explore(cur, cur_s, evaluations_);
+  // Then annealing with restarts from the best of the explored starts.
+  anneal(res_.best, std::max<long long>(left, 1), o_.restarts);
+}
+
+}  // namespace dodeca::optimize::annealing

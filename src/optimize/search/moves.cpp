@@ -1,0 +1,133 @@
+// The moves of the annealing search.
+#include "dodeca/optimize/search/moves.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+#include "dodeca/geometry/lattice.hpp"
+
+namespace dodeca::optimize::annealing {
+
+bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
+  std::vector<LatticePoint> pts;
+  pts.reserve(m.size());
+  for (const auto& s : m) pts.push_back(s.lattice);
+  return is_connected(pts, static_cast<int>(skip));
+}
+
+std::set<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip) {
+  std::set<LatticePoint> occ;
+  for (std::size_t k = 0; k < m.size(); ++k)
+    if (k != skip) occ.insert(m[k].lattice);
+  std::set<LatticePoint> frontier;
+  for (const auto& q : occ)
+    for (const auto& d : geometry::neighbour_offsets()) {
+      const LatticePoint s = geometry::operator+(q, d);
+      if (!occ.count(s) && s != m[skip].lattice) frontier.insert(s);
+    }
+  return frontier;
+}
+
+std::vector<char> branch_of(const std::vector<ModuleSpec>& c, std::size_t i, std::size_t j) {
+  const std::size_t n = c.size();
+  std::vector<char> moved(n, 0);
+  std::vector<std::size_t> stack{i};
+  moved[i] = 1;
+  std::size_t count = 1;
+  while (!stack.empty()) {
+    const std::size_t a = stack.back();
+    stack.pop_back();
+    for (std::size_t k = 0; k < n; ++k)
+      if (!moved[k] && k != j && geometry::are_neighbours(c[a].lattice, c[k].lattice)) {
+        moved[k] = 1;
+        ++count;
+        stack.push_back(k);
+      }
+  }
+  if (2 * count > n)  // the complement is the same change up to a translation of the whole
+    for (auto& f : moved) f = !f;
+  return moved;
+}
+
+bool shift(std::vector<ModuleSpec>& c, const std::vector<char>& moved, const LatticePoint& d) {
+  std::set<LatticePoint> rest;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (!moved[k]) rest.insert(c[k].lattice);
+  std::vector<LatticePoint> pts;
+  pts.reserve(c.size());
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    if (moved[k]) {
+      c[k].lattice = geometry::operator+(c[k].lattice, d);
+      if (rest.count(c[k].lattice)) return false;
+    }
+    pts.push_back(c[k].lattice);
+  }
+  return is_connected(pts);
+}
+
+std::vector<std::size_t> neighbours_of(const std::vector<ModuleSpec>& c, std::size_t i) {
+  std::vector<std::size_t> nb;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (k != i && geometry::are_neighbours(c[i].lattice, c[k].lattice)) nb.push_back(k);
+  return nb;
+}
+
+bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
+  const std::size_t i = rng.below(c.size());
+  const std::vector<std::size_t> nb = neighbours_of(c, i);
+  if (nb.empty()) return false;
+  const std::size_t j = nb[rng.below(nb.size())];
+  const auto& offsets = geometry::neighbour_offsets();
+  return shift(c, branch_of(c, i, j), offsets[rng.below(offsets.size())]);
+}
+
+std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vector<int>& allowed, Rng& rng) {
+  Move mv{cur, -1};
+  std::vector<ModuleSpec>& c = mv.candidate;
+  const std::size_t n = c.size();
+  // 3/9 relocate (+refit), 3/9 rotor, 1/9 spin, 1/9 swap, 1/9 branch shift.
+  const std::size_t kind = rng.below(9);
+  if (kind == 8) {
+    if (n < 3 || !shift_branch(c, rng)) return std::nullopt;
+    return mv;
+  }
+  if (kind < 3 && n > 1) {
+    const std::size_t i = rng.below(n);
+    if (!connected_without(c, i)) return std::nullopt;
+    const std::set<LatticePoint> frontier = relocation_sites(c, i);
+    if (frontier.empty()) return std::nullopt;
+    auto it = frontier.begin();
+    std::advance(it, static_cast<long>(rng.below(frontier.size())));
+    c[i].lattice = *it;
+    // A module moved with its old rotor rarely fits its new site (wake, arm): refit it.
+    mv.refit = static_cast<int>(i);
+    return mv;
+  }
+  if (kind < 6) {
+    const std::size_t i = rng.below(n);
+    const int r = allowed[rng.below(allowed.size())];
+    if (r == c[i].rotor) return std::nullopt;
+    c[i].rotor = r;
+    return mv;
+  }
+  if (kind == 6) {
+    const std::size_t i = rng.below(n);
+    c[i].spin = c[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+    return mv;
+  }
+  if (n < 2) return std::nullopt;
+  const std::size_t i = rng.below(n), j = rng.below(n);
+  if (i == j || (c[i].rotor == c[j].rotor && c[i].spin == c[j].spin)) return std::nullopt;
+  std::swap(c[i].rotor, c[j].rotor);
+  std::swap(c[i].spin, c[j].spin);
+  return mv;
+}
+
+std::vector<ModuleSpec> normalised(std::vector<ModuleSpec> m) {
+  if (m.empty()) return m;
+  const LatticePoint o = m.front().lattice;
+  for (auto& s : m) s.lattice = geometry::operator-(s.lattice, o);
+  return m;
+}
+
+}  // namespace dodeca::optimize::annealing

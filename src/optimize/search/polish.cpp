@@ -1,0 +1,82 @@
+// The deterministic polish of the search's best configuration.
+#include "dodeca/optimize/search/polish.hpp"
+
+#include <cmath>
+
+#include "dodeca/geometry/lattice.hpp"
+
+namespace dodeca::optimize::annealing {
+
+namespace {
+
+/// Relative improvement a polish move must bring.
+constexpr double kPolishMinGain = 1e-9;
+
+/// One round: the best single move of `cur` better than `cur_s` by kPolishMinGain (empty if
+/// none), each candidate counted against `budget`.
+std::vector<ModuleSpec> best_neighbour(SearchContext& ctx, const std::vector<ModuleSpec>& cur, Score& best_ns,
+                                       long long& budget) {
+  const SearchOptions& o = ctx.options;
+  std::vector<ModuleSpec> best_n;
+  LawsonHint base;
+  (void)score(cur, ctx.params, o.objective, o.constraints, ctx.loose, &base);
+  auto consider = [&](const std::vector<ModuleSpec>& m) {
+    if (budget <= 0) return;
+    --budget;
+    ++ctx.evaluations;
+    const double floor = best_ns.merit + kPolishMinGain * std::abs(best_ns.merit);
+    LawsonHint h{base.weights, ctx.maximise ? std::max(floor, 0.0) : 0.0};
+    const Score s = score(m, ctx.params, o.objective, o.constraints, ctx.loose, &h);
+    if (s.feasible && !s.cut_off && s.merit > floor) {
+      best_ns = s;
+      best_n = m;
+    }
+  };
+  const std::size_t n = cur.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a : ctx.allowed) {
+      if (a == cur[i].rotor) continue;
+      auto m = cur;
+      m[i].rotor = a;
+      consider(m);
+    }
+    auto m = cur;
+    m[i].spin = m[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+    consider(m);
+    if (n > 1 && connected_without(cur, i)) {
+      for (const auto& st : relocation_sites(cur, i)) {
+        auto mm = cur;
+        mm[i].lattice = st;
+        consider(mm);
+      }
+    }
+    if (n > 2)
+      for (std::size_t j : neighbours_of(cur, i)) {
+        const std::vector<char> moved = branch_of(cur, i, j);
+        for (const auto& d : geometry::neighbour_offsets()) {
+          auto mm = cur;
+          if (shift(mm, moved, d)) consider(mm);
+        }
+      }
+  }
+  return best_n;
+}
+
+}  // namespace
+
+void polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best) {
+  // Large n: one round costs n × (rotors + frontier sites + 12 × neighbours) scores.
+  long long budget = ctx.options.iterations;
+  for (bool improved = true; improved && budget > 0 && !ctx.time_up();) {
+    Score best_ns = cur_s;
+    std::vector<ModuleSpec> best_n = best_neighbour(ctx, cur, best_ns, budget);
+    improved = !best_n.empty();
+    if (improved) {
+      cur = std::move(best_n);
+      cur_s = best_ns;
+      time_to_best = ctx.elapsed();
+    }
+  }
+}
+
+}  // namespace dodeca::optimize::annealing

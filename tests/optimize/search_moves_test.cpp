@@ -1,0 +1,125 @@
+// The moves and the polish of the annealing search: every move keeps a valid lattice animal,
+// branch shifts move the smaller side, and the polish ends at a local optimum.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/search/polish.hpp"
+
+namespace dodeca::optimize {
+namespace {
+
+std::vector<ModuleSpec> random_vehicle(int n, unsigned long long seed) {
+  std::vector<ModuleSpec> m;
+  const auto pts = random_animal(n, seed);
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    m.push_back({pts[i], upward_rotors()[i % upward_rotors().size()], i % 2 ? Spin::kCW : Spin::kCCW});
+  return m;
+}
+
+std::vector<LatticePoint> points(const std::vector<ModuleSpec>& m) {
+  std::vector<LatticePoint> p;
+  for (const auto& x : m) p.push_back(x.lattice);
+  return p;
+}
+
+TEST(SearchMoves, EveryMoveKeepsAConnectedSetOfDistinctSites) {
+  annealing::Rng rng(11);
+  const auto& allowed = upward_rotors();
+  int applied = 0, refits = 0;
+  for (unsigned long long seed = 1; seed <= 20; ++seed) {
+    const auto cur = random_vehicle(9, seed);
+    for (int i = 0; i < 200; ++i) {
+      const auto mv = annealing::propose(cur, allowed, rng);
+      if (!mv) continue;
+      ++applied;
+      const auto pts = points(mv->candidate);
+      ASSERT_EQ(pts.size(), cur.size());
+      EXPECT_EQ(std::set<LatticePoint>(pts.begin(), pts.end()).size(), pts.size());
+      EXPECT_TRUE(is_connected(pts));
+      for (const auto& x : mv->candidate) {
+        EXPECT_NE(std::find(allowed.begin(), allowed.end(), x.rotor), allowed.end());
+      }
+      if (mv->refit >= 0) {
+        ++refits;  // a relocation: only the refitted module moved
+        for (std::size_t k = 0; k < cur.size(); ++k) {
+          if (static_cast<int>(k) != mv->refit) {
+            EXPECT_EQ(mv->candidate[k].lattice, cur[k].lattice);
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(applied, 2000);
+  EXPECT_GT(refits, 0);
+}
+
+TEST(SearchMoves, BranchOfIsTheSmallerSideAndShiftsKeepValidity) {
+  for (unsigned long long seed = 1; seed <= 10; ++seed) {
+    const auto c = random_vehicle(8, seed);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      for (std::size_t j : annealing::neighbours_of(c, i)) {
+        EXPECT_TRUE(geometry::are_neighbours(c[i].lattice, c[j].lattice));
+        const auto moved = annealing::branch_of(c, i, j);
+        std::size_t count = 0;
+        for (char f : moved) count += f != 0;
+        EXPECT_LE(2 * count, c.size());
+        for (const auto& d : geometry::neighbour_offsets()) {
+          auto s = c;
+          if (!annealing::shift(s, moved, d)) continue;
+          const auto pts = points(s);
+          EXPECT_TRUE(is_connected(pts));
+          EXPECT_EQ(std::set<LatticePoint>(pts.begin(), pts.end()).size(), pts.size());
+        }
+      }
+  }
+}
+
+TEST(SearchMoves, NormalisedTranslatesTheFirstModuleToTheOrigin) {
+  auto m = random_vehicle(5, 3);
+  for (auto& x : m) x.lattice = geometry::operator+(x.lattice, LatticePoint{2, -1, 1});
+  const auto n = annealing::normalised(m);
+  EXPECT_EQ(n.front().lattice, (LatticePoint{0, 0, 0}));
+  for (std::size_t i = 0; i < m.size(); ++i)
+    EXPECT_EQ(geometry::operator-(n[i].lattice, n.front().lattice), geometry::operator-(m[i].lattice, m.front().lattice));
+}
+
+TEST(SearchPolish, EndsAtALocalOptimumOfRotorAndSpinChanges) {
+  // From a feasible 6DOF configuration, the polish never worsens the merit and afterwards no
+  // single rotor or spin change improves it beyond the polish's relative gain 1e-9.
+  SearchOptions o;
+  o.modules = 6;
+  o.iterations = 20000;
+  SearchOptions s = o;
+  s.iterations = 3000;
+  s.restarts = 2;
+  s.explore_starts = 1;
+  const SearchResult r = search(s);
+  ASSERT_FALSE(r.best.empty()) << r.message;
+  annealing::SearchContext ctx(o, ModuleParams{}, {});
+  std::vector<ModuleSpec> cur = r.best;
+  Score cur_s = score(cur, ModuleParams{}, o.objective, o.constraints, ctx.loose);
+  const double before = cur_s.merit;
+  double ttb = 0.0;
+  annealing::polish(ctx, cur, cur_s, ttb);
+  EXPECT_GE(cur_s.merit, before);
+  for (std::size_t i = 0; i < cur.size(); ++i)
+    for (int a : ctx.allowed)
+      for (Spin sp : {Spin::kCW, Spin::kCCW}) {
+        auto m = cur;
+        m[i].rotor = a;
+        m[i].spin = sp;
+        const Score sc = score(m, ModuleParams{}, o.objective, o.constraints, ctx.loose);
+        if (sc.feasible) {
+          EXPECT_LE(sc.merit, cur_s.merit + 1e-6 * std::abs(cur_s.merit)) << i << " " << a;
+        }
+      }
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
