@@ -10,7 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "dodeca/allocation/programs.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/realtime.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"

@@ -1,5 +1,6 @@
 #pragma once
-/// @file Error vocabulary and CLI exit codes (docs/cli.md).
+/// @file Error vocabulary and CLI exit codes (docs/cli.md). Header-only, like the other shared
+/// vocabulary headers of include/dodeca/ (types.hpp, tolerances.hpp).
 ///
 /// Bad caller input throws `InputError` (exit code 2). Expected numerical outcomes are results,
 /// not exceptions: they carry a `SolveStatus`; the CLI maps `kInfeasible` to exit code 3 and
@@ -20,8 +21,33 @@ enum class ExitCode : int { kOk = 0, kBadInput = 2, kInfeasible = 3, kSolverFail
 /// kInterrupted: stopped on request (a CancelToken); the result holds the best found so far.
 enum class SolveStatus { kOptimal, kFeasible, kInfeasible, kLimit, kFailure, kInterrupted };
 
-[[nodiscard]] const char* to_string(SolveStatus s) noexcept;
-[[nodiscard]] ExitCode exit_code_for(SolveStatus s) noexcept;
+/// Lower-case name of a status ("optimal", "feasible", "infeasible", "limit", "failure",
+/// "interrupted").
+[[nodiscard]] constexpr const char* to_string(SolveStatus s) noexcept {
+  switch (s) {
+    case SolveStatus::kOptimal: return "optimal";
+    case SolveStatus::kFeasible: return "feasible";
+    case SolveStatus::kInfeasible: return "infeasible";
+    case SolveStatus::kLimit: return "limit";
+    case SolveStatus::kFailure: return "failure";
+    case SolveStatus::kInterrupted: return "interrupted";
+  }
+  return "failure";
+}
+
+/// The CLI exit code of a status: 0 for optimal/feasible, 3 infeasible, 4 limit/failure, 130
+/// interrupted.
+[[nodiscard]] constexpr ExitCode exit_code_for(SolveStatus s) noexcept {
+  switch (s) {
+    case SolveStatus::kOptimal:
+    case SolveStatus::kFeasible: return ExitCode::kOk;
+    case SolveStatus::kInfeasible: return ExitCode::kInfeasible;
+    case SolveStatus::kLimit:
+    case SolveStatus::kFailure: return ExitCode::kSolverFailure;
+    case SolveStatus::kInterrupted: return ExitCode::kInterrupted;
+  }
+  return ExitCode::kSolverFailure;
+}
 
 /// Malformed input, impossible configuration, wrong sizes: the message names the field at fault.
 class InputError : public std::invalid_argument {

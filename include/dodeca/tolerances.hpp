@@ -31,4 +31,8 @@ inline constexpr double kRotation = 1e-12;
 /// Symmetry of input matrices (inertia, covariance), relative to their norm.
 inline constexpr double kSymmetric = 1e-12;
 
+/// Numbers written to files or drawn as labels that are closer to zero than this print as 0 (no
+/// "-0" and no 1e-17 round-off noise).
+inline constexpr double kPrintZero = 1e-12;
+
 }  // namespace dodeca::tol

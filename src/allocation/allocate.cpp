@@ -1,6 +1,6 @@
 #include "dodeca/allocation/allocate.hpp"
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::allocation {

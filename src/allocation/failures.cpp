@@ -1,6 +1,6 @@
 #include "dodeca/allocation/failures.hpp"
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/zonotope.hpp"
 #include "dodeca/status.hpp"
 #include "dodeca/tolerances.hpp"

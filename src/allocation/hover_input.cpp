@@ -3,7 +3,7 @@
 #include <IpTNLP.hpp>
 
 #include "dodeca/allocation/problem.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 
 namespace dodeca::allocation {
 namespace {

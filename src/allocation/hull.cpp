@@ -5,8 +5,9 @@ extern "C" {
 }
 
 #include <cstdio>
-#include <stdexcept>
 #include <string>
+
+#include "dodeca/status.hpp"
 
 namespace dodeca::allocation {
 namespace {
@@ -44,8 +45,14 @@ class QhullRun {
 
 Hull convex_hull(const Eigen::MatrixXd& points) {
   const int d = static_cast<int>(points.rows());
+  if (d < 2 || points.cols() <= d)
+    throw InputError("convex_hull: points: need d >= 2 rows and more than d columns, got " + std::to_string(d) + " x " +
+                     std::to_string(points.cols()));
+  if (!points.allFinite()) throw InputError("convex_hull: points: must be finite");
   QhullRun run(points, "Qt FA");
-  if (run.exitcode() != 0) throw std::runtime_error("qhull failed with exit code " + std::to_string(run.exitcode()));
+  if (run.exitcode() != 0)
+    throw SolverError("convex_hull: qhull failed with exit code " + std::to_string(run.exitcode()) +
+                      " (the points are not full-dimensional, e.g. a flat projection)");
   qhT* qh = run.qh();
   Hull h;
   std::vector<Eigen::VectorXd> normals;
@@ -74,11 +81,14 @@ Hull convex_hull(const Eigen::MatrixXd& points) {
 }
 
 Eigen::MatrixXd polytope_vertices(const Eigen::MatrixXd& A, const Eigen::VectorXd& b) {
-  if ((b.array() <= 0.0).any()) throw std::runtime_error("polytope_vertices: need b > 0 (origin interior)");
+  if (A.rows() != b.size())
+    throw InputError("polytope_vertices: b: expected " + std::to_string(A.rows()) + " entries (rows of A), got " +
+                     std::to_string(b.size()));
+  if (!(b.array() > 0.0).all()) throw InputError("polytope_vertices: b: need every entry > 0 (origin interior)");
   Eigen::MatrixXd Y = (A.array().colwise() / b.array()).matrix().transpose();  // d × m polar points
   const Hull h = convex_hull(Y);
   if (((h.offsets.array()) >= 0.0).any()) {
-    throw std::runtime_error("polytope_vertices: the polyhedron is unbounded (origin not inside the polar hull)");
+    throw InputError("polytope_vertices: A, b: the polyhedron is unbounded (origin not inside the polar hull)");
   }
   Eigen::MatrixXd V(A.cols(), h.offsets.size());
   for (Eigen::Index f = 0; f < h.offsets.size(); ++f) V.col(f) = -h.normals.col(f) / h.offsets(f);

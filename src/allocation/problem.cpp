@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 #include "dodeca/tolerances.hpp"
 

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "dodeca/allocation/power.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 #include "plots.hpp"
 
@@ -29,11 +29,12 @@ ReachableProjection project(const std::string& label, const Eigen::MatrixXd& dev
   rp.label = label;
   rp.thrust_points = dev6.topRows(3);
   rp.torque_points = dev6.bottomRows(3);
+  if (dev6.cols() <= 3) return rp;  // too few points for a solid: nothing to draw
   try {
     rp.thrust_hull = convex_hull(rp.thrust_points);
     rp.torque_hull = convex_hull(rp.torque_points);
     rp.valid = true;
-  } catch (const std::exception&) {
+  } catch (const SolverError&) {
     rp.valid = false;  // flat projection (e.g. a 4DOF vehicle's lateral thrust): nothing to draw
   }
   return rp;
@@ -76,7 +77,7 @@ SweepData allocation_sweep(const PreparedProblem& p, const SweepOptions& o) {
     try {
       const Eigen::MatrixXd Y = polytope_vertices(A, b);
       d.sets.push_back(project(label.str(), p.K * Y));
-    } catch (const std::exception&) {
+    } catch (const SolverError&) {  // a flat set: nothing to draw
       ReachableProjection rp;
       rp.label = label.str();
       d.sets.push_back(rp);

@@ -1,4 +1,4 @@
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 
 #include "dodeca/status.hpp"
 #include "dodeca/tolerances.hpp"

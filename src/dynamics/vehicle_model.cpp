@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/tolerances.hpp"
 
 namespace dodeca {

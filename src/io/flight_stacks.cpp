@@ -16,12 +16,13 @@ constexpr double kRpyFactorMax = 0.5;
 constexpr double kLinearFactorMax = 1.0;
 /// Columns whose largest entry is below this (relative to C's largest) are structurally zero.
 constexpr double kZeroColumn = 1e-9;
-/// Values printed with 6 decimals: below half the last digit they print as 0 (no "-0.000000").
-constexpr double kPrintZero = 5e-7;
+/// Half a unit of the last digit of "%.6f": values below it print as 0 (no "-0.000000"); a
+/// property of the format, coarser than tol::kPrintZero.
+constexpr double kHalfLastDecimal = 5e-7;
 
 std::string f6(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6f", std::abs(v) < kPrintZero ? 0.0 : v);
+  std::snprintf(buf, sizeof buf, "%.6f", std::abs(v) < kHalfLastDecimal ? 0.0 : v);
   return buf;
 }
 

@@ -14,6 +14,7 @@
 
 #include "dodeca/geometry/dodecahedron.hpp"
 #include "dodeca/io/exports.hpp"
+#include "dodeca/tolerances.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::io {
@@ -29,12 +30,10 @@ constexpr double kRotorLinkMass = 0.0;
 constexpr double kTubeWidth = 0.010;
 /// Segments of a rotor disc in glTF.
 constexpr int kDiscSegments = 32;
-/// Numbers closer to zero than this print as 0 (no "-0" or 1e-17 noise in the files).
-constexpr double kPrintZero = 1e-12;
 
 std::string g(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", std::abs(v) < kPrintZero ? 0.0 : v);
+  std::snprintf(buf, sizeof buf, "%.9g", std::abs(v) < tol::kPrintZero ? 0.0 : v);
   return buf;
 }
 

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "dodeca/allocation/programs.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"

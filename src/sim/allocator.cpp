@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 #include "dodeca/tolerances.hpp"
 

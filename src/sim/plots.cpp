@@ -12,14 +12,13 @@
 #include <vector>
 
 #include "dodeca/status.hpp"
+#include "dodeca/tolerances.hpp"
 
 namespace dodeca::sim {
 namespace {
 
 /// Relative slack so the last tick of an axis is drawn despite round-off in the loop.
 constexpr double kTickSlack = 1e-9;
-/// Tick labels closer to zero than this print as 0 (no "-0").
-constexpr double kPrintZero = 1e-12;
 /// Shortest time axis drawn (s), for single-sample results.
 constexpr double kMinTimeSpan = 1e-3;
 
@@ -60,7 +59,7 @@ void text(cairo_t* cr, double x, double y, const std::string& s, double align_x 
 std::string num(double v, double step) {
   char buf[32];
   const int digits = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step)));
-  std::snprintf(buf, sizeof buf, "%.*f", digits, std::abs(v) < kPrintZero ? 0.0 : v);
+  std::snprintf(buf, sizeof buf, "%.*f", digits, std::abs(v) < tol::kPrintZero ? 0.0 : v);
   return buf;
 }
 

@@ -6,7 +6,7 @@
 #include <random>
 #include <sstream>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/module_params.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/status.hpp"

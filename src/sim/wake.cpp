@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/module_params.hpp"
 #include "dodeca/status.hpp"
 

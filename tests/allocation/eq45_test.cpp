@@ -1,7 +1,7 @@
 // Eq. (45): the tetra-quad's unique allocation matrix, column by column up to column scales.
 #include <gtest/gtest.h>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/problem.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"

@@ -5,7 +5,7 @@
 
 #include "dodeca/allocation/authority.hpp"
 #include "dodeca/allocation/power.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 #include "test_helpers.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "dodeca/allocation/authority.hpp"
 #include "dodeca/allocation/programs.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/status.hpp"
 #include "test_helpers.hpp"

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "dodeca/allocation/programs.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/realtime.hpp"
 #include "test_helpers.hpp"
 

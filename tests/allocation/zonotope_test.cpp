@@ -3,7 +3,7 @@
 
 #include "dodeca/allocation/authority.hpp"
 #include "dodeca/allocation/hull.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/zonotope.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "test_helpers.hpp"

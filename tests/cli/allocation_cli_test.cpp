@@ -10,6 +10,7 @@
 
 namespace {
 
+using dodeca::testing::read_file;
 using dodeca::testing::run_cli;
 
 Eigen::MatrixXd matrix(const nlohmann::json& j) {
@@ -104,6 +105,21 @@ TEST(AllocateCli, SweepAndFailures) {
   for (const char* f : {"fig8_authority.csv", "fig8_authority.svg", "fig8_authority.png", "fig9_power.csv",
                         "fig10_sets.json", "fig10_reachable.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(AllocateCli, FlatReachableSetsOfA4DofVehicleAreSkippedNotFailed) {
+  // The quadrotor's thrusts are all vertical: its reachable sets project flat on the thrust
+  // space, qhull reports that as a SolverError, and the sweep marks the set invalid (exit 0)
+  // instead of the CLI ending with an internal error.
+  const auto dir = std::filesystem::temp_directory_path() / ("dodeca_flat_sweep_" + std::to_string(::getpid()));
+  const auto r = run_cli("allocate quadrotor --sweep " + dir.string() + " --sweep-points 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  const auto sets = nlohmann::json::parse(read_file(dir / "fig10_sets.json"));
+  bool any_flat = false;
+  for (const auto& s : sets["sets"]) any_flat = any_flat || !s["valid"].get<bool>();
+  EXPECT_TRUE(any_flat) << sets.dump();
   std::filesystem::remove_all(dir);
 }
 

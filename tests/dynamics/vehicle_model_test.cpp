@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 

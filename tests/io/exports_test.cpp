@@ -15,7 +15,7 @@
 #include <sstream>
 #include <string>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/io/exports.hpp"

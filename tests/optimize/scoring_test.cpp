@@ -7,7 +7,7 @@
 #include <set>
 
 #include "dodeca/allocation/programs.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/geometry/lattice.hpp"

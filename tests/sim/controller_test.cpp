@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "dodeca/allocation/problem.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/module_params.hpp"
 #include "dodeca/sim/controller.hpp"

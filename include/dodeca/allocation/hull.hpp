@@ -17,12 +17,14 @@ struct Hull {
 };
 
 /// Hull of the columns of `points` (d × N, d ≥ 2, full-dimensional). Triangulated facets ("Qt").
-/// @throws std::runtime_error if qhull fails (degenerate input), with qhull's exit code.
+/// @throws InputError for fewer than d + 1 points, d < 2 or a non-finite entry; SolverError if qhull
+/// fails (points not full-dimensional), with qhull's exit code.
 [[nodiscard]] Hull convex_hull(const Eigen::MatrixXd& points);
 
 /// Vertices (d × V) of the bounded polyhedron {x | A x ≤ b} (A is m × d, all b > 0 so that 0 is
 /// interior): the facets of conv{a_i / b_i} are the vertices −n_f / offset_f.
-/// @throws std::runtime_error if it is unbounded or qhull fails.
+/// @throws InputError if b has the wrong size, an entry ≤ 0, or the polyhedron is unbounded;
+/// SolverError if qhull fails.
 [[nodiscard]] Eigen::MatrixXd polytope_vertices(const Eigen::MatrixXd& A, const Eigen::VectorXd& b);
 
 }  // namespace dodeca::allocation

@@ -19,7 +19,7 @@
 
 #include "dodeca/allocation/authority.hpp"
 #include "dodeca/allocation/problem.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::allocation {

@@ -1,7 +1,8 @@
 #pragma once
 /// @file Moore–Penrose allocation and the projector on range(M_tt) (Section III.A–B, Fact III.1).
-/// Compiled into the dynamics library (src/dynamics/pseudo_inverse.cpp): the vehicle summary
-/// reports the minimum-norm hover input, and allocation depends on dynamics, not the reverse.
+/// Part of the dynamics library (src/dynamics/pseudo_inverse.cpp): the vehicle summary reports the
+/// minimum-norm hover input, and allocation depends on dynamics, not the reverse. The functions
+/// keep the namespace `allocation` of the programs of Section III that are built on them.
 
 #include "dodeca/types.hpp"
 
