@@ -56,11 +56,13 @@ dodeca_module(geometry   DEPS)
 dodeca_module(config     DEPS dodeca_geometry)
 dodeca_module(dynamics   DEPS dodeca_config)
 dodeca_module(io         DEPS dodeca_dynamics)
-dodeca_module(render     DEPS dodeca_dynamics)
 dodeca_module(allocation DEPS dodeca_dynamics)
 dodeca_module(structure  DEPS dodeca_config)
 dodeca_module(sim        DEPS dodeca_allocation)
 dodeca_module(optimize   DEPS dodeca_allocation dodeca_structure)
+# render draws what the numerical modules compute (vehicles, Figs. 8-10, deformed frames, flight
+# plots); it is the only module that links cairo.
+dodeca_module(render     DEPS dodeca_allocation dodeca_structure dodeca_sim)
 # Capability entry points shared by the CLI, the Python module and the HTTP server.
 dodeca_module(api        DEPS dodeca_optimize dodeca_sim dodeca_io dodeca_render)
 

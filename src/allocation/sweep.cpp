@@ -8,7 +8,6 @@
 #include "dodeca/allocation/power.hpp"
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
-#include "plots.hpp"
 
 namespace dodeca::allocation {
 
@@ -149,27 +148,6 @@ void write_sweep(const SweepData& d, const std::filesystem::path& dir, const std
                          {"sets", sets}})
              .dump(1);
   }
-  // Pictures.
-  std::vector<detail::Series> fig8;
-  for (int k = 0; k < kNumSubspaces; ++k) {
-    detail::Series sr;
-    sr.name = names[static_cast<std::size_t>(k)];
-    for (const auto& pt : d.points) {
-      sr.x.push_back(pt.s);
-      sr.y.push_back(pt.authority.radius[static_cast<std::size_t>(k)]);
-    }
-    fig8.push_back(sr);
-  }
-  detail::line_plot(dir / "fig8_authority", title + ": authority of C_s (Fig. 8)", "s", "ball radius (N, N m)", fig8, {});
-  detail::Series p9;
-  p9.name = "C_s";
-  for (const auto& pt : d.points) {
-    p9.x.push_back(pt.s);
-    p9.y.push_back(pt.max_avg_power);
-  }
-  detail::line_plot(dir / "fig9_power", title + ": max average module power (Fig. 9)", "s", "E|u|^1.5 (units of P at u=1)",
-                    {p9}, {{"Program III.4", d.power_optimal_power, 1}, {"pinv", d.pinv_power, 2}});
-  detail::polytope_grid(dir / "fig10_reachable", title + ": reachable thrusts (N) and torques (N m) (Fig. 10)", d.sets);
 }
 
 }  // namespace dodeca::allocation

@@ -2,6 +2,7 @@
 
 #include "dodeca/allocation/sweep.hpp"
 #include "dodeca/api/json.hpp"
+#include "dodeca/render/sweep_plots.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::api {
@@ -57,7 +58,9 @@ AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
     so.program = ao.program;
     so.sigma = out.summary.sigma;
     if (const std::string why = so.validate(); !why.empty()) throw InputError("--sweep-points: " + why);
-    allocation::write_sweep(allocation::allocation_sweep(p, so), q.sweep_dir, c.name());
+    const allocation::SweepData sweep = allocation::allocation_sweep(p, so);
+    allocation::write_sweep(sweep, q.sweep_dir, c.name());
+    render::write_sweep_pictures(sweep, q.sweep_dir, c.name());
     out.sweep_files = {"fig8_authority.csv", "fig8_authority.svg", "fig8_authority.png",
                        "fig9_power.csv",     "fig9_power.svg",     "fig9_power.png",
                        "fig10_sets.json",    "fig10_reachable.svg", "fig10_reachable.png"};

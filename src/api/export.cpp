@@ -2,7 +2,7 @@
 
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/problem.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/io/exports.hpp"
 #include "dodeca/status.hpp"

@@ -6,7 +6,7 @@
 #include "dodeca/api/json.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/status.hpp"
-#include "dodeca/structure/frame_render.hpp"
+#include "dodeca/render/frame_render.hpp"
 #include "dodeca/structure/load_cases.hpp"
 
 namespace dodeca::api {
@@ -164,9 +164,9 @@ void write_structure_files(const StructureReport& r, const std::string& picture,
                            const std::string& frame3dd) {
   const FrameAnalysis& fa = *r.analysis;
   if (!picture.empty()) {
-    FrameRenderOptions ro;
+    render::FrameRenderOptions ro;
     ro.title = r.name + ": " + r.request.load_case + " load case (red compression, blue tension)";
-    render_frame(picture, fa.frame(), r.load_case.fields, ro);
+    render::render_frame(picture, fa.frame(), r.load_case.fields, ro);
   }
   if (!vtu.empty()) write_vtu(vtu, fa.frame(), r.load_case.fields);
   if (!frame3dd.empty())

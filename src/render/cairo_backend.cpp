@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 #include "dodeca/status.hpp"
 
@@ -121,9 +122,16 @@ class CairoCanvas final : public Canvas {
     if (st.anchor == TextAnchor::kCenter) x -= te.x_advance / 2.0;
     if (st.anchor == TextAnchor::kRight) x -= te.x_advance;
     const double y = at.y() + (fe.ascent - fe.descent) / 2.0;
+    cairo_save(cr_);
+    if (st.angle_deg != 0.0) {  // rotate about the anchor (y down: counter-clockwise is negative)
+      cairo_translate(cr_, at.x(), at.y());
+      cairo_rotate(cr_, -st.angle_deg * std::numbers::pi / 180.0);
+      cairo_translate(cr_, -at.x(), -at.y());
+    }
     cairo_new_path(cr_);
     cairo_move_to(cr_, x, y);
     cairo_text_path(cr_, s.c_str());
+    cairo_restore(cr_);  // the path keeps its rotated user-space coordinates
     if (st.halo) {
       set_stroke(cr_, Stroke{*st.halo, kHaloRelativeWidth * st.size_px, 0.0});
       cairo_stroke_preserve(cr_);

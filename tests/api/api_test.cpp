@@ -8,7 +8,7 @@
 #include <cmath>
 #include <thread>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/api/allocate.hpp"
 #include "dodeca/api/config_source.hpp"
 #include "dodeca/api/export.hpp"

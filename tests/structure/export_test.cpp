@@ -1,4 +1,4 @@
-// VTU and Frame3DD exports re-read independently; deformed-shape pictures; load cases.
+// VTU and Frame3DD exports re-read independently; load cases.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -11,7 +11,6 @@
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/structure/frame_export.hpp"
-#include "dodeca/structure/frame_render.hpp"
 #include "dodeca/structure/load_cases.hpp"
 
 namespace dodeca::structure {
@@ -114,27 +113,6 @@ TEST(Frame3dd, ReReadValuesAndCounts) {
   double fsum = 0.0;
   for (int i = 0; i < loaded; ++i) fsum += tok[k + 7 * i + 1] + tok[k + 7 * i + 2] + tok[k + 7 * i + 3];
   EXPECT_NEAR(fsum, load.reshaped(6, 72).topRows(3).sum(), 1e-9);
-}
-
-TEST(Render, WritesPngAndSvg) {
-  const Worst w = quadrotor_worst();
-  for (const char* ext : {".png", ".svg"}) {
-    const fs::path path = fs::temp_directory_path() / (std::string("dodeca_structure_fig13") + ext);
-    fs::remove(path);
-    render_frame(path.string(), w.fa->frame(), w.fields, FrameRenderOptions{});
-    ASSERT_TRUE(fs::exists(path));
-    EXPECT_GT(fs::file_size(path), 1000u);
-  }
-  std::ifstream png(fs::temp_directory_path() / "dodeca_structure_fig13.png", std::ios::binary);
-  char sig[4] = {};
-  png.read(sig, 4);
-  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
-  try {
-    render_frame("/tmp/x.bmp", w.fa->frame(), w.fields);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "render: file '/tmp/x.bmp': extension must be .png or .svg, got '.bmp'");
-  }
 }
 
 TEST(LoadCases, HoverIsBalancedWithoutRelief) {

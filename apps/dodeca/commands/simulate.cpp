@@ -8,7 +8,8 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/api/simulate.hpp"
-#include "dodeca/sim/plots.hpp"
+#include "dodeca/render/flight_plots.hpp"
+#include "dodeca/sim/flight_csv.hpp"
 #include "dodeca/sim/simulator.hpp"
 #include "dodeca/status.hpp"
 
@@ -63,9 +64,9 @@ void run(const SimulateCli& o, ExitCode* code) {
   const sim::SimOptions& so = rep.options;
   if (!o.csv.empty()) sim::write_flight_csv(r, o.csv);
   if (!o.plot.empty()) {
-    sim::PlotOptions po;
+    dodeca::render::FlightPlotOptions po;
     po.title = c.name() + ": " + sim::to_string(r.scenario);
-    sim::write_flight_plot(r, o.plot, po);
+    dodeca::render::write_flight_plot(r, o.plot, po);
   }
   const auto& m = r.metrics;
   const auto& g = r.gains;

@@ -6,6 +6,7 @@
 #include "command_registry.hpp"
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/sweep.hpp"
+#include "dodeca/render/sweep_plots.hpp"
 #include "dodeca/allocation/zonotope.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
@@ -72,6 +73,7 @@ void write_section(const ReportContext& ctx, std::ostream& html) {
   const allocation::PreparedProblem p = allocation::prepare(allocation::make_problem(builtin("omni-12")));
   const allocation::SweepData d = allocation::allocation_sweep(p, so);
   allocation::write_sweep(d, dir, "omni-12");
+  dodeca::render::write_sweep_pictures(d, dir, "omni-12");
   html << "<h3>omni-12: Figs. 8-10</h3>\n"
        << "<p><img src=\"allocation_omni-12/fig8_authority.svg\" alt=\"Fig. 8\"></p>\n"
        << "<p><img src=\"allocation_omni-12/fig9_power.svg\" alt=\"Fig. 9\"></p>\n"

@@ -11,7 +11,8 @@
 #include "command_registry.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
-#include "dodeca/sim/plots.hpp"
+#include "dodeca/render/flight_plots.hpp"
+#include "dodeca/sim/flight_csv.hpp"
 #include "dodeca/sim/simulator.hpp"
 
 namespace dodeca::cli {
@@ -118,17 +119,17 @@ void write_flight(const ReportContext& ctx, std::ostream& html) {
     o.noise.enabled = true;
     o.wake.enabled = true;
     const sim::SimResult hover = sim::simulate(plant, o);
-    sim::PlotOptions po;
+    dodeca::render::FlightPlotOptions po;
     po.title = std::string(name) + ": hover with sensor noise";
     const std::string hover_png = std::string("flight_hover_") + name + ".png";
-    sim::write_flight_plot(hover, (ctx.out_dir / hover_png).string(), po);
+    dodeca::render::write_flight_plot(hover, (ctx.out_dir / hover_png).string(), po);
     sim::SimOptions y;
     y.scenario = sim::Scenario::kYawStep;
     y.duration_s = yaw_s;
     const sim::SimResult yaw = sim::simulate(plant, y);
     po.title = std::string(name) + ": 30 deg yaw step at t = 1 s";
     const std::string yaw_png = std::string("flight_yaw_") + name + ".png";
-    sim::write_flight_plot(yaw, (ctx.out_dir / yaw_png).string(), po);
+    dodeca::render::write_flight_plot(yaw, (ctx.out_dir / yaw_png).string(), po);
     html << "<tr><td>" << name << "</td><td>" << num(yaw.gains.torque_authority(2), 3) << "</td><td>"
          << num(yaw.gains.rate_bandwidth(2), 2) << "</td><td>"
          << (yaw.metrics.rise_time_s >= 0 ? num(yaw.metrics.rise_time_s, 2) : "&ndash;") << "</td><td>"

@@ -10,7 +10,7 @@
 #include "command_registry.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/config/builtins.hpp"
-#include "dodeca/structure/frame_render.hpp"
+#include "dodeca/render/frame_render.hpp"
 #include "dodeca/structure/load_cases.hpp"
 #include "dodeca/structure/modal.hpp"
 
@@ -72,13 +72,13 @@ void write_structure(const ReportContext& ctx, std::ostream& html) {
   // Figures 12 and 13 for the quadrotor.
   auto fa = make_frame_analysis(quad);
   const StructureResult r = analyze(*fa);
-  FrameRenderOptions ro;
+  dodeca::render::FrameRenderOptions ro;
   ro.width_px = kFigureWidthPx;
   ro.height_px = kFigureHeightPx;
   ro.title = "fig. 12: quadrotor under the sigma1 worst-case unit forces";
-  render_frame((ctx.out_dir / "structure_fig12_quadrotor.png").string(), fa->frame(), api::fields_for_forces(*fa, r.sigma1_forces), ro);
+  dodeca::render::render_frame((ctx.out_dir / "structure_fig12_quadrotor.png").string(), fa->frame(), api::fields_for_forces(*fa, r.sigma1_forces), ro);
   ro.title = "fig. 13: quadrotor under the sigma2 worst-case unit forces";
-  render_frame((ctx.out_dir / "structure_fig13_quadrotor.png").string(), fa->frame(), api::fields_for_forces(*fa, r.sigma2_forces), ro);
+  dodeca::render::render_frame((ctx.out_dir / "structure_fig13_quadrotor.png").string(), fa->frame(), api::fields_for_forces(*fa, r.sigma2_forces), ro);
   html << "<figure><img src=\"structure_fig12_quadrotor.png\" alt=\"fig. 12\"><figcaption>Fig. 12: deformed quadrotor "
           "under the unit force vector maximising the translational displacement (eq. 28), unloaded frame in grey, "
           "forces as green arrows; displacements exaggerated.</figcaption></figure>\n"

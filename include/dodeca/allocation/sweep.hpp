@@ -59,8 +59,8 @@ struct SweepData {
 /// Computes the data of Figs. 8–10. @throws InputError for invalid options.
 [[nodiscard]] SweepData allocation_sweep(const PreparedProblem& p, const SweepOptions& options = {});
 
-/// Writes fig8_authority.csv, fig9_power.csv, fig10_sets.json, sweep.json and the pictures
-/// fig8_authority.{svg,png}, fig9_power.{svg,png}, fig10_reachable.{svg,png} into `dir` (created).
+/// Writes fig8_authority.csv, fig9_power.csv, fig10_sets.json and sweep.json into `dir` (created);
+/// render::write_sweep_pictures (render/sweep_plots.hpp) draws the figures from the same data.
 /// @throws InputError if the folder cannot be written.
 void write_sweep(const SweepData& data, const std::filesystem::path& dir, const std::string& title);
 

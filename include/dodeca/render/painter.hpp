@@ -44,6 +44,7 @@ struct TextStyle {
   TextAnchor anchor = TextAnchor::kCenter;
   bool bold = false;
   std::optional<Rgba> halo;  ///< an outline behind the glyphs, for legibility over drawings
+  double angle_deg = 0.0;    ///< rotation about the anchor, counter-clockwise (90: a vertical axis label)
 };
 
 /// Hatching of the intersection of two closed regions (a rotor-disc overlap, fig. 17).

@@ -1,12 +1,13 @@
 #pragma once
-/// @file (internal) Cairo pictures of Figs. 8–10: log-x line plots and 3-D polytope projections.
+/// @file Pictures of Figs. 8–10 with cairo from the allocation sweep: log-x line plots and 3-D
+/// polytope projections.
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "dodeca/allocation/sweep.hpp"
 
-namespace dodeca::allocation::detail {
+namespace dodeca::render {
 
 struct Series {
   std::string name;
@@ -25,6 +26,11 @@ void line_plot(const std::filesystem::path& base, const std::string& title, cons
 /// Grid of reachable-set projections: one row per set, thrust (left) and torque (right), identical
 /// scales per column; writes `<base>.svg` and `<base>.png`.
 void polytope_grid(const std::filesystem::path& base, const std::string& title,
-                   const std::vector<ReachableProjection>& sets);
+                   const std::vector<allocation::ReachableProjection>& sets);
 
-}  // namespace dodeca::allocation::detail
+/// The pictures of a sweep in `dir`: fig8_authority.{svg,png} (authority of C_s per subspace),
+/// fig9_power.{svg,png} (power against Program III.4 and the pseudo-inverse) and
+/// fig10_reachable.{svg,png}. @throws InputError if a file cannot be written.
+void write_sweep_pictures(const allocation::SweepData& d, const std::filesystem::path& dir, const std::string& title);
+
+}  // namespace dodeca::render

@@ -1,5 +1,6 @@
 #pragma once
-/// @file Pictures of deformed frames (figs. 12 and 13) with cairo: members coloured red in
+/// @file Pictures of deformed frames (figs. 12 and 13) with cairo, from the structure library's
+/// frame and fields: members coloured red in
 /// compression and blue in tension, colour intensity proportional to |axial load|, the unloaded
 /// frame in light grey, applied forces as arrows. PNG or SVG by file extension.
 
@@ -7,7 +8,7 @@
 
 #include "dodeca/structure/frame_export.hpp"
 
-namespace dodeca::structure {
+namespace dodeca::render {
 
 /// View and styling of `render_frame`.
 struct FrameRenderOptions {
@@ -30,7 +31,7 @@ struct FrameRenderOptions {
 /// Draws the frame with `fields` (displacement, axial_load, force may each be empty) to `path`
 /// (".png" or ".svg"). @throws InputError for an unknown extension, invalid options or a file that
 /// cannot be written.
-void render_frame(const std::string& path, const Frame& frame, const FrameFields& fields,
+void render_frame(const std::string& path, const structure::Frame& frame, const structure::FrameFields& fields,
                   const FrameRenderOptions& options = {});
 
-}  // namespace dodeca::structure
+}  // namespace dodeca::render
