@@ -210,15 +210,11 @@ std::string view_description(const RenderOptions& o) {
          fmt_fixed(kIsoElevationDeg, 0) + "\xC2\xB0)";
 }
 
-/// Title, axis triad, legend and scale bar, in pixels.
-void draw_decorations(Canvas& cv, const Configuration& c, const RenderOptions& o, const VehicleLayout& L,
-                      const std::vector<RotorOverlap>& overlaps) {
+/// Title (name, modules, layers) and subtitle (view, rotor overlaps), top-left.
+void draw_title(Canvas& cv, const Configuration& c, const RenderOptions& o, const std::vector<RotorOverlap>& overlaps) {
   const Palette& pal = o.palette;
   const double s = size_scale(o);
   const double margin = kMarginPx * s;
-  const double W = L.width_px;
-  const double H = L.height_px;
-  // Title: name, modules, layers; subtitle: view.
   const std::string title = o.title.empty() ? c.name() : o.title;
   const std::string counts = std::to_string(c.size()) + (c.size() == 1 ? " module" : " modules") + ", " +
                              std::to_string(c.num_layers()) + (c.num_layers() == 1 ? " layer" : " layers");
@@ -236,71 +232,67 @@ void draw_decorations(Canvas& cv, const Configuration& c, const RenderOptions& o
                                   (overlaps.size() == 1 ? "" : "s");
   }
   cv.text({margin, ty + 24.0 * s}, sub, ts_sub);
+}
 
-  // Axis triad in the top-right corner, drawn far-to-near.
-  {
-    const Vector2 o_px(W - margin - 40.0 * s, margin + 30.0 * s);
-    const double len = 30.0 * s;
-    const std::array<const char*, 3> names{"x", "y", "z"};
-    std::array<int, 3> order{0, 1, 2};
-    std::sort(order.begin(), order.end(), [&](int a, int b) {
-      return L.camera.depth(Vector3::Unit(a)) < L.camera.depth(Vector3::Unit(b));
-    });
-    const TextStyle ts_axis{11.0 * s, pal.muted_text, TextAnchor::kCenter, true, std::nullopt};
-    for (int k : order) {
-      const Vector2 d = L.camera.project(Vector3::Unit(k));
-      const Vector2 dir(d.x(), -d.y());
-      const Stroke st{pal.muted_text, 1.4 * s};
-      if (dir.norm() < kEndOnFraction) {
-        const bool toward = L.camera.depth(Vector3::Unit(k)) > 0.0;
-        cv.polygon(circle(o_px, 4.5 * s, 24), pal.background, st);
-        if (toward) {
-          cv.polygon(circle(o_px, 1.6 * s, 12), pal.muted_text, std::nullopt);
-        } else {
-          const double k = 3.2 * s;
-          cv.line(o_px + Vector2(-k, -k), o_px + Vector2(k, k), st);
-          cv.line(o_px + Vector2(-k, k), o_px + Vector2(k, -k), st);
-        }
-        cv.text(o_px + Vector2(-11.0 * s, -9.0 * s), names[static_cast<std::size_t>(k)], ts_axis);
-        continue;
+/// Axis triad in the top-right corner, drawn far-to-near.
+void draw_axis_triad(Canvas& cv, const RenderOptions& o, const VehicleLayout& L) {
+  const Palette& pal = o.palette;
+  const double s = size_scale(o);
+  const double margin = kMarginPx * s;
+  const Vector2 o_px(L.width_px - margin - 40.0 * s, margin + 30.0 * s);
+  const double len = 30.0 * s;
+  const std::array<const char*, 3> names{"x", "y", "z"};
+  std::array<int, 3> order{0, 1, 2};
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return L.camera.depth(Vector3::Unit(a)) < L.camera.depth(Vector3::Unit(b));
+  });
+  const TextStyle ts_axis{11.0 * s, pal.muted_text, TextAnchor::kCenter, true, std::nullopt};
+  for (int k : order) {
+    const Vector2 d = L.camera.project(Vector3::Unit(k));
+    const Vector2 dir(d.x(), -d.y());
+    const Stroke st{pal.muted_text, 1.4 * s};
+    if (dir.norm() < kEndOnFraction) {
+      const bool toward = L.camera.depth(Vector3::Unit(k)) > 0.0;
+      cv.polygon(circle(o_px, 4.5 * s, 24), pal.background, st);
+      if (toward) {
+        cv.polygon(circle(o_px, 1.6 * s, 12), pal.muted_text, std::nullopt);
+      } else {
+        const double k = 3.2 * s;
+        cv.line(o_px + Vector2(-k, -k), o_px + Vector2(k, k), st);
+        cv.line(o_px + Vector2(-k, k), o_px + Vector2(k, -k), st);
       }
-      const Vector2 tip = o_px + len * dir;
-      cv.line(o_px, tip, st);
-      cv.text(o_px + (len + 8.0 * s) * dir.normalized() * std::max(dir.norm(), 0.6), names[static_cast<std::size_t>(k)],
-              ts_axis);
+      cv.text(o_px + Vector2(-11.0 * s, -9.0 * s), names[static_cast<std::size_t>(k)], ts_axis);
+      continue;
     }
+    const Vector2 tip = o_px + len * dir;
+    cv.line(o_px, tip, st);
+    cv.text(o_px + (len + 8.0 * s) * dir.normalized() * std::max(dir.norm(), 0.6), names[static_cast<std::size_t>(k)],
+            ts_axis);
   }
+}
 
-  // Legend, bottom-left.
-  const double ly = H - margin - 14.0 * s;
+/// Legend, bottom-left: rotor discs, thrust arrow, frame, rotor overlap (top view).
+void draw_vehicle_legend(Canvas& cv, const RenderOptions& o, double ly) {
+  const Palette& pal = o.palette;
+  const double s = size_scale(o);
   const TextStyle ts_leg{12.0 * s, pal.text, TextAnchor::kLeft, false, std::nullopt};
-  double x = margin;
-  auto swatch_disc = [&](const Rgba& col, const std::string& label) {
-    cv.polygon(circle({x + 8.0 * s, ly}, 8.0 * s, 32), col.with_alpha(pal.disc_alpha), Stroke{col, 1.5 * s});
-    x += 22.0 * s;
-    cv.text({x, ly}, label, ts_leg);
-    x += cv.text_width(label, ts_leg) + 18.0 * s;
+  double x = kMarginPx * s;
+  auto label = [&](double swatch_px, const std::string& text) {
+    x += swatch_px;
+    cv.text({x, ly}, text, ts_leg);
+    x += cv.text_width(text, ts_leg) + 18.0 * s;
   };
-  swatch_disc(pal.cw, "CW rotor");
-  swatch_disc(pal.ccw, "CCW rotor");
-  {
-    const Stroke st{pal.thrust, 2.2 * s};
-    const Vector2 a(x, ly), b(x + 24.0 * s, ly);
-    cv.line(a, b - Vector2(7.0 * s, 0.0), st);
-    cv.polygon({b, b + Vector2(-8.0 * s, 3.5 * s), b + Vector2(-8.0 * s, -3.5 * s)}, pal.thrust, std::nullopt);
-    x += 30.0 * s;
-    cv.text({x, ly}, "thrust \xCE\xB7", ts_leg);
-    x += cv.text_width("thrust \xCE\xB7", ts_leg) + 18.0 * s;
+  for (const auto& [col, name] : {std::pair{pal.cw, "CW rotor"}, std::pair{pal.ccw, "CCW rotor"}}) {
+    cv.polygon(circle({x + 8.0 * s, ly}, 8.0 * s, 32), col.with_alpha(pal.disc_alpha), Stroke{col, 1.5 * s});
+    label(22.0 * s, name);
   }
-  {
-    const Stroke st{pal.frame, 1.7 * s};
-    const Stroke stb{pal.frame_back, 1.0 * s};
-    cv.line({x, ly - 4.0 * s}, {x + 18.0 * s, ly - 4.0 * s}, st);
-    cv.line({x, ly + 4.0 * s}, {x + 18.0 * s, ly + 4.0 * s}, stb);
-    x += 24.0 * s;
-    cv.text({x, ly}, "frame (near / far)", ts_leg);
-    x += cv.text_width("frame (near / far)", ts_leg) + 18.0 * s;
-  }
+  const Vector2 a(x, ly), b(x + 24.0 * s, ly);
+  cv.line(a, b - Vector2(7.0 * s, 0.0), Stroke{pal.thrust, 2.2 * s});
+  cv.polygon({b, b + Vector2(-8.0 * s, 3.5 * s), b + Vector2(-8.0 * s, -3.5 * s)}, pal.thrust, std::nullopt);
+  label(30.0 * s, "thrust \xCE\xB7");
+  cv.line({x, ly - 4.0 * s}, {x + 18.0 * s, ly - 4.0 * s}, Stroke{pal.frame, 1.7 * s});
+  cv.line({x, ly + 4.0 * s}, {x + 18.0 * s, ly + 4.0 * s}, Stroke{pal.frame_back, 1.0 * s});
+  label(24.0 * s, "frame (near / far)");
   if (o.view == View::kTop) {
     const std::vector<Vector2> sq{{x, ly - 8.0 * s}, {x + 16.0 * s, ly - 8.0 * s}, {x + 16.0 * s, ly + 8.0 * s},
                                   {x, ly + 8.0 * s}};
@@ -310,12 +302,16 @@ void draw_decorations(Canvas& cv, const Configuration& c, const RenderOptions& o
     x += 22.0 * s;
     cv.text({x, ly}, "rotor overlap", ts_leg);
   }
+}
 
-  // Scale bar in metres, bottom-right.
+/// Scale bar in metres, bottom-right.
+void draw_scale_bar(Canvas& cv, const Configuration& c, const RenderOptions& o, const VehicleLayout& L, double ly) {
+  const Palette& pal = o.palette;
+  const double s = size_scale(o);
   const double metres_per_px = c.params().inradius_m / L.viewport.scale_px;
   const double len_m = nice_length_m(metres_per_px, 150.0 * s);
   const double len_px = len_m / metres_per_px;
-  const double x1 = W - margin;
+  const double x1 = L.width_px - kMarginPx * s;
   const double x0 = x1 - len_px;
   const Stroke bar{pal.text, 2.0 * s};
   cv.line({x0, ly + 4.0 * s}, {x1, ly + 4.0 * s}, bar);
@@ -323,6 +319,17 @@ void draw_decorations(Canvas& cv, const Configuration& c, const RenderOptions& o
   cv.line({x1, ly - 1.0 * s}, {x1, ly + 9.0 * s}, bar);
   const TextStyle ts_bar{12.0 * s, pal.text, TextAnchor::kCenter, false, std::nullopt};
   cv.text({0.5 * (x0 + x1), ly - 9.0 * s}, metres_text(len_m), ts_bar);
+}
+
+/// Title, axis triad, legend and scale bar, in pixels.
+void draw_decorations(Canvas& cv, const Configuration& c, const RenderOptions& o, const VehicleLayout& L,
+                      const std::vector<RotorOverlap>& overlaps) {
+  const double s = size_scale(o);
+  const double ly = L.height_px - kMarginPx * s - 14.0 * s;
+  draw_title(cv, c, o, overlaps);
+  draw_axis_triad(cv, o, L);
+  draw_vehicle_legend(cv, o, ly);
+  draw_scale_bar(cv, c, o, L, ly);
 }
 
 }  // namespace
