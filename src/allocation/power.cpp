@@ -129,12 +129,7 @@ ProgramResult power_optimal(const PreparedProblem& p, const Matrix6& Sigma, cons
   }
   detail::project_onto_equalities(P, sol.D);
   res.C = (sol.D / sigma) * p.K.transpose();
-  res.status = sol.status;
-  res.solver_status = sol.solver_status;
-  res.message = sol.message;
-  res.seconds = sol.seconds;
-  res.iterations = sol.iterations;
-  res.gap = sol.dual_infeasibility;
+  detail::copy_outcome(sol, res);
   res.proper = check_proper(p.M_tt, res.C);
   res.radius = ellipse_radius(p, res.C, Matrix6::Identity());
   res.s = max_avg_power(p, res.C, Sigma);

@@ -83,12 +83,7 @@ ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, con
   detail::project_onto_equalities(P, sol.D);
   const Eigen::MatrixXd D = sol.D / sigma;
   res.C = D * p.K.transpose();
-  res.status = sol.status;
-  res.solver_status = sol.solver_status;
-  res.message = sol.message;
-  res.seconds = sol.seconds;
-  res.iterations = sol.iterations;
-  res.gap = sol.dual_infeasibility;
+  detail::copy_outcome(sol, res);
   res.proper = check_proper(p.M_tt, res.C);
   res.radius = ellipse_radius(p, res.C, Q);
   res.s = (n == r) ? 1.0 / res.radius : sol.tau / sigma;

@@ -39,6 +39,18 @@ struct RowSolution {
   double dual_infeasibility = 0.0;
 };
 
+/// Copies a solver's outcome (status, its own status text, message, time, iterations and the
+/// relative duality gap) into a program result.
+template <class Result>
+void copy_outcome(const RowSolution& sol, Result& res) {
+  res.status = sol.status;
+  res.solver_status = sol.solver_status;
+  res.message = sol.message;
+  res.seconds = sol.seconds;
+  res.iterations = sol.iterations;
+  res.gap = sol.dual_infeasibility;
+}
+
 /// Solves a RowProgram with Ipopt (exact derivatives). Never prints.
 RowSolution solve_ipopt(const RowProgram& prog, const ProgramOptions& options);
 

@@ -6,33 +6,15 @@
 #include <memory>
 #include <string>
 
-#include "dodeca/config/builtins.hpp"
 #include "dodeca/render/frame_render.hpp"
-#include "dodeca/structure/indicators.hpp"
+#include "../structure/worst_case_fields.hpp"
 
 namespace dodeca::render {
 namespace {
 
 namespace fs = std::filesystem;
-using namespace dodeca::structure;
-
-struct Worst {
-  std::unique_ptr<FrameAnalysis> fa;
-  FrameFields fields;
-};
-
-/// The quadrotor's frame under its worst-case member load (sigma2 forces).
-Worst quadrotor_worst() {
-  Worst w;
-  w.fa = make_frame_analysis(builtin("quadrotor"));
-  const StructureResult r = analyze(*w.fa);
-  const int nj = w.fa->num_joints();
-  const MatrixX v = w.fa->displacements(w.fa->forces_to_load(r.sigma2_forces));
-  w.fields.displacement = Eigen::Map<const MatrixX>(w.fa->translations(v).eval().data(), 3, nj);
-  w.fields.axial_load = w.fa->axial_loads(v).col(0);
-  w.fields.force = Eigen::Map<const MatrixX>(r.sigma2_forces.data(), 3, nj);
-  return w;
-}
+using structure::quadrotor_worst;
+using structure::Worst;
 
 TEST(FrameRender, WritesPngAndSvg) {
   const Worst w = quadrotor_worst();

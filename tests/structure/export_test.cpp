@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "run_command.hpp"
+#include "worst_case_fields.hpp"
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/structure/frame_export.hpp"
@@ -19,23 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 
 using testing::run;
-
-struct Worst {
-  std::unique_ptr<FrameAnalysis> fa;
-  FrameFields fields;
-};
-
-Worst quadrotor_worst() {
-  Worst w;
-  w.fa = make_frame_analysis(builtin("quadrotor"));
-  const StructureResult r = analyze(*w.fa);
-  const int nj = w.fa->num_joints();
-  const MatrixX v = w.fa->displacements(w.fa->forces_to_load(r.sigma2_forces));
-  w.fields.displacement = Eigen::Map<const MatrixX>(w.fa->translations(v).eval().data(), 3, nj);
-  w.fields.axial_load = w.fa->axial_loads(v).col(0);
-  w.fields.force = Eigen::Map<const MatrixX>(r.sigma2_forces.data(), 3, nj);
-  return w;
-}
 
 TEST(Vtu, ReReadByAnIndependentXmlReader) {
   const Worst w = quadrotor_worst();
