@@ -16,6 +16,9 @@ constexpr double kTickSlack = 1e-9;
 /// Tick marks outside the frame (pixels) and the gap to their labels.
 constexpr double kTickLength = 5.0;
 constexpr double kTickLabelGap = 8.0;
+/// Consecutive segments of a dashed polyline turning by less than this (sine of the angle) are
+/// drawn as one.
+constexpr double kCollinearSine = 1e-9;
 /// Grid and frame pens.
 const Stroke kGridStroke{Rgba{0.88, 0.88, 0.88}, 0.5, 0.0};
 const Stroke kFrameStroke{Rgba{0.0, 0.0, 0.0}, 1.0, 0.0};
@@ -36,8 +39,19 @@ void Figure::line(double x0, double y0, double x1, double y1, const Stroke& stro
 }
 
 void Figure::polyline(const std::vector<Vector2>& points, const Stroke& stroke, double depth) {
-  for (std::size_t i = 1; i < points.size(); ++i)
-    painter_.line(depth, at(points[i - 1].x(), points[i - 1].y()), at(points[i].x(), points[i].y()), stroke);
+  // A dashed line is drawn segment by segment and each segment restarts its dash pattern: points
+  // on a straight run are dropped so that the dashes run on across them.
+  std::vector<Vector2> pts;
+  for (const Vector2& p : points) {
+    if (stroke.dash_px > 0.0 && pts.size() >= 2) {
+      const Vector2 a = pts.back() - pts[pts.size() - 2], b = p - pts.back();
+      const double cross = a.x() * b.y() - a.y() * b.x();
+      if (a.dot(b) > 0.0 && std::abs(cross) <= kCollinearSine * a.norm() * b.norm()) pts.pop_back();
+    }
+    pts.push_back(p);
+  }
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    painter_.line(depth, at(pts[i - 1].x(), pts[i - 1].y()), at(pts[i].x(), pts[i].y()), stroke);
 }
 
 void Figure::polygon(const std::vector<Vector2>& points, std::optional<Rgba> fill, std::optional<Stroke> stroke,

@@ -45,8 +45,8 @@ TEST(Plot, AxesSeriesAndLegendRecordTheirPrimitives) {
   Figure fig(400, 300);
   const PlotArea a{50, 20, 300, 200, {0.0, 10.0}, {0.0, 1.0}};
   AxesStyle st;
-  st.xlabel = "t";
-  st.ylabel = "u";
+  st.xlabel = "time (s)";
+  st.ylabel = "input";
   st.x_ticks = 5;
   draw_axes(fig, a, st);
   // Ticks 0, 2, ..., 10 (6) and 0, 0.2, ..., 1 (6): a label each, plus the two axis labels.
@@ -58,6 +58,12 @@ TEST(Plot, AxesSeriesAndLegendRecordTheirPrimitives) {
   EXPECT_EQ(count<LinePrim>(fig) - before, 3);
   const auto& last = std::get<LinePrim>(*fig.painter().sorted().back());
   EXPECT_NEAR(last.b.y(), fig.at(0, a.py(1.0)).y(), 1e-12);
+  // A dashed series on a straight run is one segment (its dashes run on), a solid one is not merged.
+  const int lines = count<LinePrim>(fig);
+  draw_series(fig, a, {0, 1, 2, 3}, {0.5, 0.5, 0.5, 0.6}, Stroke{palette(0), 1.0, 4.0});
+  EXPECT_EQ(count<LinePrim>(fig) - lines, 2);
+  draw_series(fig, a, {0, 1, 2, 3}, {0.5, 0.5, 0.5, 0.6}, Stroke{palette(0), 1.0, 0.0});
+  EXPECT_EQ(count<LinePrim>(fig) - lines, 2 + 3);
   draw_legend(fig, 360, 30, {{"a", Stroke{palette(1), 2.0, 0.0}}, {"b", Stroke{palette(2), 2.0, 4.0}}});
   EXPECT_EQ(count<TextPrim>(fig), 6 + 6 + 2 + 2);
   // The y label is vertical.
