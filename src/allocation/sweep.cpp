@@ -95,7 +95,7 @@ SweepData allocation_sweep(const PreparedProblem& p, const SweepOptions& o) {
   return d;
 }
 
-void write_sweep(const SweepData& d, const std::filesystem::path& dir, const std::string& title) {
+void write_sweep(const SweepData& d, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--sweep: cannot create folder '" + dir.string() + "': " + ec.message());

@@ -59,7 +59,7 @@ AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
     so.sigma = out.summary.sigma;
     if (const std::string why = so.validate(); !why.empty()) throw InputError("--sweep-points: " + why);
     const allocation::SweepData sweep = allocation::allocation_sweep(p, so);
-    allocation::write_sweep(sweep, q.sweep_dir, c.name());
+    allocation::write_sweep(sweep, q.sweep_dir);
     render::write_sweep_pictures(sweep, q.sweep_dir, c.name());
     out.sweep_files = {"fig8_authority.csv", "fig8_authority.svg", "fig8_authority.png",
                        "fig9_power.csv",     "fig9_power.svg",     "fig9_power.png",

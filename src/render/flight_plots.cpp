@@ -72,7 +72,10 @@ void draw(Figure& fig, const SimResult& r, const FlightPlotOptions& opt) {
   for (int i = 0; i < n; ++i) {
     const Stroke st{palette(i), 1.2, 0.0};
     draw_series(fig, pu, t, column(s, [i](const SimSample& sm) { return sm.u(i); }), st);
-    if (i < kMaxLegendRotors) rotors.push_back({"u" + std::to_string(i), Stroke{st.color, 3.0, 0.0}});
+    if (i >= kMaxLegendRotors) continue;
+    std::string name(1, 'u');  // (not "u" + ...: g++ 12 reports a false -Wrestrict there)
+    name += std::to_string(i);
+    rotors.push_back({name, Stroke{st.color, 3.0, 0.0}});
   }
   AxesStyle bottom;
   bottom.ylabel = "Attitude (deg)";

@@ -72,7 +72,7 @@ void write_section(const ReportContext& ctx, std::ostream& html) {
   so.points = ctx.quick ? 5 : 41;
   const allocation::PreparedProblem p = allocation::prepare(allocation::make_problem(builtin("omni-12")));
   const allocation::SweepData d = allocation::allocation_sweep(p, so);
-  allocation::write_sweep(d, dir, "omni-12");
+  allocation::write_sweep(d, dir);
   dodeca::render::write_sweep_pictures(d, dir, "omni-12");
   html << "<h3>omni-12: Figs. 8-10</h3>\n"
        << "<p><img src=\"allocation_omni-12/fig8_authority.svg\" alt=\"Fig. 8\"></p>\n"

@@ -62,6 +62,6 @@ struct SweepData {
 /// Writes fig8_authority.csv, fig9_power.csv, fig10_sets.json and sweep.json into `dir` (created);
 /// render::write_sweep_pictures (render/sweep_plots.hpp) draws the figures from the same data.
 /// @throws InputError if the folder cannot be written.
-void write_sweep(const SweepData& data, const std::filesystem::path& dir, const std::string& title);
+void write_sweep(const SweepData& data, const std::filesystem::path& dir);
 
 }  // namespace dodeca::allocation
