@@ -27,7 +27,7 @@
 
 #include "../tests/allocation/wls_reference.hpp"
 #include "dodeca/allocation/programs.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/realtime.hpp"
 #include "dodeca/allocation/zonotope.hpp"
 #include "dodeca/geometry/lattice.hpp"

@@ -6,9 +6,8 @@
 #include <sstream>
 
 #include "dodeca/allocation/power.hpp"
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
-#include "plots.hpp"
 
 namespace dodeca::allocation {
 
@@ -29,11 +28,12 @@ ReachableProjection project(const std::string& label, const Eigen::MatrixXd& dev
   rp.label = label;
   rp.thrust_points = dev6.topRows(3);
   rp.torque_points = dev6.bottomRows(3);
+  if (dev6.cols() <= 3) return rp;  // too few points for a solid: nothing to draw
   try {
     rp.thrust_hull = convex_hull(rp.thrust_points);
     rp.torque_hull = convex_hull(rp.torque_points);
     rp.valid = true;
-  } catch (const std::exception&) {
+  } catch (const SolverError&) {
     rp.valid = false;  // flat projection (e.g. a 4DOF vehicle's lateral thrust): nothing to draw
   }
   return rp;
@@ -76,7 +76,7 @@ SweepData allocation_sweep(const PreparedProblem& p, const SweepOptions& o) {
     try {
       const Eigen::MatrixXd Y = polytope_vertices(A, b);
       d.sets.push_back(project(label.str(), p.K * Y));
-    } catch (const std::exception&) {
+    } catch (const SolverError&) {  // a flat set: nothing to draw
       ReachableProjection rp;
       rp.label = label.str();
       d.sets.push_back(rp);
@@ -95,7 +95,7 @@ SweepData allocation_sweep(const PreparedProblem& p, const SweepOptions& o) {
   return d;
 }
 
-void write_sweep(const SweepData& d, const std::filesystem::path& dir, const std::string& title) {
+void write_sweep(const SweepData& d, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--sweep: cannot create folder '" + dir.string() + "': " + ec.message());
@@ -148,27 +148,6 @@ void write_sweep(const SweepData& d, const std::filesystem::path& dir, const std
                          {"sets", sets}})
              .dump(1);
   }
-  // Pictures.
-  std::vector<detail::Series> fig8;
-  for (int k = 0; k < kNumSubspaces; ++k) {
-    detail::Series sr;
-    sr.name = names[static_cast<std::size_t>(k)];
-    for (const auto& pt : d.points) {
-      sr.x.push_back(pt.s);
-      sr.y.push_back(pt.authority.radius[static_cast<std::size_t>(k)]);
-    }
-    fig8.push_back(sr);
-  }
-  detail::line_plot(dir / "fig8_authority", title + ": authority of C_s (Fig. 8)", "s", "ball radius (N, N m)", fig8, {});
-  detail::Series p9;
-  p9.name = "C_s";
-  for (const auto& pt : d.points) {
-    p9.x.push_back(pt.s);
-    p9.y.push_back(pt.max_avg_power);
-  }
-  detail::line_plot(dir / "fig9_power", title + ": max average module power (Fig. 9)", "s", "E|u|^1.5 (units of P at u=1)",
-                    {p9}, {{"Program III.4", d.power_optimal_power, 1}, {"pinv", d.pinv_power, 2}});
-  detail::polytope_grid(dir / "fig10_reachable", title + ": reachable thrusts (N) and torques (N m) (Fig. 10)", d.sets);
 }
 
 }  // namespace dodeca::allocation

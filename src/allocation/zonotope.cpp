@@ -11,7 +11,7 @@
 #include <thread>
 #include <vector>
 
-#include "dodeca/allocation/pseudo_inverse.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/tolerances.hpp"
 
 namespace dodeca::allocation {
