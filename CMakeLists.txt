@@ -63,6 +63,8 @@ dodeca_module(sim        DEPS dodeca_allocation)
 dodeca_module(optimize   DEPS dodeca_allocation dodeca_structure)
 # Capability entry points shared by the CLI, the Python module and the HTTP server.
 dodeca_module(api        DEPS dodeca_optimize dodeca_sim dodeca_io dodeca_render)
+# The designer's HTTP server (`dodeca serve`) over the api module, and its page (web/).
+dodeca_module(server     DEPS dodeca_api)
 
 add_library(dodeca INTERFACE)
 add_library(dodeca::dodeca ALIAS dodeca)

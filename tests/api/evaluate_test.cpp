@@ -34,9 +34,11 @@ TEST(ApiEvaluate, ModelIsTheInfoObjectAndSphereMatchesIpopt) {
     q.method = "sphere";
     q.global_authority = false;
     const double ipopt = allocate(c, q).summary.radius;
+    // Ipopt stops within its tolerance 1e-10 (relative) of the optimum.
     EXPECT_TRUE(r.authority.sphere_converged) << name;
-    EXPECT_NEAR(r.authority.sphere_radius, ipopt, 1e-5 * ipopt) << name;
-    EXPECT_LE(r.authority.sphere_radius, r.authority.sphere_upper);
+    EXPECT_LE(r.authority.sphere_radius, ipopt * (1.0 + 1e-8)) << name;
+    EXPECT_GE(r.authority.sphere_upper, ipopt * (1.0 - 1e-8)) << name;
+    EXPECT_LE(r.authority.sphere_upper - r.authority.sphere_radius, kEvaluateSphereTolerance * r.authority.sphere_upper);
     // C = M_tt⁺ is proper, so the optimum is at least its radius.
     EXPECT_GE(r.authority.sphere_radius, r.authority.pinv_radius * (1.0 - 1e-9)) << name;
     q.method = "pinv";
@@ -164,8 +166,8 @@ TEST(ApiEvaluate, WakeConflictsAndOverlapsAreTheLibraryLists) {
   ASSERT_FALSE(ov.empty());  // the tetrahedra stack rotors above one another (fig. 17)
   const auto fine = render::rotor_overlaps(c);
   ASSERT_EQ(fine.size(), ov.size());
-  for (std::size_t k = 0; k < ov.size(); ++k)  // 128 segments: within the stated 4e-4 relative
-    EXPECT_NEAR(r.overlaps[k].fraction, fine[k].fraction, 1e-3 * fine[k].fraction + 1e-6);
+  for (std::size_t k = 0; k < ov.size(); ++k)  // 64 segments: the stated 1.6e-3 relative, twice for margin
+    EXPECT_NEAR(r.overlaps[k].fraction, fine[k].fraction, 3.2e-3 * fine[k].fraction + 1e-6);
   const auto j = to_json(r);
   EXPECT_EQ(j["wake_conflicts"].size(), r.wake.size());
   EXPECT_EQ(j["rotor_overlaps"].size(), r.overlaps.size());

@@ -25,12 +25,13 @@
 
 namespace dodeca::api {
 
-/// Relative bracket (upper − lower) / upper at which the sphere program stops: the live panel
-/// shows four significant digits, so 1e-6 is well below what is displayed.
-inline constexpr double kEvaluateSphereTolerance = 1e-6;
+/// Relative bracket (upper − lower) / upper at which the sphere program stops. The live panel
+/// shows three significant digits; the Lawson iteration reaches 1e-3 in a few iterations but
+/// needs hundreds for 1e-4 and over a thousand for 1e-6 at 16 modules (bench/designer_bench).
+inline constexpr double kEvaluateSphereTolerance = 1e-3;
 /// Ellipse polygon vertices of the overlap test: the inscribed polygon underestimates an area by
-/// (2π/n)²/6 ≈ 4e-4 relative at n = 128, enough to flag and size an overlap in the panel.
-inline constexpr int kEvaluateOverlapSegments = 128;
+/// (2π/n)²/6 ≈ 1.6e-3 relative at n = 64, enough to flag and size an overlap in the panel.
+inline constexpr int kEvaluateOverlapSegments = 64;
 
 struct EvaluateRequest {
   bool authority = true;                    ///< pinv and sphere authority (skipped when false)
