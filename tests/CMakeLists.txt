@@ -62,3 +62,9 @@ add_test(NAME packaging_subproject
                  ${pkg_cmake_args} -DCMAKE_BUILD_TYPE=Debug -DDODECA_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 set_tests_properties(packaging_install packaging_consumer_configure packaging_consumer_build
                      packaging_consumer_run packaging_subproject PROPERTIES LABELS packaging TIMEOUT 600)
+
+# The server's tests talk HTTP with cpp-httplib's client and start the CLI (`dodeca serve`).
+if(TARGET dodeca_server_tests)
+  target_link_libraries(dodeca_server_tests PRIVATE PkgConfig::HTTPLIB)
+  add_dependencies(dodeca_server_tests dodeca_cli)
+endif()

@@ -1,5 +1,7 @@
 #include "dodeca/server/server.hpp"
 
+#include <netinet/tcp.h>
+
 #include <algorithm>
 #include <regex>
 
@@ -95,6 +97,13 @@ DesignerServer::DesignerServer(ServerOptions options) {
   s.http.set_read_timeout(s.options.read_timeout_s, 0);
   s.http.set_write_timeout(s.options.write_timeout_s, 0);
   s.http.set_keep_alive_timeout(kKeepAliveSeconds);
+  // TCP_NODELAY (inherited by the accepted sockets): a response written in two parts would
+  // otherwise wait for the client's delayed ACK (40 ms on Linux).
+  s.http.set_socket_options([](socket_t sock) {
+    const int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+  });
   s.http.set_pre_routing_handler([&s](const httplib::Request& req, httplib::Response& res) { return pre_route(s, req, res); });
   s.http.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown exception";

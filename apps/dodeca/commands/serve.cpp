@@ -1,11 +1,10 @@
 // `dodeca serve`: the interactive vehicle designer in the browser (docs/designer.md).
 
-#include <pthread.h>
 #include <signal.h>
 
 #include <atomic>
 #include <filesystem>
-#include <ctime>
+#include <chrono>
 #include <iostream>
 #include <thread>
 
@@ -15,47 +14,56 @@
 namespace dodeca::cli {
 namespace {
 
-/// How often the signal thread looks whether the server stopped on its own.
-constexpr long kSignalPollNs = 200'000'000;
+/// How often the stopping thread looks for a signal.
+constexpr auto kSignalPoll = std::chrono::milliseconds(100);
+
+/// Set by SIGINT/SIGTERM. The handler only stores to a lock-free atomic (async-signal-safe); a
+/// thread polls it and stops the server as ordinary code (cancel jobs, join, close). Blocking the
+/// signals and waiting for them with sigwait would not do: threads that libraries start before
+/// main (OpenBLAS's pool) keep them unblocked, and the default action would kill the process.
+std::atomic<bool> g_stop_signal{false};
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+extern "C" void on_stop_signal(int) { g_stop_signal.store(true); }
 
 struct ServeOptions {
   server::ServerOptions server;
 };
 
-/// Serves until SIGINT/SIGTERM. The signals are blocked in every thread and taken by one thread
-/// with sigtimedwait, so stopping runs as ordinary code (cancel jobs, join, close), not inside an
-/// asynchronous signal handler.
+/// Serves until SIGINT/SIGTERM.
 ExitCode serve(ServeOptions opt) {
   // The page is optional: without node the build has no web/ and the API is served alone.
   std::error_code ec;
   if (opt.server.web_dir == server::default_web_dir() && !std::filesystem::is_directory(opt.server.web_dir, ec))
     opt.server.web_dir.clear();
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
-  pthread_sigmask(SIG_BLOCK, &set, nullptr);  // inherited by every thread started below
+  if (!server::is_loopback(opt.server.host))
+    std::cout << "dodeca serve: warning: --host " << opt.server.host
+              << " is not a loopback address: the designer is reachable from other machines and the API has no "
+                 "authentication"
+              << std::endl;
   server::DesignerServer srv(opt.server);
   srv.bind();
-  if (!server::is_loopback(opt.server.host))
-    std::cout << "dodeca serve: warning: listening on " << opt.server.host
-              << ", reachable from other machines; the API has no authentication\n";
   if (opt.server.web_dir.empty()) std::cout << "dodeca serve: no web folder: serving the JSON API only\n";
+  struct sigaction sa {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
   std::cout << "dodeca serve: designer at " << srv.url() << " (Ctrl-C stops)" << std::endl;
   std::atomic<bool> finished{false};
   std::atomic<int> cancelled{-1};
-  std::thread signals([&] {
-    const timespec poll{0, kSignalPollNs};
+  std::thread stopper([&] {
     while (!finished) {
-      if (sigtimedwait(&set, nullptr, &poll) > 0) {
+      if (g_stop_signal) {
         cancelled = srv.stop();
         return;
       }
+      std::this_thread::sleep_for(kSignalPoll);
     }
   });
   srv.run();
   finished = true;
-  signals.join();
+  stopper.join();
   if (cancelled >= 0) std::cout << "dodeca serve: stopped (" << cancelled << " optimisation job(s) cancelled)" << std::endl;
   return ExitCode::kOk;
 }
