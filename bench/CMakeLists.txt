@@ -7,3 +7,7 @@ foreach(src IN LISTS bsrcs)
   target_link_libraries(${name} PRIVATE dodeca::dodeca benchmark::benchmark dodeca_warnings)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+# The designer's latency benchmark is an HTTP client of the server.
+if(TARGET designer_bench)
+  target_link_libraries(designer_bench PRIVATE PkgConfig::HTTPLIB)
+endif()
