@@ -7,6 +7,7 @@
 #include "dodeca/api/allocate.hpp"
 #include "dodeca/api/json.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/geometry/dodecahedron.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/status.hpp"
@@ -67,7 +68,7 @@ std::string json_path_of(const std::string& message) {
 }
 
 std::vector<int> feasible_rotors(const Configuration& c, const LatticePoint& site, double R,
-                                 std::vector<int>* in_wake_of) {
+                                 std::vector<int>* in_wake_of, int skip) {
   const auto& H = geometry::rotor_directions();
   const Vector3 p_new = site_position_m(c, site);
   std::vector<Vector3> p(static_cast<std::size_t>(c.size()));
@@ -75,14 +76,15 @@ std::vector<int> feasible_rotors(const Configuration& c, const LatticePoint& sit
   for (int i = 0; i < c.size(); ++i) {
     const auto& m = c.modules()[static_cast<std::size_t>(i)];
     p[static_cast<std::size_t>(i)] = site_position_m(c, m.lattice);
-    if (optimize::in_wake(p_new, p[static_cast<std::size_t>(i)], H[static_cast<std::size_t>(m.rotor)].eta, R))
+    if (i != skip && optimize::in_wake(p_new, p[static_cast<std::size_t>(i)], H[static_cast<std::size_t>(m.rotor)].eta, R))
       upstream.push_back(i);
   }
   std::vector<int> out;
   if (upstream.empty()) {
     for (const auto& d : H) {
       bool clear = true;
-      for (int i = 0; i < c.size() && clear; ++i) clear = !optimize::in_wake(p[static_cast<std::size_t>(i)], p_new, d.eta, R);
+      for (int i = 0; i < c.size() && clear; ++i)
+        clear = i == skip || !optimize::in_wake(p[static_cast<std::size_t>(i)], p_new, d.eta, R);
       if (clear) out.push_back(d.index);
     }
   }
@@ -101,6 +103,12 @@ EvaluateReport evaluate(const Configuration& c, const EvaluateRequest& q) {
   render::OverlapOptions oo;
   oo.segments = q.overlap_segments;
   r.overlaps = render::rotor_overlaps(c, oo);
+  r.module_rotors.resize(static_cast<std::size_t>(c.size()));
+  r.module_in_wake_of.resize(static_cast<std::size_t>(c.size()));
+  for (int i = 0; i < c.size(); ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    r.module_rotors[k] = feasible_rotors(c, c.modules()[k].lattice, q.wake_disc_radius_m, &r.module_in_wake_of[k], i);
+  }
   if (q.free_sites) {
     // Layers of the sites on the origin of Configuration::layer (the lowest module layer = 0).
     const int min_layer = geometry::layer_of(c.modules()[0].lattice) - c.layer(0);
@@ -146,6 +154,25 @@ nlohmann::json authority_object(const EvaluateAuthority& a) {
   return j;
 }
 
+/// The module frame for a 3-D view: D's vertices (inradius units) and edges, and the matrix that
+/// maps lattice coordinates to body positions (inradius units, before centring).
+nlohmann::json module_geometry_json() {
+  const auto& d = geometry::dodecahedron();
+  nlohmann::json v = nlohmann::json::array(), e = nlohmann::json::array(), l = nlohmann::json::array();
+  for (const auto& p : d.vertices) v.push_back(vector3_json(p));
+  for (const auto& ed : d.edges) e.push_back({ed[0], ed[1]});
+  for (int r = 0; r < 3; ++r) {
+    nlohmann::json row = nlohmann::json::array();
+    for (int k = 0; k < 3; ++k) {
+      LatticePoint q{0, 0, 0};
+      q[static_cast<std::size_t>(k)] = 1;
+      row.push_back(geometry::lattice_to_body(q)(r));
+    }
+    l.push_back(row);
+  }
+  return {{"vertices", v}, {"edges", e}, {"lattice_matrix", l}, {"rotor_disc_radius_m", render::kPropellerRadiusM}};
+}
+
 nlohmann::json directions_json() {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& d : geometry::rotor_directions())
@@ -158,7 +185,8 @@ nlohmann::json directions_json() {
 
 nlohmann::json to_json(const EvaluateReport& r) {
   static const nlohmann::json kDirections = directions_json();
-  nlohmann::json j = {{"valid", r.valid}, {"rotor_directions", kDirections}};
+  static const nlohmann::json kGeometry = module_geometry_json();
+  nlohmann::json j = {{"valid", r.valid}, {"rotor_directions", kDirections}, {"module_geometry", kGeometry}};
   if (!r.valid) {
     j["error"] = {{"message", r.error}, {"path", r.error_path}};
     return j;
@@ -179,6 +207,9 @@ nlohmann::json to_json(const EvaluateReport& r) {
     sites.push_back({{"lattice", {s.lattice[0], s.lattice[1], s.lattice[2]}}, {"position_m", vector3_json(s.position_m)},
                      {"layer", s.layer}, {"in_wake_of", s.in_wake_of}, {"rotors", s.rotors}});
   j["free_sites"] = sites;
+  j["module_rotors"] = r.module_rotors;
+  j["module_in_wake_of"] = r.module_in_wake_of;
+  j["module_geometry"]["inradius_m"] = r.info->config.params().inradius_m;
   return j;
 }
 

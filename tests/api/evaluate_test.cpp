@@ -112,6 +112,22 @@ TEST(ApiEvaluate, FeasibleRotorsAreThoseWithoutWakeConflict) {
   }
 }
 
+TEST(ApiEvaluate, ModuleRotorsAreThoseWithoutWakeConflictForThatModule) {
+  // Independent route: give module i rotor d and ask wake_violations for a pair involving i.
+  const Configuration c = builtin("tetra-deca");
+  const EvaluateReport r = evaluate(c);
+  ASSERT_EQ(r.module_rotors.size(), static_cast<std::size_t>(c.size()));
+  for (int i = 0; i < c.size(); ++i)
+    for (const auto& d : geometry::rotor_directions()) {
+      std::vector<ModuleSpec> m = c.modules();
+      m[static_cast<std::size_t>(i)].rotor = d.index;
+      const auto pairs = optimize::wake_violations(m, c.params(), optimize::kWakeDiscRadius);
+      const bool conflict = std::any_of(pairs.begin(), pairs.end(), [&](const auto& p) { return p[0] == i || p[1] == i; });
+      const auto& list = r.module_rotors[static_cast<std::size_t>(i)];
+      EXPECT_EQ(std::binary_search(list.begin(), list.end(), d.index), !conflict) << "module " << i << " rotor " << d.index;
+    }
+}
+
 TEST(ApiEvaluate, FreeSitesAreExactlyTheValidAdditions) {
   const Configuration c = builtin("tetra-quad");
   const EvaluateReport r = evaluate(c);

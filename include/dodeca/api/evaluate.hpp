@@ -75,6 +75,10 @@ struct EvaluateReport {
   std::vector<std::array<int, 2>> wake;  ///< (x, y): module x in the wake of module y
   std::vector<render::RotorOverlap> overlaps;
   std::vector<FreeSite> sites;
+  /// Per module: the rotors it could have without a wake conflict with the others (the same rule
+  /// as for a free site, the module itself left out), and the modules whose wake it is in.
+  std::vector<std::vector<int>> module_rotors;
+  std::vector<std::vector<int>> module_in_wake_of;
   EvaluateRequest request;
 };
 
@@ -87,9 +91,11 @@ struct EvaluateReport {
 [[nodiscard]] EvaluateReport evaluate(const Configuration& c, const EvaluateRequest& request = {});
 
 /// The feasible rotors at `site` (see the file comment), indices into H, ascending; `in_wake_of`
-/// receives the modules whose wake contains the site when not null.
+/// receives the modules whose wake contains the site when not null. `skip` leaves one module of
+/// `c` out (the rotors module `skip` could have at its own site), -1 none.
 [[nodiscard]] std::vector<int> feasible_rotors(const Configuration& c, const LatticePoint& site,
-                                               double wake_disc_radius_m, std::vector<int>* in_wake_of = nullptr);
+                                               double wake_disc_radius_m, std::vector<int>* in_wake_of = nullptr,
+                                               int skip = -1);
 
 /// The JSON path at the start of a configuration error message ("modules[3].rotor: ..." gives
 /// "modules[3].rotor"), or empty when the message does not start with one.
@@ -99,8 +105,9 @@ struct EvaluateReport {
 /// --json` object), authority {available, message, pinv {thrust_3d … tz, radius}, sphere {…,
 /// radius, upper, converged, iterations}}, wake_conflicts [{module, in_wake_of}], rotor_overlaps
 /// [{i, j, fraction, area_m2, height_difference_m}], free_sites [{lattice, position_m, layer,
-/// in_wake_of, rotors}], rotor_directions [{index, rotor, tilt_deg, azimuth_deg}] (H, for the
-/// indices of `rotors`).
+/// in_wake_of, rotors}], module_rotors, module_in_wake_of, rotor_directions [{index, rotor,
+/// tilt_deg, azimuth_deg}] (H, for the indices of `rotors`), module_geometry {vertices, edges,
+/// lattice_matrix, rotor_disc_radius_m, inradius_m (valid only)} for drawing.
 [[nodiscard]] nlohmann::json to_json(const EvaluateReport& r);
 
 }  // namespace dodeca::api
