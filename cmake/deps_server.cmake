@@ -6,6 +6,7 @@
 # change the layout of httplib's classes, so they must be the library's: they cannot be turned off
 # here, and the header then includes OpenSSL, zlib and brotli headers (libssl-dev, zlib1g-dev,
 # libbrotli-dev). The server uses plain HTTP on loopback only; no TLS class is used.
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
-target_link_libraries(${DODECA_TARGET} PRIVATE PkgConfig::HTTPLIB)
-target_compile_definitions(${DODECA_TARGET} PRIVATE DODECA_DEFAULT_WEB_DIR="${PROJECT_BINARY_DIR}/web")
+dodeca_find_pkg(DODECA_HTTPLIB cpp-httplib>=0.11)
+target_link_libraries(${DODECA_TARGET} PRIVATE PkgConfig::DODECA_HTTPLIB)
+# The page built by web/CMakeLists.txt, the default of `dodeca serve --web-dir`.
+target_compile_definitions(${DODECA_TARGET} PRIVATE DODECA_DEFAULT_WEB_DIR="${PROJECT_BINARY_DIR}/designer")

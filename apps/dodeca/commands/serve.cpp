@@ -78,7 +78,7 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--host", o.host, "address to listen on (default 127.0.0.1; another address prints a warning)");
   cmd->add_option("--port", o.port, "port (default 8080; 0 picks a free one)");
   cmd->add_option("--allow-host", o.allow_hosts, "another host name accepted in Host/Origin headers (repeatable)");
-  cmd->add_option("--web-dir", o.web_dir, "folder of the built page (default: the build tree's web/)");
+  cmd->add_option("--web-dir", o.web_dir, "folder of the built page (default: the build tree's designer/)");
   cmd->add_option("--max-body", o.max_body_bytes, "largest request body in bytes (default 1 MiB)");
   cmd->add_option("--request-time-limit", o.request_time_limit_s, "seconds a computing request may take (default 30)");
   cmd->add_option("--threads", o.http_threads, "connections served at once (default 8)");

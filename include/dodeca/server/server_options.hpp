@@ -36,7 +36,7 @@ struct ServerOptions {
   [[nodiscard]] std::string validate() const;
 };
 
-/// The folder of the page built with the project (the build tree's web/), compiled in.
+/// The folder of the page built with the project (the build tree's designer/), compiled in.
 [[nodiscard]] std::string default_web_dir();
 
 /// True for an address in 127.0.0.0/8, ::1 or the name localhost.
