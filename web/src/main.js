@@ -10,6 +10,7 @@ const $ = (id) => document.getElementById(id);
 const editor = new Editor();
 let lastEval = null; // answer for editor.config
 let lastValid = null; // the latest valid answer (its inradius draws invalid vehicles)
+let evaluated = null; // the configuration object lastEval answers
 let seq = 0; // evaluation requests sent; answers to older ones are dropped
 let pending = 0;
 let fitNext = true;
@@ -100,10 +101,12 @@ async function reevaluate() {
     const ev = await api.evaluate(config);
     if (mine !== seq) return;
     lastEval = ev;
+    evaluated = config;
     if (ev.valid) lastValid = ev;
     $('latency').textContent = `evaluated in ${fmt(performance.now() - t0, 3)} ms`;
   } catch (e) {
     if (mine !== seq) return;
+    evaluated = config;
     lastEval = { valid: false, error: { message: e.message, path: e.path || '' },
       rotor_directions: lastValid ? lastValid.rotor_directions : [], module_geometry: lastValid ? lastValid.module_geometry : null };
   } finally {
@@ -273,7 +276,8 @@ window.dodecaDesigner = {
   config: () => editor.config,
   evaluation: () => lastEval,
   screen: () => view.screenPositions(),
-  idle: () => pending === 0 && lastEval !== null,
+  /** True when the panel shows the answer for the current configuration. */
+  settled: () => pending === 0 && lastEval !== null && evaluated === editor.config,
   selected: () => editor.selected,
 };
 

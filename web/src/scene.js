@@ -88,7 +88,7 @@ export class View {
   resetView() {
     const r = Math.max(this.radius, 0.4);
     this.controls.target.set(0, 0, 0);
-    this.camera.position.set(r * 1.6, -r * 2.6, r * 1.5);
+    this.camera.position.set(r * 2.0, -r * 2.9, r * 1.8);
     this.camera.near = r / 100;
     this.camera.far = r * 100;
     this.camera.updateProjectionMatrix();
@@ -183,6 +183,7 @@ export class View {
         color: ok ? GHOST_OK : GHOST_BLOCKED, transparent: true, opacity: 0.45, depthWrite: false,
       }));
       ghost.position.set(...s.position_m);
+      radius = Math.max(radius, ghost.position.length() + a * 0.3);
       this.vehicle.add(this.pickable(ghost, { kind: 'ghost', site: s }));
       this.screenItems.ghosts.push({ site: s, pos: ghost.position.clone() });
     }
