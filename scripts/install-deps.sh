@@ -23,7 +23,15 @@ PACKAGES=(
   python3 python3-numpy python3-cvxopt
   # export parsers used by tests (flight stacks, URDF, glTF)
   lua5.4 liburdfdom-dev libtinygltf-dev
+  # `dodeca serve`: cpp-httplib (Debian builds it with TLS, gzip and brotli, whose headers it includes)
+  libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
+  # the designer's browser tests: Chromium and a font for readable screenshots
+  chromium fonts-liberation
 )
+# node and npm build the designer page (web/); Debian's only when the machine has none.
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  PACKAGES+=(nodejs npm)
+fi
 
 # `make fuzz` only: clang++ and its runtime libraries (libFuzzer, sanitizers).
 FUZZ_PACKAGES=(clang libclang-rt-dev)
@@ -38,7 +46,19 @@ for p in "${PACKAGES[@]}"; do
   fi
 done
 
+# The page's npm packages from the committed lock file (nothing downloads a browser).
+npm_ci() {
+  local web
+  web="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/web"
+  if command -v npm >/dev/null 2>&1 && { [ ! -f "$web/node_modules/.package-lock.json" ] ||
+       [ "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]; }; then
+    echo "install-deps: npm ci in web/"
+    (cd "$web" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
+  npm_ci
   exit 0
 fi
 
@@ -48,4 +68,5 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+npm_ci
 echo "install-deps: done"

@@ -57,6 +57,9 @@ httplib::Server::HandlerResponse pre_route(DesignerServer::Impl& s, const httpli
       return R::Handled;
     }
     res.set_header("Cache-Control", "no-cache");
+    // The page loads only its own files and talks only to this server.
+    res.set_header("Content-Security-Policy",
+                   "default-src 'self'; img-src 'self' data: blob:; style-src 'self' 'unsafe-inline'; frame-ancestors 'none'");
     res.set_content(it->second.content, it->second.mime);
     return R::Handled;
   }
