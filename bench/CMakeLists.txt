@@ -9,5 +9,5 @@ foreach(src IN LISTS bsrcs)
 endforeach()
 # The designer's latency benchmark is an HTTP client of the server.
 if(TARGET designer_bench)
-  target_link_libraries(designer_bench PRIVATE PkgConfig::HTTPLIB)
+  target_link_libraries(designer_bench PRIVATE PkgConfig::DODECA_HTTPLIB)
 endif()

@@ -65,6 +65,6 @@ set_tests_properties(packaging_install packaging_consumer_configure packaging_co
 
 # The server's tests talk HTTP with cpp-httplib's client and start the CLI (`dodeca serve`).
 if(TARGET dodeca_server_tests)
-  target_link_libraries(dodeca_server_tests PRIVATE PkgConfig::HTTPLIB)
+  target_link_libraries(dodeca_server_tests PRIVATE PkgConfig::DODECA_HTTPLIB)
   add_dependencies(dodeca_server_tests dodeca_cli)
 endif()

@@ -66,28 +66,25 @@ class Fields {
     out = body_[key].get<std::string>();
   }
   [[nodiscard]] std::vector<double> numbers(const char* key) const {
-    std::vector<double> out;
-    const json& v = body_[key];
-    if (!v.is_array()) throw InputError(std::string(key) + ": expected an array of numbers");
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_number() || !std::isfinite(v[i].get<double>()))
-        throw InputError(std::string(key) + "[" + std::to_string(i) + "]: expected a finite number");
-      out.push_back(v[i].get<double>());
-    }
-    return out;
+    return list<double>(key, "numbers", "a finite number",
+                        [](const json& x) { return x.is_number() && std::isfinite(x.get<double>()); });
   }
   [[nodiscard]] std::vector<std::string> strings(const char* key) const {
-    std::vector<std::string> out;
-    const json& v = body_[key];
-    if (!v.is_array()) throw InputError(std::string(key) + ": expected an array of strings");
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      if (!v[i].is_string()) throw InputError(std::string(key) + "[" + std::to_string(i) + "]: expected a string");
-      out.push_back(v[i].get<std::string>());
-    }
-    return out;
+    return list<std::string>(key, "strings", "a string", [](const json& x) { return x.is_string(); });
   }
 
  private:
+  template <class T, class Check>
+  [[nodiscard]] std::vector<T> list(const char* key, const char* plural, const char* one, Check ok) const {
+    const json& v = body_[key];
+    if (!v.is_array()) throw InputError(std::string(key) + ": expected an array of " + plural);
+    std::vector<T> out;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (!ok(v[i])) throw InputError(std::string(key) + "[" + std::to_string(i) + "]: expected " + one);
+      out.push_back(v[i].get<T>());
+    }
+    return out;
+  }
   const json& body_;
 };
 

@@ -3,7 +3,9 @@
 #include <netinet/tcp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <regex>
+#include <thread>
 
 #include "dodeca/server/host_check.hpp"
 #include "dodeca/status.hpp"
@@ -15,6 +17,8 @@ namespace {
 /// Idle keep-alive connections are closed after this, so that a browser's spare connections do
 /// not hold the server's threads.
 constexpr int kKeepAliveSeconds = 2;
+/// How often stop() looks whether run() has returned.
+constexpr auto kStopRetry = std::chrono::milliseconds(10);
 
 bool is_asset_path(const DesignerServer::Impl& s, const std::string& path) {
   return path == "/" || s.assets.count(path) > 0;
@@ -145,13 +149,23 @@ int DesignerServer::bind() {
   return s.port;
 }
 
-void DesignerServer::run() { impl_->http.listen_after_bind(); }
+void DesignerServer::run() {
+  impl_->run_entered = true;
+  if (!impl_->stopping) impl_->http.listen_after_bind();
+  impl_->run_done = true;
+}
 
 int DesignerServer::stop() {
   Impl& s = *impl_;
   s.stopping = true;
   const int cancelled = s.jobs.shutdown();
+  // httplib's stop() acts only on a running listener: a stop() that comes between run()'s check
+  // of `stopping` and the listener starting is repeated until run() has returned.
   s.http.stop();
+  while (s.run_entered && !s.run_done) {
+    std::this_thread::sleep_for(kStopRetry);
+    s.http.stop();
+  }
   s.calls.drain();
   return cancelled;
 }

@@ -29,6 +29,7 @@ struct DesignerServer::Impl {
   BoundedCalls calls;
   std::atomic<int> event_streams{0};
   std::atomic<bool> stopping{false};
+  std::atomic<bool> run_entered{false}, run_done{false};
   int port = -1;
 };
 

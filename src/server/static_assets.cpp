@@ -34,7 +34,9 @@ std::map<std::string, Asset> load_assets(const std::string& dir) {
     Asset a{s.str(), mime_type(it->path().filename().string())};
     total += a.content.size();
     if (total > kMaxAssetBytes) throw InputError("--web-dir " + dir + ": more than 64 MiB of files");
-    out["/" + fs::relative(it->path(), dir).generic_string()] = std::move(a);
+    std::string url(1, '/');  // not "/" + ...: GCC 12 warns falsely (-Wrestrict)
+    url += fs::relative(it->path(), dir).generic_string();
+    out[url] = std::move(a);
   }
   return out;
 }

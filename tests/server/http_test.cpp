@@ -24,6 +24,9 @@ using nlohmann::json;
 
 std::string body_of(const json& j) { return j.dump(); }
 
+/// The status of an answer, -1 when there is none.
+int status_of(const httplib::Result& r) { return r ? r->status : -1; }
+
 json post_json(httplib::Client& c, const std::string& path, const json& body, int expected) {
   const auto r = c.Post(path.c_str(), body_of(body), "application/json");
   EXPECT_TRUE(r) << path;
@@ -50,8 +53,7 @@ TEST(ServerApi, BuiltinsConfigAndEvaluateAreTheApiObjects) {
   RunningServer s;
   auto c = s.client();
   auto r = c->Get("/api/builtins");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(status_of(r), 200);
   EXPECT_EQ(json::parse(r->body), api::builtins_json());
   r = c->Get("/api/config/tetra-quad");
   ASSERT_TRUE(r);
@@ -59,8 +61,7 @@ TEST(ServerApi, BuiltinsConfigAndEvaluateAreTheApiObjects) {
   EXPECT_EQ(cfg, config_to_json(builtin("tetra-quad")));
   EXPECT_EQ(json::parse(post_json(*c, "/api/evaluate", cfg, 200).dump()), api::to_json(api::evaluate(cfg)));
   r = c->Get("/api/config/pentacopter");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 404);
+  EXPECT_EQ(status_of(r), 404);
 }
 
 TEST(ServerApi, InvalidConfigurationIsReportedByEvaluateAnd400Elsewhere) {
@@ -98,8 +99,7 @@ TEST(ServerApi, AllocateStructureSimulateExport) {
   EXPECT_EQ(sim["series"]["t"].size(), 11u);
   EXPECT_TRUE(sim["summary"]["stable"].get<bool>());
   const auto r = c->Post("/api/export/urdf", body_of({{"config", "tetra-quad"}}), "application/json");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(status_of(r), 200);
   EXPECT_EQ(r->get_header_value("Content-Disposition"), "attachment; filename=\"tetra-quad.urdf\"");
   EXPECT_EQ(r->body, api::export_config(builtin("tetra-quad"), {"urdf"}).text);
   const json bad = post_json(*c, "/api/export/stl", {{"config", "tetra-quad"}}, 400);
@@ -149,17 +149,14 @@ TEST(ServerHardening, ForeignHostOrOriginGets403) {
                         httplib::Headers{{"Origin", "http://evil.example:" + port}},
                         httplib::Headers{{"Origin", "null"}}}) {
     const auto r = c->Get("/api/builtins", h);
-    ASSERT_TRUE(r);
-    EXPECT_EQ(r->status, 403);
+    EXPECT_EQ(status_of(r), 403);
     EXPECT_EQ(json::parse(r->body)["error"]["kind"], "forbidden");
   }
   const auto ok = c->Get("/api/builtins", {{"Host", "localhost:" + port}, {"Origin", "http://localhost:" + port}});
-  ASSERT_TRUE(ok);
-  EXPECT_EQ(ok->status, 200);
+  EXPECT_EQ(status_of(ok), 200);
   const auto post = c->Post("/api/evaluate", {{"Host", "evil.example:" + port}}, config_to_json(builtin("quadrotor")).dump(),
                             "application/json");
-  ASSERT_TRUE(post);
-  EXPECT_EQ(post->status, 403);
+  EXPECT_EQ(status_of(post), 403);
 }
 
 TEST(ServerHardening, LargeBodyGets413) {
@@ -170,8 +167,7 @@ TEST(ServerHardening, LargeBodyGets413) {
   json cfg = config_to_json(builtin("quadrotor"));
   cfg["name"] = std::string(5000, 'x');
   const auto r = c->Post("/api/evaluate", body_of(cfg), "application/json");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 413);
+  EXPECT_EQ(status_of(r), 413);
   EXPECT_EQ(json::parse(r->body)["error"]["kind"], "too_large");
   cfg["name"] = "small";
   EXPECT_EQ(c->Post("/api/evaluate", body_of(cfg), "application/json")->status, 200);
@@ -181,8 +177,7 @@ TEST(ServerHardening, MalformedJsonGets400WithTheParserMessage) {
   RunningServer s;
   auto c = s.client();
   const auto r = c->Post("/api/evaluate", "{\"modules\": [", "application/json");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 400);
+  EXPECT_EQ(status_of(r), 400);
   EXPECT_NE(json::parse(r->body)["error"]["message"].get<std::string>().find("request body: not valid JSON"), std::string::npos);
 }
 
@@ -195,15 +190,12 @@ TEST(ServerHardening, UnknownPathGets404AndWrongMethod405) {
     EXPECT_EQ(r->status, 404) << p;
   }
   const auto r = c->Get("/api/evaluate");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 405);
+  EXPECT_EQ(status_of(r), 405);
   EXPECT_EQ(r->get_header_value("Allow"), "POST");
   const auto d = c->Delete("/api/builtins");
-  ASSERT_TRUE(d);
-  EXPECT_EQ(d->status, 405);
+  EXPECT_EQ(status_of(d), 405);
   const auto unknown_job = c->Get("/api/jobs/job-999");
-  ASSERT_TRUE(unknown_job);
-  EXPECT_EQ(unknown_job->status, 404);
+  EXPECT_EQ(status_of(unknown_job), 404);
 }
 
 TEST(ServerHardening, SlowRequestGets503AtTheTimeLimit) {
@@ -228,8 +220,7 @@ TEST(ServerHardening, FullJobQueueGets429AndDeleteCancels) {
   EXPECT_EQ(full["error"]["kind"], "queue_full");
   ASSERT_EQ(wait_state(*c, id, {"running"})["state"], "running");
   const auto d = c->Delete(("/api/jobs/" + id).c_str());
-  ASSERT_TRUE(d);
-  EXPECT_EQ(d->status, 200);
+  EXPECT_EQ(status_of(d), 200);
   const json st = wait_state(*c, id, {"done", "cancelled"});
   // Cancelled through its CancelToken: the search ends with what it had (status interrupted).
   if (st["state"] == "done") {
@@ -292,8 +283,7 @@ TEST(ServerHardening, HandlerExceptionGets500AndServingGoesOn) {
   auto c = s.client();
   for (int i = 0; i < 3; ++i) {
     const auto r = c->Post("/api/debug/throw", "{}", "application/json");
-    ASSERT_TRUE(r);
-    EXPECT_EQ(r->status, 500);
+    EXPECT_EQ(status_of(r), 500);
     EXPECT_EQ(json::parse(r->body)["error"]["message"], "fault injection: a handler threw");
     EXPECT_EQ(c->Get("/api/builtins")->status, 200);
   }

@@ -213,6 +213,11 @@ test('the designer page in Chromium', { timeout: 400000 }, async (t) => {
     });
 
     await t.test('starts and cancels an optimisation', async () => {
+      // From the 12-module 6DOF built-in: its search takes seconds (200 000 annealing iterations),
+      // the cancel below follows 'running' within a fraction of a second.
+      await page.select('#builtin', 'omni-12');
+      await page.waitForFunction(() => window.dodecaDesigner.config().name === 'omni-12', { timeout: STEP_MS });
+      await settled(page);
       await page.$eval('#opt-time', (e) => { e.value = '300'; });
       await page.click('#opt-start');
       await page.waitForFunction(() => /^running/.test(document.getElementById('opt-status').textContent), { timeout: STEP_MS });
