@@ -65,6 +65,8 @@ dodeca_module(optimize   DEPS dodeca_allocation dodeca_structure)
 dodeca_module(render     DEPS dodeca_allocation dodeca_structure dodeca_sim)
 # Capability entry points shared by the CLI, the Python module and the HTTP server.
 dodeca_module(api        DEPS dodeca_optimize dodeca_sim dodeca_io dodeca_render)
+# The designer's HTTP server (`dodeca serve`) over the api module, and its page (web/).
+dodeca_module(server     DEPS dodeca_api)
 
 add_library(dodeca INTERFACE)
 add_library(dodeca::dodeca ALIAS dodeca)
@@ -87,6 +89,10 @@ if(DODECA_BUILD_TESTS)
 endif()
 if(DODECA_BUILD_EXAMPLES)
   add_subdirectory(examples/cpp)
+endif()
+# The designer page of `dodeca serve` and its browser tests (after enable_testing).
+if(DODECA_BUILD_CLI AND PROJECT_IS_TOP_LEVEL)
+  add_subdirectory(web)
 endif()
 if(DODECA_BUILD_BENCH)
   add_subdirectory(bench)

@@ -9,3 +9,7 @@ foreach(src IN LISTS bsrcs)
   target_compile_definitions(${name} PRIVATE DODECA_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+# The designer's latency benchmark is an HTTP client of the server.
+if(TARGET designer_bench)
+  target_link_libraries(designer_bench PRIVATE PkgConfig::DODECA_HTTPLIB)
+endif()
