@@ -6,7 +6,8 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
-export const SPIN_COLOUR = { cw: 0xf28c28, ccw: 0x2a9df4 };
+// The colours of `dodeca render` (CW blue, CCW orange), so pictures and the designer agree.
+export const SPIN_COLOUR = { cw: 0x2b6cb0, ccw: 0xdd6b20 };
 const LAYER_COLOURS = [0x3d5a99, 0x2f8f5b, 0x9a6a12, 0x7b3fa0, 0xa3324d, 0x237f8a];
 const SELECTED = 0xffb400;
 const BAD = 0xe0262b;
