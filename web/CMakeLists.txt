@@ -25,6 +25,11 @@ add_custom_command(
           ${CMAKE_CURRENT_SOURCE_DIR}/build.mjs ${node_stamp}
   COMMENT "esbuild: the designer page -> ${web_out}")
 add_custom_target(dodeca_web ALL DEPENDS ${web_out}/app.js ${web_out}/index.html ${web_out}/style.css)
+if(DODECA_INSTALL)
+  # Beside the installed CLI: `dodeca serve` finds <prefix>/share/dodeca/designer from its own path.
+  include(GNUInstallDirs)
+  install(DIRECTORY ${web_out}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/dodeca/designer)
+endif()
 
 # Browser tests: headless Chromium driven by puppeteer-core (tests/web/).
 find_program(DODECA_CHROMIUM NAMES chromium chromium-browser)

@@ -3,17 +3,24 @@
 #include <arpa/inet.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "dodeca/api/json.hpp"
 
 namespace dodeca::server {
 
 std::string default_web_dir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const fs::path installed = exe.parent_path().parent_path() / "share" / "dodeca" / "designer";
+    if (fs::is_regular_file(installed / "index.html", ec)) return installed.string();
+  }
 #ifdef DODECA_DEFAULT_WEB_DIR
-  return DODECA_DEFAULT_WEB_DIR;
-#else
-  return {};
+  if (fs::is_directory(DODECA_DEFAULT_WEB_DIR, ec)) return DODECA_DEFAULT_WEB_DIR;
 #endif
+  return {};
 }
 
 bool is_loopback(const std::string& host) {

@@ -36,7 +36,8 @@ struct ServerOptions {
   [[nodiscard]] std::string validate() const;
 };
 
-/// The folder of the page built with the project (the build tree's designer/), compiled in.
+/// The folder of the designer page: `<prefix>/share/dodeca/designer` beside an installed `dodeca`
+/// (found from the running executable), else the build tree's designer/ (compiled in); empty if neither exists.
 [[nodiscard]] std::string default_web_dir();
 
 /// True for an address in 127.0.0.0/8, ::1 or the name localhost.
