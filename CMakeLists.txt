@@ -24,6 +24,7 @@ option(DODECA_BUILD_TESTS "Build the GoogleTest suites and the packaging tests (
        ${PROJECT_IS_TOP_LEVEL})
 option(DODECA_BUILD_BENCH "Build the Google Benchmark drivers" ${PROJECT_IS_TOP_LEVEL})
 option(DODECA_BUILD_EXAMPLES "Build the C++ examples of examples/cpp and run them as tests" ${PROJECT_IS_TOP_LEVEL})
+option(DODECA_BUILD_PYTHON "Build the Python package dodeca (pybind11)" ${PROJECT_IS_TOP_LEVEL})
 option(DODECA_BUILD_FUZZ "Build the libFuzzer target of the configuration parser (clang only)" OFF)
 option(DODECA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(DODECA_INSTALL "Generate the install rules (headers, libraries, CLI, CMake package)" ${PROJECT_IS_TOP_LEVEL})
@@ -79,6 +80,17 @@ if(DODECA_BUILD_CLI)
 endif()
 if(DODECA_INSTALL)
   include(cmake/DodecaInstall.cmake)
+endif()
+
+# The interpreter of every Python use of the build (the Python package, its tests, the test
+# oracles): Debian's /usr/bin/python3, the one apt's python3-numpy, python3-pytest serve, unless
+# -DPython3_EXECUTABLE says otherwise.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the Python package and the tests")
+endif()
+if(DODECA_BUILD_PYTHON)
+  find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  add_subdirectory(python)
 endif()
 
 if(DODECA_BUILD_TESTS OR DODECA_BUILD_EXAMPLES OR DODECA_BUILD_FUZZ)

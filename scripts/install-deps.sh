@@ -22,6 +22,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # independent oracles used by tests and benchmarks
   python3 python3-numpy python3-scipy python3-cvxopt
+  # the Python package: bindings, its tests and examples
+  python3-dev pybind11-dev pybind11-json-dev python3-pytest python3-matplotlib
   # export parsers used by tests (flight stacks, URDF, glTF)
   lua5.4 liburdfdom-dev libtinygltf-dev
   # `dodeca serve`: cpp-httplib (Debian builds it with TLS, gzip and brotli, whose headers it includes)

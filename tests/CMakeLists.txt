@@ -68,3 +68,8 @@ if(TARGET dodeca_server_tests)
   target_link_libraries(dodeca_server_tests PRIVATE PkgConfig::DODECA_HTTPLIB)
   add_dependencies(dodeca_server_tests dodeca_cli)
 endif()
+
+# The Python package (python/): pytest files, driven by ctest.
+if(TARGET dodeca_python)
+  add_subdirectory(python)
+endif()

@@ -9,6 +9,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace dodeca {
 
@@ -61,10 +62,20 @@ class InfeasibleError : public std::runtime_error {
   explicit InfeasibleError(const std::string& what) : std::runtime_error(what) {}
 };
 
-/// A solver failed or hit a limit; the message carries the solver's own status.
+/// A solver failed or hit a limit; the message carries the solver's own status, and so do
+/// `status()` (kLimit or kFailure) and `solver_status()` (the solver's own word, e.g. Ipopt's
+/// "Maximum_Iterations_Exceeded"; empty when there is none) for front ends that report them apart.
 class SolverError : public std::runtime_error {
  public:
-  explicit SolverError(const std::string& what) : std::runtime_error(what) {}
+  explicit SolverError(const std::string& what, SolveStatus status = SolveStatus::kFailure,
+                       std::string solver_status = {})
+      : std::runtime_error(what), status_(status), solver_status_(std::move(solver_status)) {}
+  [[nodiscard]] SolveStatus status() const noexcept { return status_; }
+  [[nodiscard]] const std::string& solver_status() const noexcept { return solver_status_; }
+
+ private:
+  SolveStatus status_;
+  std::string solver_status_;
 };
 
 }  // namespace dodeca

@@ -45,7 +45,8 @@ AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
                           r.solver_status + ")");
   if (r.status == SolveStatus::kLimit || r.status == SolveStatus::kFailure)
     throw SolverError("allocate --method " + q.method + ": " + r.solver + " status " + r.solver_status +
-                      (r.message.empty() ? "" : " (" + r.message + ")"));
+                      (r.message.empty() ? "" : " (" + r.message + ")"),
+                      r.status, r.solver_status);
   if (q.global_authority) {
     allocation::ZonotopeOptions zo;
     zo.max_seconds = q.global_max_seconds;

@@ -1,5 +1,7 @@
 #include "dodeca/api/export.hpp"
 
+#include <fstream>
+
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/problem.hpp"
 #include "dodeca/dynamics/pseudo_inverse.hpp"
@@ -22,7 +24,8 @@ AllocationMatrix allocation_for(const Configuration& c, const std::string& metho
                           s.result.solver_status + ")");
   if (s.result.status == SolveStatus::kLimit || s.result.status == SolveStatus::kFailure)
     throw SolverError("export --allocation " + method_name + ": " + s.result.solver + " status " +
-                      s.result.solver_status);
+                      s.result.solver_status,
+                      s.result.status, s.result.solver_status);
   return s.result.C;
 }
 
@@ -70,6 +73,14 @@ ExportReport export_config(const Configuration& c, const ExportRequest& q) {
   }
   r.filename = file_stem(c.name()) + ext;
   return r;
+}
+
+void write_export(const ExportReport& r, const std::string& path) {
+  std::ofstream f(path);
+  if (!f) throw InputError("-o: cannot write '" + path + "'");
+  f << r.text;
+  f.close();
+  if (!f) throw InputError("-o: cannot write '" + path + "'");
 }
 
 nlohmann::json to_json(const ExportReport& r, const std::string& file) {

@@ -213,7 +213,7 @@ OptimizeReport optimize(const OptimizeRequest& q, const optimize::ProgressCallba
     run_mip(q, k, progress, out);
   if (out.best.empty()) {
     if (out.status == SolveStatus::kInterrupted) return out;
-    throw SolverError("optimize: " + out.message);
+    throw SolverError("optimize: " + out.message, out.status);
   }
   // Re-check outside the model, under the hover convention the method optimised with.
   const optimize::Objective objective = optimize::objective_from_string(q.objective);
@@ -226,6 +226,16 @@ OptimizeReport optimize(const OptimizeRequest& q, const optimize::ProgressCallba
                        std::abs(v.value - out.score.value) <= kRecheckRelative * std::max(1.0, std::abs(out.score.value));
   out.config = Configuration::create("optimized-" + std::to_string(q.modules) + "-" + q.objective, out.best, q.params);
   return out;
+}
+
+nlohmann::json progress_json(const optimize::Progress& p) {
+  nlohmann::json j = {{"phase", p.phase},
+                      {"seconds", p.seconds},
+                      {"incumbent", p.has_incumbent ? num(p.incumbent) : nlohmann::json(nullptr)},
+                      {"bound", p.has_bound ? num(p.bound) : nlohmann::json(nullptr)},
+                      {"gap", p.has_incumbent && p.has_bound ? num(p.gap) : nlohmann::json(nullptr)}};
+  j[p.phase == "mip" ? "nodes" : "evaluations"] = p.nodes;
+  return j;
 }
 
 nlohmann::json to_json(const OptimizeReport& r) {

@@ -6,6 +6,8 @@
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/api/json.hpp"
 #include "dodeca/sim/allocation_bridge.hpp"
+#include "dodeca/render/flight_plots.hpp"
+#include "dodeca/sim/flight_csv.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::api {
@@ -103,6 +105,15 @@ nlohmann::json series_json(const SimulateReport& rep, int max_points) {
   }
   return {{"t", t}, {"position", x}, {"position_ref", xr}, {"rpy_deg", rpy}, {"yaw_ref_deg", yr}, {"inputs", u},
           {"saturated", sat}};
+}
+
+void write_flight_files(const SimulateReport& r, const std::string& csv, const std::string& plot) {
+  if (!csv.empty()) sim::write_flight_csv(r.result, csv);
+  if (!plot.empty()) {
+    render::FlightPlotOptions po;
+    po.title = r.name + ": " + sim::to_string(r.result.scenario);
+    render::write_flight_plot(r.result, plot, po);
+  }
 }
 
 Eigen::Vector4d attitude_quaternion(const sim::SimSample& s) {

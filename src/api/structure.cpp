@@ -85,13 +85,13 @@ StructureReport structure(const Configuration& c, const StructureRequest& q) {
   out.result = analyze(*fa, so);
   const StructureResult& r = out.result;
   if (r.status == SolveStatus::kInfeasible) throw InfeasibleError(r.message);
-  if (r.status != SolveStatus::kOptimal) throw SolverError(r.message);
+  if (r.status != SolveStatus::kOptimal) throw SolverError(r.message, r.status);
   out.sigma1_rel_quadrotor = out.sigma2_rel_quadrotor = std::numeric_limits<double>::quiet_NaN();
   if (q.relative) {
     StructureOptions ro = so;
     ro.progress = nullptr;  // the 4-module reference is instantaneous
     const StructureResult ref = analyze_structure(builtin("quadrotor", c.params()), ro);
-    if (ref.status != SolveStatus::kOptimal) throw SolverError("quadrotor reference: " + ref.message);
+    if (ref.status != SolveStatus::kOptimal) throw SolverError("quadrotor reference: " + ref.message, ref.status);
     out.sigma1_rel_quadrotor = r.sigma1 / ref.sigma1;
     out.sigma2_rel_quadrotor = r.sigma2 / ref.sigma2;
   }
@@ -101,7 +101,7 @@ StructureReport structure(const Configuration& c, const StructureRequest& q) {
     out.load_case = physical_case(c, *fa, q.load_case == "hover" ? LoadCase::kHover : LoadCase::kFullThrust);
   if (q.modal) {
     out.modal = modal_analysis(c, *fa);
-    if (out.modal->status != SolveStatus::kOptimal) throw SolverError(out.modal->message);
+    if (out.modal->status != SolveStatus::kOptimal) throw SolverError(out.modal->message, out.modal->status);
   }
   return out;
 }

@@ -203,22 +203,33 @@ Configuration config_from_json(const json& j, double rotor_tol_deg) {
   if (!mods.is_array()) fail("modules", "expected an array, got " + type_name(mods));
   if (mods.empty()) fail("modules", "the configuration has no modules");
   std::vector<ModuleSpec> specs;
-  for (std::size_t i = 0; i < mods.size(); ++i) {
-    const std::string mp = "modules[" + std::to_string(i) + "]";
-    const json& m = mods[i];
-    require_object(m, mp);
-    reject_unknown_keys(m, mp, {"lattice", "rotor", "spin"});
-    for (const char* key : {"lattice", "rotor", "spin"})
-      if (!m.contains(key)) fail(mp + "." + key, "missing field");
-    const json& l = m["lattice"];
-    if (!l.is_array() || l.size() != 3) fail(mp + ".lattice", "expected an array of 3 integers");
-    ModuleSpec s;
-    for (std::size_t k = 0; k < 3; ++k) s.lattice[k] = get_int(l[k], mp + ".lattice[" + std::to_string(k) + "]");
-    s.rotor = parse_rotor(m["rotor"], mp + ".rotor", rotor_tol_deg);
-    s.spin = parse_spin(m["spin"], mp + ".spin");
-    specs.push_back(s);
-  }
+  for (std::size_t i = 0; i < mods.size(); ++i)
+    specs.push_back(module_spec_from_json(mods[i], "modules[" + std::to_string(i) + "]", rotor_tol_deg));
   return Configuration::create(name, std::move(specs), std::move(params));
+}
+
+ModuleSpec module_spec_from_json(const json& m, const std::string& path, double rotor_tol_deg) {
+  require_object(m, path);
+  reject_unknown_keys(m, path, {"lattice", "rotor", "spin"});
+  for (const char* key : {"lattice", "rotor", "spin"})
+    if (!m.contains(key)) fail(path + "." + key, "missing field");
+  const json& l = m["lattice"];
+  if (!l.is_array() || l.size() != 3) fail(path + ".lattice", "expected an array of 3 integers");
+  ModuleSpec s;
+  for (std::size_t k = 0; k < 3; ++k) s.lattice[k] = get_int(l[k], path + ".lattice[" + std::to_string(k) + "]");
+  s.rotor = parse_rotor(m["rotor"], path + ".rotor", rotor_tol_deg);
+  s.spin = parse_spin(m["spin"], path + ".spin");
+  return s;
+}
+
+Configuration config_from_text(const std::string& text, double rotor_tol_deg) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
+    throw InputError(std::string("not valid JSON: ") + e.what());
+  }
+  return config_from_json(j, rotor_tol_deg);
 }
 
 json module_params_to_json(const ModuleParams& p) {
@@ -265,14 +276,10 @@ json config_to_json(const Configuration& c) {
 Configuration load_config_file(const std::string& path, double rotor_tol_deg) {
   std::ifstream in(path);
   if (!in) throw InputError(path + ": cannot open configuration file");
-  json j;
+  std::ostringstream text;
+  text << in.rdbuf();
   try {
-    j = json::parse(in);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
-    throw InputError(path + ": not valid JSON: " + e.what());
-  }
-  try {
-    return config_from_json(j, rotor_tol_deg);
+    return config_from_text(text.str(), rotor_tol_deg);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }

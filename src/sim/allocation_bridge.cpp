@@ -19,7 +19,8 @@ AllocatorFactory method_allocator_factory(const Configuration& c, allocation::Me
                           r.solver_status + ")");
   if (r.status == SolveStatus::kLimit || r.status == SolveStatus::kFailure)
     throw SolverError(std::string("allocation ") + allocation::to_string(method) + ": " + r.solver + " status " +
-                      r.solver_status);
+                      r.solver_status,
+                      r.status, r.solver_status);
   const ActuationMatrix M0 = p.M_tt;
   const AllocationMatrix C = r.C;
   const VectorX u_h = p.u_h;

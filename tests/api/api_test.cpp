@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "dodeca/dynamics/pseudo_inverse.hpp"
@@ -248,6 +250,57 @@ TEST(ApiOptimize, StartIsUsedBySearch) {
                                            [] { optimize::Constraints k; k.dof = 4; return k; }())
                                .value *
                                (1.0 - 1e-6));
+}
+
+
+TEST(ApiOptimize, ProgressJsonHasTheCliLineFields) {
+  optimize::Progress p;
+  p.phase = "search";
+  p.seconds = 1.5;
+  p.nodes = 42;
+  nlohmann::json j = progress_json(p);
+  EXPECT_TRUE(j["incumbent"].is_null());
+  EXPECT_TRUE(j["bound"].is_null());
+  EXPECT_TRUE(j["gap"].is_null());
+  EXPECT_EQ(j["evaluations"].get<long long>(), 42);
+  EXPECT_FALSE(j.contains("nodes"));
+  p.phase = "mip";
+  p.has_incumbent = p.has_bound = true;
+  p.incumbent = 2.0;
+  p.bound = 2.5;
+  p.gap = 0.25;
+  j = progress_json(p);
+  EXPECT_EQ(j["phase"].get<std::string>(), "mip");
+  EXPECT_EQ(j["incumbent"].get<double>(), 2.0);
+  EXPECT_EQ(j["bound"].get<double>(), 2.5);
+  EXPECT_EQ(j["gap"].get<double>(), 0.25);
+  EXPECT_EQ(j["nodes"].get<long long>(), 42);
+}
+
+TEST(ApiErrors, SolverErrorCarriesTheSolverStatus) {
+  AllocateRequest q;
+  q.solver = "ipopt";
+  q.max_iterations = 2;  // Ipopt cannot converge on omni-12 in two iterations
+  try {
+    (void)allocate(builtin("omni-12"), q);
+    ADD_FAILURE() << "no SolverError";
+  } catch (const SolverError& e) {
+    EXPECT_EQ(e.status(), SolveStatus::kLimit);
+    EXPECT_EQ(e.solver_status(), "Maximum_Iterations_Exceeded");
+    EXPECT_NE(std::string(e.what()).find(e.solver_status()), std::string::npos) << e.what();
+  }
+}
+
+TEST(ApiExport, WriteExportWritesTheTextOrNamesTheFile) {
+  const ExportReport r = export_config(builtin("quadrotor"), {"px4-params", "pinv"});
+  const auto path = std::filesystem::temp_directory_path() / "dodeca_api_export_test.params";
+  write_export(r, path.string());
+  std::ifstream in(path);
+  const std::string back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(back, r.text);
+  std::filesystem::remove(path);
+  EXPECT_EQ(input_error_of([&] { write_export(r, "/nonexistent-dir/x.params"); }),
+            "-o: cannot write '/nonexistent-dir/x.params'");
 }
 
 }  // namespace

@@ -213,6 +213,40 @@ TEST(Configuration, WithModuleAppendsAndNamesTheNewModuleOnError) {
   EXPECT_NE(odd.find("modules[4].lattice: [1, 0, 0] has odd parity"), std::string::npos) << odd;
 }
 
+
+TEST(ConfigIo, ModuleSpecParsesEveryRotorFormLikeAFileEntry) {
+  // The three rotor forms of one direction give one index, as they do inside a file.
+  const auto& d = geometry::rotor_directions()[7];
+  const nlohmann::json forms[] = {{d.eta.x(), d.eta.y(), d.eta.z()},
+                                  {{"tilt_deg", d.tilt_deg}, {"azimuth_deg", d.azimuth_deg}}};
+  for (const auto& rotor : forms) {
+    const ModuleSpec s = module_spec_from_json({{"lattice", {1, 1, 0}}, {"rotor", rotor}, {"spin", "ccw"}}, "m");
+    EXPECT_EQ(s.rotor, 7) << rotor.dump();
+    EXPECT_EQ(s.lattice, (LatticePoint{1, 1, 0}));
+    EXPECT_EQ(s.spin, Spin::kCCW);
+  }
+  EXPECT_EQ(module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "up"}, {"spin", "cw"}}, "m").rotor,
+            geometry::up_direction());
+  EXPECT_EQ(error_of([] { (void)module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "sideways"}, {"spin", "cw"}},
+                                                      "modules[4]"); }),
+            "modules[4].rotor: unknown rotor name 'sideways' (use \"up\", \"down\", [x, y, z] or {\"tilt_deg\", "
+            "\"azimuth_deg\"})");
+  EXPECT_EQ(error_of([] { (void)module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "up"}}, "modules[4]"); }),
+            "modules[4].spin: missing field");
+}
+
+TEST(ConfigIo, TextParsesLikeAFileAndNamesBadJson) {
+  const Configuration c = builtin("tetra-quad");
+  EXPECT_EQ(config_from_text(config_to_json(c).dump()).modules(), c.modules());
+  const std::string bad = error_of([] { (void)config_from_text("{\"format\": "); });
+  EXPECT_EQ(bad.rfind("not valid JSON: ", 0), 0u) << bad;
+  // A file with the same text reports the same error behind its path.
+  const auto path = std::filesystem::temp_directory_path() / "dodeca_config_text_test.json";
+  std::ofstream(path) << "{\"format\": ";
+  EXPECT_EQ(error_of([&] { (void)load_config_file(path.string()); }), path.string() + ": " + bad);
+  std::filesystem::remove(path);
+}
+
 }  // namespace
 }  // namespace dodeca
 

@@ -1,6 +1,5 @@
 // `dodeca export CONFIG --format F -o FILE`: flight-stack and tool exports (docs/cli.md).
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -24,11 +23,7 @@ void run(const ExportCli& o, ExitCode* code) {
   if (o.output.empty()) throw InputError("-o: an output file is required");
   const Configuration c = load_config_args(o.config);
   const api::ExportReport r = api::export_config(c, {o.format, o.allocation});
-  std::ofstream f(o.output);
-  if (!f) throw InputError("-o: cannot write '" + o.output + "'");
-  f << r.text;
-  f.close();
-  if (!f) throw InputError("-o: cannot write '" + o.output + "'");
+  api::write_export(r, o.output);
   if (o.json) {
     print_json(api::to_json(r, o.output));
   } else {

@@ -8,8 +8,6 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "dodeca/api/simulate.hpp"
-#include "dodeca/render/flight_plots.hpp"
-#include "dodeca/sim/flight_csv.hpp"
 #include "dodeca/sim/simulator.hpp"
 #include "dodeca/status.hpp"
 
@@ -62,12 +60,7 @@ void run(const SimulateCli& o, ExitCode* code) {
   const api::SimulateReport rep = api::simulate(c, q);
   const sim::SimResult& r = rep.result;
   const sim::SimOptions& so = rep.options;
-  if (!o.csv.empty()) sim::write_flight_csv(r, o.csv);
-  if (!o.plot.empty()) {
-    dodeca::render::FlightPlotOptions po;
-    po.title = c.name() + ": " + sim::to_string(r.scenario);
-    dodeca::render::write_flight_plot(r, o.plot, po);
-  }
+  api::write_flight_files(rep, o.csv, o.plot);
   const auto& m = r.metrics;
   const auto& g = r.gains;
   if (o.json) {

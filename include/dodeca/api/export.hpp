@@ -34,6 +34,10 @@ struct ExportReport {
 /// InfeasibleError / SolverError when the chosen allocation program has no solution.
 [[nodiscard]] ExportReport export_config(const Configuration& c, const ExportRequest& request);
 
+/// Writes the export's text to `path`. @throws InputError naming `-o` and the file if it cannot
+/// be written.
+void write_export(const ExportReport& r, const std::string& path);
+
 /// The `dodeca export --json` object: name, format, file, bytes, dof, modules, validation, warnings.
 [[nodiscard]] nlohmann::json to_json(const ExportReport& r, const std::string& file);
 

@@ -77,6 +77,10 @@ struct OptimizeReport {
 /// with `best` empty if nothing was found yet.
 [[nodiscard]] OptimizeReport optimize(const OptimizeRequest& request, const optimize::ProgressCallback& progress = {});
 
+/// One progress report as the CLI's progress line has it: {phase, seconds, incumbent, bound,
+/// gap} (null when not known yet) plus `nodes` for the MIP or `evaluations` for the search.
+[[nodiscard]] nlohmann::json progress_json(const optimize::Progress& p);
+
 /// The `dodeca optimize --json` object: objective, method, value, status, bound, gap, seconds,
 /// modules, dof, message, config (file format), recheck, plus the method's own keys (evaluations,
 /// time_to_best_s, nodes, warm_start, hover_deflection_m, ...).

@@ -54,6 +54,11 @@ struct SimulateReport {
 /// {t, position (k × 3), position_ref, rpy_deg (k × 3), yaw_ref_deg, inputs (k × n), saturated}.
 [[nodiscard]] nlohmann::json series_json(const SimulateReport& r, int max_points);
 
+/// Writes what the user asked for: the time series as CSV and a fig. 18-style plot (.png/.svg)
+/// titled "<name>: <scenario>" (each skipped when its path is empty). @throws InputError naming a
+/// file that cannot be written.
+void write_flight_files(const SimulateReport& r, const std::string& csv, const std::string& plot);
+
 /// Unit quaternion [w, x, y, z] of the attitude R = Rz(yaw) Ry(pitch) Rx(roll) of a sample
 /// (angles in degrees as recorded).
 [[nodiscard]] Eigen::Vector4d attitude_quaternion(const sim::SimSample& s);

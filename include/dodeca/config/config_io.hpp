@@ -16,6 +16,16 @@ inline constexpr int kConfigVersion = 1;
 /// ("modules[3].rotor: ..."). @throws InputError.
 [[nodiscard]] Configuration config_from_json(const nlohmann::json& j, double rotor_tol_deg = tol::kRotorMatchDeg);
 
+/// Parses JSON text holding a configuration object. @throws InputError: "not valid JSON: ..."
+/// (with the byte position), or the errors of config_from_json.
+[[nodiscard]] Configuration config_from_text(const std::string& text, double rotor_tol_deg = tol::kRotorMatchDeg);
+
+/// Parses one entry of `modules` ({lattice, rotor, spin}; rotor "up" / "down", [x, y, z] or
+/// {tilt_deg, azimuth_deg}, matched to H within `rotor_tol_deg`). Errors name `path`
+/// ("modules[3].rotor: ..."). @throws InputError.
+[[nodiscard]] ModuleSpec module_spec_from_json(const nlohmann::json& m, const std::string& path,
+                                               double rotor_tol_deg = tol::kRotorMatchDeg);
+
 /// Parses module parameters (`module` object: preset and/or overrides). @throws InputError.
 [[nodiscard]] ModuleParams module_params_from_json(const nlohmann::json& j, const std::string& path = "module");
 

@@ -1,0 +1,98 @@
+"""dodeca.optimize against `dodeca optimize --json` on the same requests (iteration budgets, so
+that the results do not depend on the machine), its progress reports and its errors."""
+import pytest
+
+import dodeca
+from conftest import assert_same, cli_error, cli_json
+
+
+def cli_optimize(*args):
+    return cli_json("optimize", "--quiet", *args)
+
+
+@pytest.mark.parametrize("modules,dof,objective,seed,threads", [
+    (4, 4, "torque", 3, 1), (6, 6, "torque", 5, 2), (8, 6, "thrust", 2, 2), (5, 4, "sigma1", 1, 1),
+    (6, 4, "power", 4, 2), (8, 6, "ellipse", 6, 2)])
+def test_search_is_the_clis(modules, dof, objective, seed, threads):
+    ref = cli_optimize("--modules", modules, "--dof", dof, "--objective", objective, "--seed", seed,
+                       "--threads", threads, "--iterations", 400)
+    r = dodeca.optimize(modules, dof, objective, seed=seed, threads=threads, iterations=400)
+    assert_same(r.json, ref)
+    assert r.value == ref["value"] and r.status == ref["status"] and r.recheck == ref["recheck"]
+    assert r.gap is None and r.bound is None  # the search proves no bound
+    assert r.configuration.to_json() == dodeca.Configuration(**{k: ref["config"][k] for k in ("modules", "module", "name")}).to_json()
+    assert len(r.configuration) == modules and dodeca.model(r.configuration).dof == dof
+
+
+def test_constraints_reach_the_library(out_dir):
+    start = dodeca.Configuration.builtin("hexarotor-6dof")
+    path = out_dir / "optimize-start.json"
+    start.save(str(path))
+    ref = cli_optimize("--modules", 6, "--dof", 6, "--iterations", 300, "--threads", 1, "--seed", 2,
+                       "--start", path, "--min-authority", "tz=0.5", "--min-authority", "fz=10", "--layers", 2,
+                       "--no-wake")
+    r = dodeca.optimize(6, 6, iterations=300, threads=1, seed=2, start=start, min_authority={"tz": 0.5, "fz": 10},
+                        layers=2, wake=False)
+    assert_same(r.json, ref)
+    r2 = dodeca.optimize(6, 6, iterations=300, threads=1, seed=2, start=start, min_authority=["tz=0.5", "fz=10"],
+                         layers=2, wake=False)
+    assert_same(r2.json, r.json)
+    ref = cli_optimize("--modules", 4, "--dof", 4, "--iterations", 300, "--threads", 1, "--hover-input", "uniform")
+    assert_same(dodeca.optimize(4, 4, iterations=300, threads=1, hover="uniform").json, ref)
+    wall = {"tube": {"wall_m": 0.0015}}
+    ref = cli_optimize("--modules", 4, "--dof", 4, "--iterations", 200, "--threads", 1, "--max-hover-deflection", "0.5",
+                       "--start", _saved(start_with(wall), out_dir))
+    r = dodeca.optimize(4, 4, iterations=200, threads=1, max_hover_deflection=0.5, start=start_with(wall))
+    assert_same(r.json, ref)
+    assert r.configuration.module["tube"]["wall_m"] == 0.0015
+
+
+def start_with(module):
+    return dodeca.Configuration.builtin("quadrotor").with_module_params(module)
+
+
+def _saved(c, out_dir):
+    path = out_dir / "optimize-start-quad.json"
+    c.save(str(path))
+    return path
+
+
+def test_mip_is_the_clis():
+    ref = cli_optimize("--modules", 4, "--dof", 4, "--method", "mip", "--iterations", 300, "--time-limit", 120)
+    r = dodeca.optimize(4, 4, method="mip", iterations=300, time_limit=120)
+    assert ref["status"] == "optimal"  # finished before the limit, so independent of the machine
+    assert_same(r.json, ref, skip={"seconds", "time_to_best_s", "warm_start"})
+    assert r.bound == ref["bound"] and r.gap == ref["gap"] and r.json["nodes"] == ref["nodes"]
+
+
+def test_progress_has_the_cli_fields():
+    reports = []
+    r = dodeca.optimize(8, 6, iterations=3000, threads=2, progress=reports.append)
+    assert r.status in ("feasible", "optimal")
+    assert reports, "no progress report"
+    for p in reports:
+        assert set(p) == {"phase", "seconds", "incumbent", "bound", "gap", "evaluations"}
+        assert p["phase"] == "search" and p["bound"] is None and p["gap"] is None
+    values = [p["incumbent"] for p in reports if p["incumbent"] is not None]
+    assert values == sorted(values)  # the incumbent of a maximisation only improves
+    mip_reports = []
+    dodeca.optimize(4, 4, method="mip", iterations=300, time_limit=120, progress=mip_reports.append)
+    assert any(p["phase"] == "mip" and "nodes" in p for p in mip_reports)
+
+
+def test_errors_are_the_clis():
+    for args, kwargs in [(["--method", "annealing"], {"method": "annealing"}),
+                         (["--objective", "speed"], {"objective": "speed"}),
+                         (["--min-authority", "tq=1"], {"min_authority": {"tq": 1}}),
+                         (["--threads", "0"], {"threads": 0}),
+                         (["--time-limit", "-1"], {"time_limit": -1.0})]:
+        code, message = cli_error("optimize", "--modules", 6, "--dof", 6, *args)
+        assert code == 2, args
+        with pytest.raises(dodeca.InputError) as e:
+            dodeca.optimize(6, 6, **kwargs)
+        assert str(e.value) == message
+    code, message = cli_error("optimize", "--modules", 3, "--dof", 6)
+    assert code == 3
+    with pytest.raises(dodeca.Infeasible) as e:
+        dodeca.optimize(3, 6)
+    assert str(e.value) == message

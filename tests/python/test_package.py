@@ -1,0 +1,52 @@
+"""The package itself: its public surface, the exception classes, and docstrings that are the
+library's own doc comments."""
+import re
+
+import pytest
+
+import dodeca
+from conftest import SOURCE_DIR
+
+
+def test_public_surface():
+    for name in ["builtins", "Configuration", "model", "allocate", "structure", "optimize", "simulate", "export",
+                 "InputError", "Infeasible", "SolverError"]:
+        assert name in dodeca.__all__ and hasattr(dodeca, name), name
+    assert dodeca.__version__ == re.search(r"project\(dodeca VERSION ([0-9.]+)",
+                                           (SOURCE_DIR / "CMakeLists.txt").read_text()).group(1)
+
+
+def test_exception_classes():
+    assert issubclass(dodeca.InputError, ValueError) and issubclass(dodeca.InputError, dodeca.Error)
+    assert issubclass(dodeca.Infeasible, dodeca.Error) and issubclass(dodeca.SolverError, dodeca.Error)
+    assert not issubclass(dodeca.Infeasible, ValueError)
+    assert dodeca.InputError.__module__ == "dodeca"
+    with pytest.raises(ValueError):  # callers that only know ValueError catch bad input
+        dodeca.Configuration.builtin("octo")
+
+
+def doc_comment(header, declaration):
+    """The `///<` comment on the line of `declaration` in a header."""
+    for line in (SOURCE_DIR / "include" / "dodeca" / header).read_text().splitlines():
+        if declaration in line and "///<" in line:
+            return line.split("///<", 1)[1].strip()
+    raise AssertionError(f"{declaration} not in {header}")
+
+
+@pytest.mark.parametrize("function,header,declaration", [
+    (dodeca.allocate, "api/allocate.hpp", 'std::string method = "sphere";'),
+    (dodeca.allocate, "api/allocate.hpp", "double s = 1.0;"),
+    (dodeca.optimize, "api/optimize.hpp", 'std::string objective = "torque";'),
+    (dodeca.optimize, "api/optimize.hpp", "double max_hover_deflection = 0.0;"),
+    (dodeca.simulate, "api/simulate.hpp", 'std::string scenario = "hover";'),
+    (dodeca.structure, "api/structure.hpp", "bool balanced_only = false;"),
+    (dodeca.export, "api/export.hpp", 'std::string allocation = "pinv";'),
+])
+def test_docstrings_are_the_doc_comments(function, header, declaration):
+    assert doc_comment(header, declaration) in function.__doc__
+
+
+def test_every_public_name_is_documented():
+    for name in dodeca.__all__:
+        doc = getattr(dodeca, name).__doc__
+        assert doc and len(doc.strip()) > 20, name
