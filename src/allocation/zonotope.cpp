@@ -4,15 +4,15 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
+#include <functional>
 #include <limits>
-#include <mutex>
 #include <sstream>
 #include <thread>
 #include <vector>
 
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/tolerances.hpp"
+#include "dodeca/worker_pool.hpp"
 
 namespace dodeca::allocation {
 namespace {
@@ -295,9 +295,6 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const int nthreads = std::max(1, std::min(options.threads > 0 ? options.threads : static_cast<int>(hw), items));
   std::vector<Minima> local(static_cast<std::size_t>(nthreads));
-  std::mutex mu;
-  std::condition_variable cv;
-  int running = nthreads;
   auto worker = [&](int t) {
     std::vector<double> qx, qy;
     Minima& mn = local[static_cast<std::size_t>(t)];
@@ -323,29 +320,10 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
       }
       done += mn.subsets - before;
     }
-    std::lock_guard<std::mutex> lock(mu);
-    --running;
-    cv.notify_all();
   };
-  std::vector<std::thread> pool;
-  for (int t = 1; t < nthreads; ++t) pool.emplace_back(worker, t);
-  if (nthreads == 1 && !options.progress) {
-    worker(0);
-  } else {
-    std::thread own(worker, 0);
-    std::unique_lock<std::mutex> lock(mu);
-    while (running > 0) {
-      cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return running == 0; });
-      if (options.progress) {
-        lock.unlock();
-        options.progress(done.load(), out.total_subsets);
-        lock.lock();
-      }
-    }
-    lock.unlock();
-    own.join();
-  }
-  for (auto& th : pool) th.join();
+  std::function<void()> poll;
+  if (options.progress) poll = [&] { options.progress(done.load(), out.total_subsets); };
+  run_workers(nthreads, worker, poll);
   for (const auto& mn : local) total.merge(mn);
   const bool complete = total.subsets >= out.total_subsets;
   finish(p, s, total, complete, out);

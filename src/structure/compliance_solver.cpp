@@ -8,13 +8,14 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
 #include <mutex>
 #include <thread>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+
+#include "dodeca/worker_pool.hpp"
 
 namespace dodeca::structure {
 
@@ -52,6 +53,16 @@ cholmod_dense dense_view(MatrixX& m, int rows, int cols) {
 }
 }  // namespace
 
+/// What a factorisation reports: whether the reduced matrix is positive definite, where it is not,
+/// and the reciprocal condition estimate and factor size when it is.
+struct FactorOutcome {
+  bool not_pd = false;
+  int bad_col = -1;  ///< reduced column of the failing pivot, -1 when unknown
+  double rcond = 0.0;
+  long nnz = 0;
+  std::string failure;  ///< non-empty when the library itself failed (not a mechanism)
+};
+
 struct CompliancePseudoInverse::Impl {
   SparseBackend backend = SparseBackend::kCholmod;
   cholmod_common common{};
@@ -66,39 +77,131 @@ struct CompliancePseudoInverse::Impl {
       cholmod_finish(&common);
     }
   }
+
+  /// Supernodal Cholesky of Krr by CHOLMOD (reads Krr in place, no copy).
+  FactorOutcome factor_cholmod() {
+    FactorOutcome out;
+    cholmod_start(&common);
+    started = true;
+    common.print = 0;  // the library never prints
+    common.error_handler = nullptr;
+    common.quick_return_if_not_posdef = 1;
+    const auto nr = static_cast<std::size_t>(Krr.rows());
+    cholmod_sparse A{};
+    A.nrow = nr;
+    A.ncol = nr;
+    A.nzmax = static_cast<std::size_t>(Krr.nonZeros());
+    A.p = Krr.outerIndexPtr();
+    A.i = Krr.innerIndexPtr();
+    A.nz = nullptr;
+    A.x = Krr.valuePtr();
+    A.z = nullptr;
+    A.stype = -1;  // lower triangle stored
+    A.itype = CHOLMOD_INT;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    L = cholmod_analyze(&A, &common);
+    if (L == nullptr) {
+      out.failure = "structure: CHOLMOD analysis failed (status " + std::to_string(common.status) + ")";
+      return out;
+    }
+    cholmod_factorize(&A, L, &common);
+    if (common.status == CHOLMOD_NOT_POSDEF || L->minor < nr) {
+      out.not_pd = true;
+      out.bad_col = static_cast<int>(L->minor);
+    } else if (common.status < CHOLMOD_OK) {
+      out.failure = "structure: CHOLMOD factorisation failed (status " + std::to_string(common.status) + ")";
+    } else {
+      out.rcond = cholmod_rcond(L, &common);
+      out.nnz = static_cast<long>(common.lnz);
+    }
+    return out;
+  }
+
+  /// Eigen's simplicial LDLᵀ of Krr; the pivot ratio stands in for the reciprocal condition.
+  FactorOutcome factor_ldlt() {
+    FactorOutcome out;
+    ldlt.compute(Krr);
+    if (ldlt.info() != Eigen::Success) {
+      out.not_pd = true;
+      return out;
+    }
+    const VectorX D = ldlt.vectorD();
+    Eigen::Index imin = 0;
+    const double min_pivot = D.minCoeff(&imin);
+    const double max_pivot = D.cwiseAbs().maxCoeff();
+    if (!(min_pivot > 0.0)) {
+      out.not_pd = true;
+      out.bad_col = static_cast<int>(imin);
+    } else {
+      out.rcond = min_pivot / max_pivot;
+    }
+    out.nnz = static_cast<long>(ldlt.matrixL().nestedExpression().nonZeros()) + Krr.rows();
+    return out;
+  }
 };
 
-CompliancePseudoInverse::CompliancePseudoInverse(const SparseMatrix& K, const MatrixX& rigid_modes,
-                                                 const ComplianceOptions& options)
-    : impl_(std::make_unique<Impl>()), B_(rigid_modes) {
+namespace {
+/// Auto pin: the joint nearest the centroid. The translational rows of the rotation modes at joint
+/// j are e_k × (j − c) (mixed by the orthonormalisation), so their norm relative to the
+/// rotational rows is proportional to |j − c|.
+int joint_nearest_centroid(const MatrixX& B) {
+  const int nj = static_cast<int>(B.rows() / 6);
+  int pin = 0;
+  double best = -1.0;
+  for (int j = 0; j < nj; ++j) {
+    const double lever = B.block(6 * j, 3, 3, 3).squaredNorm() /
+                         std::max(B.block(6 * j + 3, 3, 3, 3).squaredNorm(), std::numeric_limits<double>::min());
+    if (best < 0.0 || lever < best) {
+      best = lever;
+      pin = j;
+    }
+  }
+  return pin;
+}
+
+/// The lower triangle of K with the rows and columns of the pinned joint removed.
+SparseMatrix reduced_lower(const SparseMatrix& K, const std::vector<int>& reduced_of, int nr) {
+  std::vector<Eigen::Triplet<double, int>> trip;
+  trip.reserve(static_cast<std::size_t>(K.nonZeros() / 2 + K.rows()));
+  for (int c = 0; c < K.outerSize(); ++c) {
+    const int rc = reduced_of[static_cast<std::size_t>(c)];
+    if (rc < 0) continue;
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it) {
+      const int rr = reduced_of[static_cast<std::size_t>(it.row())];
+      if (rr < 0 || rr < rc) continue;
+      trip.emplace_back(rr, rc, it.value());
+    }
+  }
+  SparseMatrix Krr(nr, nr);
+  Krr.setFromTriplets(trip.begin(), trip.end());
+  Krr.makeCompressed();
+  return Krr;
+}
+
+void check_shapes(const SparseMatrix& K, const MatrixX& B, const ComplianceOptions& options) {
   if (auto why = options.validate(); !why.empty()) throw InputError(why);
   if (K.rows() != K.cols() || K.rows() % 6 != 0 || K.rows() < 12)
     throw InputError("stiffness: expected a square 6n x 6n matrix with n >= 2, got " + std::to_string(K.rows()) +
                      " x " + std::to_string(K.cols()));
-  if (B_.rows() != K.rows() || B_.cols() != 6)
-    throw InputError("rigid_modes: expected " + std::to_string(K.rows()) + " x 6, got " +
-                     std::to_string(B_.rows()) + " x " + std::to_string(B_.cols()));
-  n_ = static_cast<int>(K.rows());
-  const int nj = n_ / 6;
+  if (B.rows() != K.rows() || B.cols() != 6)
+    throw InputError("rigid_modes: expected " + std::to_string(K.rows()) + " x 6, got " + std::to_string(B.rows()) +
+                     " x " + std::to_string(B.cols()));
+  const auto nj = K.rows() / 6;
   if (options.pin_joint >= nj)
     throw InputError("compliance.pin_joint: " + std::to_string(options.pin_joint) + " out of range [0, " +
                      std::to_string(nj - 1) + "]");
-  // Auto pin: the joint nearest the centroid. The translational rows of the rotation modes at joint
-  // j are e_k × (j − c) (mixed by the orthonormalisation), so their norm relative to the
-  // rotational rows is proportional to |j − c|.
-  if (options.pin_joint >= 0) {
-    pin_ = options.pin_joint;
-  } else {
-    double best = -1.0;
-    for (int j = 0; j < nj; ++j) {
-      const double lever = B_.block(6 * j, 3, 3, 3).squaredNorm() /
-                           std::max(B_.block(6 * j + 3, 3, 3, 3).squaredNorm(), std::numeric_limits<double>::min());
-      if (best < 0.0 || lever < best) {
-        best = lever;
-        pin_ = j;
-      }
-    }
-  }
+}
+}  // namespace
+
+CompliancePseudoInverse::CompliancePseudoInverse(const SparseMatrix& K, const MatrixX& rigid_modes,
+                                                 const ComplianceOptions& options)
+    : impl_(std::make_unique<Impl>()), B_(rigid_modes) {
+  check_shapes(K, B_, options);
+  n_ = static_cast<int>(K.rows());
+  pin_ = options.pin_joint >= 0 ? options.pin_joint : joint_nearest_centroid(B_);
   reduced_of_.assign(static_cast<std::size_t>(n_), -1);
   global_of_.clear();
   global_of_.reserve(static_cast<std::size_t>(n_ - 6));
@@ -107,92 +210,25 @@ CompliancePseudoInverse::CompliancePseudoInverse(const SparseMatrix& K, const Ma
     reduced_of_[static_cast<std::size_t>(d)] = static_cast<int>(global_of_.size());
     global_of_.push_back(d);
   }
-  const int nr = n_ - 6;
-  // Reduced lower triangle.
-  std::vector<Eigen::Triplet<double, int>> trip;
-  trip.reserve(static_cast<std::size_t>(K.nonZeros() / 2 + n_));
-  for (int c = 0; c < K.outerSize(); ++c) {
-    const int rc = reduced_of_[static_cast<std::size_t>(c)];
-    if (rc < 0) continue;
-    for (SparseMatrix::InnerIterator it(K, c); it; ++it) {
-      const int rr = reduced_of_[static_cast<std::size_t>(it.row())];
-      if (rr < 0 || rr < rc) continue;
-      trip.emplace_back(rr, rc, it.value());
-    }
-  }
-  impl_->Krr.resize(nr, nr);
-  impl_->Krr.setFromTriplets(trip.begin(), trip.end());
-  impl_->Krr.makeCompressed();
+  impl_->Krr = reduced_lower(K, reduced_of_, n_ - 6);
   impl_->backend = options.backend;
-
-  double min_pivot = 0.0;
-  double max_pivot = 0.0;
-  bool not_pd = false;
-  int bad_col = -1;
-  if (options.backend == SparseBackend::kCholmod) {
-    cholmod_start(&impl_->common);
-    impl_->started = true;
-    impl_->common.print = 0;  // the library never prints
-    impl_->common.error_handler = nullptr;
-    impl_->common.quick_return_if_not_posdef = 1;
-    cholmod_sparse A{};
-    A.nrow = static_cast<std::size_t>(nr);
-    A.ncol = static_cast<std::size_t>(nr);
-    A.nzmax = static_cast<std::size_t>(impl_->Krr.nonZeros());
-    A.p = impl_->Krr.outerIndexPtr();
-    A.i = impl_->Krr.innerIndexPtr();
-    A.nz = nullptr;
-    A.x = impl_->Krr.valuePtr();
-    A.z = nullptr;
-    A.stype = -1;  // lower triangle stored
-    A.itype = CHOLMOD_INT;
-    A.xtype = CHOLMOD_REAL;
-    A.dtype = CHOLMOD_DOUBLE;
-    A.sorted = 1;
-    A.packed = 1;
-    impl_->L = cholmod_analyze(&A, &impl_->common);
-    if (impl_->L == nullptr) {
-      status_ = SolveStatus::kFailure;
-      message_ = "structure: CHOLMOD analysis failed (status " + std::to_string(impl_->common.status) + ")";
-      return;
-    }
-    cholmod_factorize(&A, impl_->L, &impl_->common);
-    if (impl_->common.status == CHOLMOD_NOT_POSDEF || impl_->L->minor < static_cast<std::size_t>(nr)) {
-      not_pd = true;
-      bad_col = static_cast<int>(impl_->L->minor);
-    } else if (impl_->common.status < CHOLMOD_OK) {
-      status_ = SolveStatus::kFailure;
-      message_ = "structure: CHOLMOD factorisation failed (status " + std::to_string(impl_->common.status) + ")";
-      return;
-    } else {
-      rcond_ = cholmod_rcond(impl_->L, &impl_->common);
-      factor_nnz_ = static_cast<long>(impl_->common.lnz);
-    }
-  } else {
-    impl_->ldlt.compute(impl_->Krr);
-    if (impl_->ldlt.info() != Eigen::Success) {
-      not_pd = true;
-    } else {
-      const VectorX D = impl_->ldlt.vectorD();
-      Eigen::Index imin = 0;
-      min_pivot = D.minCoeff(&imin);
-      max_pivot = D.cwiseAbs().maxCoeff();
-      if (!(min_pivot > 0.0)) {
-        not_pd = true;
-        bad_col = static_cast<int>(imin);
-      } else {
-        rcond_ = min_pivot / max_pivot;
-      }
-      factor_nnz_ = static_cast<long>(impl_->ldlt.matrixL().nestedExpression().nonZeros()) + nr;
-    }
+  const FactorOutcome f =
+      options.backend == SparseBackend::kCholmod ? impl_->factor_cholmod() : impl_->factor_ldlt();
+  if (!f.failure.empty()) {
+    status_ = SolveStatus::kFailure;
+    message_ = f.failure;
+    return;
   }
-  if (not_pd || !(rcond_ >= options.mechanism_rcond)) {
+  rcond_ = f.rcond;
+  factor_nnz_ = f.nnz;
+  if (f.not_pd || !(rcond_ >= options.mechanism_rcond)) {
     std::ostringstream os;
     os << "structure: the frame is a mechanism: the stiffness matrix with the 6 rigid-body DOFs of joint " << pin_
        << " pinned is not positive definite";
-    if (not_pd) {
-      if (bad_col >= 0) os << " (zero or negative pivot near DOF " << global_of_[static_cast<std::size_t>(bad_col)]
-                           << ", joint " << global_of_[static_cast<std::size_t>(bad_col)] / 6 << ")";
+    if (f.not_pd) {
+      if (f.bad_col >= 0)
+        os << " (zero or negative pivot near DOF " << global_of_[static_cast<std::size_t>(f.bad_col)] << ", joint "
+           << global_of_[static_cast<std::size_t>(f.bad_col)] / 6 << ")";
     } else {
       os << " (reciprocal condition " << rcond_ << " < " << options.mechanism_rcond << ")";
     }
@@ -289,10 +325,8 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
   std::atomic<std::uint64_t> done{0};
   std::atomic<bool> failed{false};
   std::string failure;
-  std::mutex mu;
-  std::condition_variable cv;
-  int running = nthreads;
-  auto worker = [&] {
+  std::mutex mu;  // guards `failure`
+  auto worker = [&](int) {
     cholmod_common common{};
     const bool chol = impl_->backend == SparseBackend::kCholmod;
     if (chol) {
@@ -337,28 +371,14 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
       cholmod_free_dense(&E, &common);
       cholmod_finish(&common);
     }
-    std::lock_guard<std::mutex> lock(mu);
-    --running;
-    cv.notify_all();
   };
   {
     // The Eigen back-end's solve is not documented as thread-safe: it runs on one thread.
     const int use = impl_->backend == SparseBackend::kCholmod ? nthreads : 1;
-    running = use;
     BlasThreadsGuard guard(use);
-    std::vector<std::thread> pool;
-    for (int t = 0; t < use; ++t) pool.emplace_back(worker);
-    std::unique_lock<std::mutex> lock(mu);
-    while (running > 0) {
-      cv.wait_for(lock, std::chrono::milliseconds(200), [&] { return running == 0; });
-      if (progress) {
-        lock.unlock();
-        progress(done.load(), static_cast<std::uint64_t>(m));
-        lock.lock();
-      }
-    }
-    lock.unlock();
-    for (auto& th : pool) th.join();
+    std::function<void()> poll;
+    if (progress) poll = [&] { progress(done.load(), static_cast<std::uint64_t>(m)); };
+    run_workers(use, worker, poll);
   }
   if (failed) throw SolverError(failure);
   return out;

@@ -165,6 +165,163 @@ MatrixX FrameAnalysis::rotations(const MatrixX& v) const {
 
 MatrixX FrameAnalysis::balance_forces(const MatrixX& f) const { return f - C_ * (C_.transpose() * f); }
 
+namespace {
+/// What every indicator needs: the analysed frame, the options, and whether loads are restricted
+/// to balanced force sets (then inputs and outputs are projected onto them).
+struct IndicatorContext {
+  const FrameAnalysis& fa;
+  const StructureOptions& o;
+  Eigen::Index n3;  ///< 3 n^jt, the size of a joint-force vector
+  bool bal;
+
+  [[nodiscard]] MatrixX in_f(const VectorX& x) const { return bal ? fa.balance_forces(x) : MatrixX(x); }
+  [[nodiscard]] VectorX out_f(const MatrixX& y) const { return bal ? VectorX(fa.balance_forces(y)) : VectorX(y); }
+};
+
+/// σ1, eq. (28): λ_max of the PSD operator f ↦ M^tr K⁺ M^trᵀ f. False (with res.message) on failure.
+bool sigma1_into(const IndicatorContext& c, StructureResult& res) {
+  const auto t0 = Clock::now();
+  auto s1 = largest_eigen(
+      c.n3,
+      [&](const VectorX& f) -> VectorX {
+        return c.out_f(c.fa.translations(c.fa.displacements(c.fa.forces_to_load(c.in_f(f)))));
+      },
+      c.o);
+  res.seconds_sigma1 = seconds_since(t0);
+  res.lanczos_operations += s1.ops;
+  if (!s1.ok) {
+    res.status = SolveStatus::kFailure;
+    res.message = "structure: sigma1: " + s1.why;
+    return false;
+  }
+  res.sigma1 = s1.value;
+  res.sigma1_forces = s1.vector.normalized();
+  return true;
+}
+
+/// ‖row i of eq. (31)'s matrix‖² for the members `ids`: row i is (M^tr K⁺ a_i)ᵀ with
+/// a_i = (M_i^ax K^mb)ᵀ = column i of At (K⁺ is symmetric), one solve per member.
+void solve_members(const IndicatorContext& c, const SparseMatrix& At, const std::vector<int>& ids, int threads,
+                   VectorX& row_norm2, StructureResult& res) {
+  const StructureOptions& o = c.o;
+  if (!c.bal) {
+    // One right-hand side per member, blocked and threaded on the shared factorisation.
+    const VectorX r2 = c.fa.solver().translation_norms2(At, ids, o.solve_block, threads, o.progress);
+    for (std::size_t q = 0; q < ids.size(); ++q) row_norm2[ids[q]] = r2(static_cast<Eigen::Index>(q));
+    res.sigma2_members_solved += static_cast<int>(ids.size());
+    return;
+  }
+  for (std::size_t b0 = 0; b0 < ids.size(); b0 += static_cast<std::size_t>(o.solve_block)) {
+    const std::size_t b1 = std::min(ids.size(), b0 + static_cast<std::size_t>(o.solve_block));
+    MatrixX rhs = MatrixX::Zero(At.rows(), static_cast<Eigen::Index>(b1 - b0));
+    for (std::size_t q = b0; q < b1; ++q)
+      for (SparseMatrix::InnerIterator it(At, ids[q]); it; ++it) rhs(it.row(), static_cast<Eigen::Index>(q - b0)) = it.value();
+    const MatrixX r = c.fa.balance_forces(c.fa.translations(c.fa.displacements(rhs)));
+    for (std::size_t q = b0; q < b1; ++q) row_norm2[ids[q]] = r.col(static_cast<Eigen::Index>(q - b0)).squaredNorm();
+    res.sigma2_members_solved += static_cast<int>(b1 - b0);
+  }
+}
+
+/// Deviation from eq. (31) (only when asked for: sigma2_exact_limit below n^mb): eq. (31) is a max
+/// over all members; here the maximum is searched with a randomised screening (exact values for the
+/// solved candidates, a statistical certificate for the rest, see sigma2_certified).
+/// Screening: for Gaussian z, (A K⁺ M^trᵀ z)_i = r_i · z, so ‖W_i‖²/k estimates ‖r_i‖² with
+/// ‖r_i‖² χ²_k/k statistics. Members are then solved exactly in decreasing order of the estimate
+/// until no remaining one can exceed the best exact value (at the chosen confidence).
+void sigma2_screened(const IndicatorContext& c, const SparseMatrix& At, int threads, VectorX& row_norm2,
+                     StructureResult& res) {
+  const StructureOptions& o = c.o;
+  const int nm = c.fa.num_members();
+  std::mt19937_64 rng(o.sigma2_seed);
+  std::normal_distribution<double> gauss;
+  MatrixX Z(c.n3, o.sigma2_probes);
+  for (Eigen::Index col = 0; col < Z.cols(); ++col)
+    for (Eigen::Index r = 0; r < c.n3; ++r) Z(r, col) = gauss(rng);
+  if (c.bal) Z = c.fa.balance_forces(Z);
+  MatrixX W(nm, Z.cols());
+  for (Eigen::Index c0 = 0; c0 < Z.cols(); c0 += o.solve_block) {
+    const Eigen::Index nc = std::min<Eigen::Index>(o.solve_block, Z.cols() - c0);
+    W.middleCols(c0, nc) = c.fa.axial_loads(c.fa.displacements(c.fa.forces_to_load(Z.middleCols(c0, nc))));
+  }
+  VectorX est = W.rowwise().squaredNorm() / static_cast<double>(o.sigma2_probes);
+  std::vector<int> order(static_cast<std::size_t>(nm));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return est[a] > est[b]; });
+  const double q = chi2_lower_quantile(o.sigma2_probes, o.sigma2_screen_sigmas);
+  std::size_t next = 0;
+  double best = 0.0;
+  const auto cap = static_cast<std::size_t>(o.sigma2_max_screened_solves);
+  while (next < order.size() && next < cap && est[order[next]] / q > best) {
+    const std::size_t end = std::min({order.size(), next + static_cast<std::size_t>(o.solve_block), cap});
+    solve_members(c, At, std::vector<int>(order.begin() + static_cast<long>(next), order.begin() + static_cast<long>(end)),
+                  threads, row_norm2, res);
+    for (std::size_t k = next; k < end; ++k) best = std::max(best, row_norm2[order[k]]);
+    next = end;
+  }
+  const double remaining = next < order.size() ? est[order[next]] / q : 0.0;
+  res.sigma2_certified = remaining <= best;
+  res.sigma2_upper_bound = std::sqrt(std::max(best, remaining));
+  res.sigma2_method = "screened-exact";
+}
+
+/// σ2, eq. (31), and the worst load case. a_i is balanced (rigid motions load no member), so
+/// K⁺ a_i is one solve.
+void sigma2_into(const IndicatorContext& c, StructureResult& res) {
+  const StructureOptions& o = c.o;
+  const auto t0 = Clock::now();
+  const SparseMatrix At = c.fa.axial_rows().transpose();  // 6n^jt × n^mb, column i = a_i
+  const int nm = c.fa.num_members();
+  VectorX row_norm2 = VectorX::Constant(nm, -1.0);
+  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (nm <= o.sigma2_exact_limit || chi2_lower_quantile(o.sigma2_probes, o.sigma2_screen_sigmas) <= 0.0) {
+    std::vector<int> all(static_cast<std::size_t>(nm));
+    std::iota(all.begin(), all.end(), 0);
+    solve_members(c, At, all, threads, row_norm2, res);
+    res.sigma2_method = "exact-all-members";
+    res.sigma2_certified = true;
+  } else {
+    sigma2_screened(c, At, threads, row_norm2, res);
+  }
+  Eigen::Index worst = 0;
+  res.sigma2 = std::sqrt(row_norm2.maxCoeff(&worst));
+  res.worst_member = static_cast<int>(worst);
+  if (res.sigma2_method == "exact-all-members") res.sigma2_upper_bound = res.sigma2;
+  MatrixX r = c.fa.translations(c.fa.displacements(MatrixX(At.col(worst))));
+  if (c.bal) r = c.fa.balance_forces(r);
+  // Worst load x = −r/‖r‖: the worst member's axial load is −σ2 (compression, buckling side).
+  res.sigma2_forces = -r.col(0).normalized();
+  res.seconds_sigma2 = seconds_since(t0);
+}
+
+/// The companion gains forces→rotations, moments→translations, moments→rotations. False (with
+/// res.message) on failure.
+bool companions_into(const IndicatorContext& c, StructureResult& res) {
+  const FrameAnalysis& fa = c.fa;
+  const auto t0 = Clock::now();
+  // σ_max(M^rot K⁺ M^trᵀ)² = λ_max(M^tr K⁺ M^rotᵀ M^rot K⁺ M^trᵀ).
+  auto fr = largest_eigen(
+      c.n3,
+      [&](const VectorX& f) -> VectorX {
+        const MatrixX rot = fa.rotations(fa.displacements(fa.forces_to_load(c.in_f(f))));
+        return c.out_f(fa.translations(fa.displacements(fa.moments_to_load(rot))));
+      },
+      c.o);
+  auto mr = largest_eigen(
+      c.n3, [&](const VectorX& m) -> VectorX { return fa.rotations(fa.displacements(fa.moments_to_load(m))); }, c.o);
+  res.lanczos_operations += fr.ops + mr.ops;
+  if (!fr.ok || !mr.ok) {
+    res.status = SolveStatus::kFailure;
+    res.message = "structure: companion indicators: " + (fr.ok ? mr.why : fr.why);
+    return false;
+  }
+  res.forces_to_rotations = std::sqrt(std::max(fr.value, 0.0));
+  res.moments_to_translations = res.forces_to_rotations;  // σ_max(Xᵀ) = σ_max(X), K⁺ = K⁺ᵀ
+  res.moments_to_rotations = mr.value;
+  res.seconds_companions = seconds_since(t0);
+  return true;
+}
+}  // namespace
+
 StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
   if (auto why = o.validate(); !why.empty()) throw InputError(why);
   StructureResult res;
@@ -179,135 +336,10 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
     res.message = fa.message();
     return res;
   }
-  const Eigen::Index n3 = 3 * fa.num_joints();
-  const bool bal = o.balanced_forces_only;
-  auto in_f = [&](const VectorX& x) -> MatrixX { return bal ? fa.balance_forces(x) : MatrixX(x); };
-
-  // σ1, eq. (28): λ_max of the PSD operator f ↦ M^tr K⁺ M^trᵀ f.
-  auto t0 = Clock::now();
-  auto s1 = largest_eigen(
-      n3,
-      [&](const VectorX& f) -> VectorX {
-        MatrixX y = fa.translations(fa.displacements(fa.forces_to_load(in_f(f))));
-        return bal ? VectorX(fa.balance_forces(y)) : VectorX(y);
-      },
-      o);
-  res.seconds_sigma1 = seconds_since(t0);
-  res.lanczos_operations += s1.ops;
-  if (!s1.ok) {
-    res.status = SolveStatus::kFailure;
-    res.message = "structure: sigma1: " + s1.why;
-    return res;
-  }
-  res.sigma1 = s1.value;
-  res.sigma1_forces = s1.vector.normalized();
-
-  // σ2, eq. (31): row i of M^ax K^mb K⁺ M^trᵀ is (M^tr K⁺ a_i)ᵀ with a_i = (M_i^ax K^mb)ᵀ (K⁺ is
-  // symmetric). a_i is balanced (rigid motions load no member), so K⁺ a_i is one solve.
-  t0 = Clock::now();
-  const SparseMatrix At = fa.axial_rows().transpose();  // 6n^jt × n^mb, column i = a_i
-  const int nm = fa.num_members();
-  VectorX row_norm2 = VectorX::Constant(nm, -1.0);
-  const int threads = o.threads > 0 ? o.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  auto solve_members = [&](const std::vector<int>& ids) {
-    if (!bal) {
-      // One right-hand side per member, blocked and threaded on the shared factorisation.
-      const VectorX r2 = fa.solver().translation_norms2(At, ids, o.solve_block, threads, o.progress);
-      for (std::size_t q = 0; q < ids.size(); ++q) row_norm2[ids[q]] = r2(static_cast<Eigen::Index>(q));
-      res.sigma2_members_solved += static_cast<int>(ids.size());
-      return;
-    }
-    for (std::size_t b0 = 0; b0 < ids.size(); b0 += static_cast<std::size_t>(o.solve_block)) {
-      const std::size_t b1 = std::min(ids.size(), b0 + static_cast<std::size_t>(o.solve_block));
-      MatrixX rhs = MatrixX::Zero(At.rows(), static_cast<Eigen::Index>(b1 - b0));
-      for (std::size_t q = b0; q < b1; ++q)
-        for (SparseMatrix::InnerIterator it(At, ids[q]); it; ++it) rhs(it.row(), static_cast<Eigen::Index>(q - b0)) = it.value();
-      const MatrixX r = fa.balance_forces(fa.translations(fa.displacements(rhs)));
-      for (std::size_t q = b0; q < b1; ++q)
-        row_norm2[ids[q]] = r.col(static_cast<Eigen::Index>(q - b0)).squaredNorm();
-      res.sigma2_members_solved += static_cast<int>(b1 - b0);
-    }
-  };
-  if (nm <= o.sigma2_exact_limit || chi2_lower_quantile(o.sigma2_probes, o.sigma2_screen_sigmas) <= 0.0) {
-    std::vector<int> all(static_cast<std::size_t>(nm));
-    std::iota(all.begin(), all.end(), 0);
-    solve_members(all);
-    res.sigma2_method = "exact-all-members";
-    res.sigma2_certified = true;
-  } else {
-    // Deviation (only when asked for: sigma2_exact_limit below n^mb): eq. (31) is a max over all
-    // members; here the maximum is searched with a randomised screening (exact values for the
-    // solved candidates, a statistical certificate for the rest, see sigma2_certified).
-    // Screening: for Gaussian z, (A K⁺ M^trᵀ z)_i = r_i · z, so ‖W_i‖²/k estimates ‖r_i‖² with
-    // ‖r_i‖² χ²_k/k statistics. Members are then solved exactly in decreasing order of the estimate
-    // until no remaining one can exceed the best exact value (at the chosen confidence).
-    std::mt19937_64 rng(o.sigma2_seed);
-    std::normal_distribution<double> gauss;
-    MatrixX Z(n3, o.sigma2_probes);
-    for (Eigen::Index c = 0; c < Z.cols(); ++c)
-      for (Eigen::Index r = 0; r < n3; ++r) Z(r, c) = gauss(rng);
-    if (bal) Z = fa.balance_forces(Z);
-    MatrixX W(nm, Z.cols());
-    for (Eigen::Index c0 = 0; c0 < Z.cols(); c0 += o.solve_block) {
-      const Eigen::Index nc = std::min<Eigen::Index>(o.solve_block, Z.cols() - c0);
-      W.middleCols(c0, nc) = fa.axial_loads(fa.displacements(fa.forces_to_load(Z.middleCols(c0, nc))));
-    }
-    VectorX est = W.rowwise().squaredNorm() / static_cast<double>(o.sigma2_probes);
-    std::vector<int> order(static_cast<std::size_t>(nm));
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](int a, int b) { return est[a] > est[b]; });
-    const double q = chi2_lower_quantile(o.sigma2_probes, o.sigma2_screen_sigmas);
-    std::size_t next = 0;
-    double best = 0.0;
-    const auto cap = static_cast<std::size_t>(o.sigma2_max_screened_solves);
-    while (next < order.size() && next < cap && est[order[next]] / q > best) {
-      const std::size_t end = std::min({order.size(), next + static_cast<std::size_t>(o.solve_block), cap});
-      solve_members(std::vector<int>(order.begin() + static_cast<long>(next), order.begin() + static_cast<long>(end)));
-      for (std::size_t k = next; k < end; ++k) best = std::max(best, row_norm2[order[k]]);
-      next = end;
-    }
-    const double remaining = next < order.size() ? est[order[next]] / q : 0.0;
-    res.sigma2_certified = remaining <= best;
-    res.sigma2_upper_bound = std::sqrt(std::max(best, remaining));
-    res.sigma2_method = "screened-exact";
-  }
-  Eigen::Index worst = 0;
-  res.sigma2 = std::sqrt(row_norm2.maxCoeff(&worst));
-  res.worst_member = static_cast<int>(worst);
-  if (res.sigma2_method == "exact-all-members") res.sigma2_upper_bound = res.sigma2;
-  {
-    MatrixX rhs = MatrixX(At.col(worst));
-    MatrixX r = fa.translations(fa.displacements(rhs));
-    if (bal) r = fa.balance_forces(r);
-    // Worst load x = −r/‖r‖: the worst member's axial load is −σ2 (compression, buckling side).
-    res.sigma2_forces = -r.col(0).normalized();
-  }
-  res.seconds_sigma2 = seconds_since(t0);
-
-  if (o.companions) {
-    t0 = Clock::now();
-    // σ_max(M^rot K⁺ M^trᵀ)² = λ_max(M^tr K⁺ M^rotᵀ M^rot K⁺ M^trᵀ).
-    auto fr = largest_eigen(
-        n3,
-        [&](const VectorX& f) -> VectorX {
-          const MatrixX rot = fa.rotations(fa.displacements(fa.forces_to_load(in_f(f))));
-          MatrixX y = fa.translations(fa.displacements(fa.moments_to_load(rot)));
-          return bal ? VectorX(fa.balance_forces(y)) : VectorX(y);
-        },
-        o);
-    auto mr = largest_eigen(
-        n3, [&](const VectorX& m) -> VectorX { return fa.rotations(fa.displacements(fa.moments_to_load(m))); }, o);
-    res.lanczos_operations += fr.ops + mr.ops;
-    if (!fr.ok || !mr.ok) {
-      res.status = SolveStatus::kFailure;
-      res.message = "structure: companion indicators: " + (fr.ok ? mr.why : fr.why);
-      return res;
-    }
-    res.forces_to_rotations = std::sqrt(std::max(fr.value, 0.0));
-    res.moments_to_translations = res.forces_to_rotations;  // σ_max(Xᵀ) = σ_max(X), K⁺ = K⁺ᵀ
-    res.moments_to_rotations = mr.value;
-    res.seconds_companions = seconds_since(t0);
-  }
+  const IndicatorContext ctx{fa, o, 3 * static_cast<Eigen::Index>(fa.num_joints()), o.balanced_forces_only};
+  if (!sigma1_into(ctx, res)) return res;
+  sigma2_into(ctx, res);
+  if (o.companions && !companions_into(ctx, res)) return res;
   res.status = SolveStatus::kOptimal;
   return res;
 }
