@@ -61,9 +61,9 @@ void BM_BaselineIpoptProgramIII3(benchmark::State& st) {
 BENCHMARK(BM_BaselineIpoptProgramIII3)->Unit(benchmark::kMicrosecond);
 
 /// Program V.1 search on n = 12 (6DOF, torque, wake exclusion) with the CLI's defaults (2 threads,
-/// 200 000 iterations per thread) capped at 10 s, one run per seed: the value reached, the time,
-/// and the ratio to the best known value, that of the built-in omni-12 (target:
-/// within 1 % of the best value in 10 s).
+/// rounds of 200 000 iterations per thread until the time limit: the anytime search) with a 10 s
+/// budget, one run per seed: the value reached, the time to it, and the ratio to the best known
+/// value, that of the built-in omni-12 (target: within 1 % of the best value in 10 s).
 void BM_SearchTenSeconds12(benchmark::State& st) {
   const Configuration best = builtin("omni-12");
   const double best_known = optimize::score(best.modules(), best.params(), optimize::Objective::kTorque, {}).value;
@@ -73,10 +73,13 @@ void BM_SearchTenSeconds12(benchmark::State& st) {
     o.modules = 12;
     o.threads = 2;
     o.time_limit = 10.0;
+    o.rounds = 0;
     o.seed = static_cast<unsigned long long>(st.range(0));
     const auto r = optimize::search(o);
     reached = r.score.value;
     st.counters["seconds"] = r.seconds;
+    st.counters["time_to_best"] = r.time_to_best;
+    st.counters["rounds"] = r.rounds;
     st.counters["evaluations"] = static_cast<double>(r.evaluations);
   }
   st.counters["value_Nm"] = reached;

@@ -28,12 +28,24 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   (void)optimize::objective_from_string(q.objective);
   if (q.method != "search" && q.method != "mip")
     throw InputError("--method: expected mip or search, got '" + q.method + "'");
+  if (q.exchange && q.method != "search")
+    throw InputError("--method " + q.method + ": runs in one process; the multi-process (island) search is --method search");
   if (!(std::isfinite(q.max_hover_deflection) && q.max_hover_deflection >= 0.0))
     throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " +
                      plain(q.max_hover_deflection));
   if (q.modules < 1 || q.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(q.modules));
   if (!(q.time_limit > 0.0) || !std::isfinite(q.time_limit))
     throw InputError("--time-limit: must be finite and > 0, got " + plain(q.time_limit));
+  if (q.node_limit < 0 || q.node_limit > kMaxNodeLimit)
+    throw InputError("--node-limit: expected 0.." + std::to_string(kMaxNodeLimit) + " (0: none), got " +
+                     std::to_string(q.node_limit));
+  if (q.start_samples < 0)
+    throw InputError("--start-samples: expected >= 0 (0: only the time share), got " + std::to_string(q.start_samples));
+  if (q.rounds < 0 || q.rounds > kMaxRounds)
+    throw InputError("--rounds: expected 0.." + std::to_string(kMaxRounds) + " (0: until --time-limit), got " +
+                     std::to_string(q.rounds));
+  if (q.iterations < 1 || q.iterations > kMaxIterations)
+    throw InputError("--iterations: expected 1.." + std::to_string(kMaxIterations) + ", got " + std::to_string(q.iterations));
   if (q.threads < 1 || q.threads > 64) throw InputError("--threads: expected 1..64, got " + std::to_string(q.threads));
   if (q.start && static_cast<int>(q.start->size()) != q.modules)
     throw InputError("start: has " + std::to_string(q.start->size()) + " modules, --modules is " +
@@ -58,8 +70,10 @@ optimize::SearchOptions search_options(const OptimizeRequest& q, const optimize:
   s.constraints.max_hover_deflection_m = q.max_hover_deflection;
   s.score = score_options(q);
   s.threads = q.threads;
-  s.seed = q.seed;
+  s.seed = q.seed + static_cast<unsigned long long>(q.island);
+  s.exchange = q.exchange;
   s.iterations = q.iterations;
+  s.rounds = q.rounds;
   s.time_limit = time_limit;
   s.start = q.start;
   s.cancel = q.cancel;
@@ -80,6 +94,7 @@ void run_search(const OptimizeRequest& q, const optimize::Constraints& k, const 
     out.extra["value_upper_bound"] = r.score.upper;
   out.extra["evaluations"] = r.evaluations;
   out.extra["time_to_best_s"] = r.time_to_best;
+  out.extra["rounds"] = r.rounds;
   if (q.max_hover_deflection > 0.0 && !out.best.empty()) {
     // Recomputed at the hover input the search scored with (min-norm, or uniform).
     out.hover_deflection = optimize::hover_deflection(out.best, q.params, k.hover);
@@ -130,6 +145,8 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   mo.time_limit = q.time_limit;
   mo.threads = q.threads;
   mo.graph_radius = q.graph_radius;
+  mo.node_limit = q.node_limit;
+  mo.symmetric_samples = q.start_samples;
   mo.max_hover_deflection = q.max_hover_deflection;
   mo.cancel = q.cancel;
   if (std::string w = mo.validate(); !w.empty()) throw InputError(w);

@@ -48,6 +48,35 @@ TEST(OptimizeCli, SearchTwelveModulesSixDofTorque) {
   std::filesystem::remove(out);
 }
 
+TEST(OptimizeCli, AnytimeSearchSpendsTheTimeLimitAndExitsZero) {
+  // Without --iterations the search runs rounds until --time-limit; ending there is the normal
+  // end (status limit, exit 0). Only what holds at any machine speed is checked.
+  const auto r = run_cli("optimize --modules 4 --dof 4 --time-limit 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "limit");
+  EXPECT_GE(j["rounds"].get<int>(), 1);
+  EXPECT_GE(j["seconds"].get<double>(), 2.0);
+  EXPECT_LE(j["time_to_best_s"].get<double>(), j["seconds"].get<double>());
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  EXPECT_NE(r.err.find("[optimize search]"), std::string::npos);
+}
+
+TEST(OptimizeCli, BudgetOptionsAreRangeChecked) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--rounds -1", "--rounds: expected 0..1000000 (0: until --time-limit), got -1"},
+      {"--rounds 1000001", "--rounds: expected 0..1000000 (0: until --time-limit), got 1000001"},
+      {"--iterations 0", "--iterations: expected 1..1000000000000, got 0"},
+      {"--node-limit -5", "--node-limit: expected 0..2000000000 (0: none), got -5"},
+      {"--start-samples -1", "--start-samples: expected >= 0 (0: only the time share), got -1"},
+  };
+  for (const auto& [opt, msg] : cases) {
+    const auto r = run_cli(std::string("optimize --modules 6 --quiet ") + opt);
+    EXPECT_EQ(r.exit_code, 2) << opt;
+    EXPECT_NE(r.err.find(msg), std::string::npos) << opt << ": " << r.err;
+  }
+}
+
 TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
   // --method mip: the warm start (search, else the C3v-symmetric sampler) gives Cbc an incumbent,
   // the JSON carries status, bound, gap and the re-check, and the bound is above the value.

@@ -69,6 +69,15 @@ TEST(MipCbcRun, InfeasibleAndLimits) {
   EXPECT_EQ(some.status, SolveStatus::kLimit);
   EXPECT_DOUBLE_EQ(some.bound, 3.5);
   EXPECT_DOUBLE_EQ(some.gap, 0.0);
+  // Stopped at the node limit: the message says which limit.
+  limit.node_limited = true;
+  MipResult at_nodes = found(3.5, 3.5);
+  mip::classify(limit, "", 1e-10, at_nodes);
+  EXPECT_EQ(at_nodes.status, SolveStatus::kLimit);
+  EXPECT_EQ(at_nodes.message, "node limit reached: best configuration found, gap to the bound reported");
+  MipResult none_at_nodes;
+  mip::classify(limit, "", 1e-10, none_at_nodes);
+  EXPECT_EQ(none_at_nodes.message, "node limit reached before any configuration was found");
 }
 
 TEST(MipCbcRun, FinalIncumbentIsDecodedAndRescored) {

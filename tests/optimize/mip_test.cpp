@@ -18,6 +18,7 @@
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip.hpp"
+#include "dodeca/optimize/search.hpp"
 #include "dodeca/structure/indicators.hpp"
 #include "dodeca/structure/load_cases.hpp"
 #include "dodeca/tolerances.hpp"
@@ -28,6 +29,10 @@ namespace {
 // The MIP's incumbent is re-scored exactly outside the model with the same Lawson bracket as
 // the enumeration, so equal optima agree to its tolerance.
 constexpr double kSameOptimum = 1e-8;
+/// The budget of the tests is Cbc's node count, not the clock, so that they pass on any machine:
+/// the time limit is out of reach, the node limit is far above the measured node counts (≤ 100).
+constexpr double kNoWallClock = 1e6;
+constexpr long long kProofNodes = 5000;
 // The model's r at an incumbent inside the cones (to the cut tolerance 1e-7 relative to
 // u_max − u_min) against the exact value: r scales with the margins, so the same relative order.
 constexpr double kModelVsExact = 1e-6;
@@ -86,13 +91,14 @@ TEST(Mip, QuadrotorPositionsSpinsOnly4Dof) {
   m.sites = pos;
   m.fixed_positions = true;
   m.constraints = e.constraints;
-  m.time_limit = 20;
+  m.time_limit = kNoWallClock;
+  m.node_limit = kProofNodes;
   expect_same_optimum(e, m, true);
 }
 
 /// Restricted n = 6: the hexarotor ring, rotors among the three 41.8° directions, no wake,
 /// uniform hover input; the enumeration and the MIP (perspective cones or big-M only).
-std::pair<EnumerationOptions, MipOptions> ring_of_six(bool perspective, double time_limit) {
+std::pair<EnumerationOptions, MipOptions> ring_of_six(bool perspective, long long node_limit) {
   const std::vector<LatticePoint> ring{{0, 0, 0}, {1, -1, 0}, {2, -1, -1}, {2, 0, -2}, {1, 1, -2}, {0, 1, -1}};
   std::vector<int> tilted;
   for (const auto& d : geometry::rotor_directions())
@@ -110,20 +116,22 @@ std::pair<EnumerationOptions, MipOptions> ring_of_six(bool perspective, double t
   m.fixed_positions = true;
   m.constraints = e.constraints;
   m.perspective = perspective;
-  m.time_limit = time_limit;
+  m.time_limit = kNoWallClock;
+  m.node_limit = node_limit;
   return {e, m};
 }
 
 TEST(Mip, RingOfSixTiltedRotors6Dof) {
   // With the perspective option cones Cbc proves this case optimal in well under a second.
-  const auto [e, m] = ring_of_six(true, 20);
+  const auto [e, m] = ring_of_six(true, kProofNodes);
   expect_same_optimum(e, m, true);
 }
 
 TEST(Mip, RingOfSixBigMOnlyKeepsAValidBound) {
   // The same case without the perspective cones (big-M |q| <= M_d b only): the relaxation is
-  // weak (bound ~22 % above the optimum at the root), but every incumbent and bound stays valid.
-  const auto [e, m] = ring_of_six(false, 3);
+  // weak (bound ~22 % above the optimum at the root), but every incumbent and bound stays valid
+  // when Cbc stops early (here at a node limit).
+  const auto [e, m] = ring_of_six(false, 200);
   expect_same_optimum(e, m, false);
 }
 
@@ -158,7 +166,8 @@ TEST(Mip, FourModulesChosenAmongSevenSites4Dof) {
   m.modules = 4;
   m.sites = sites;
   m.constraints = k;
-  m.time_limit = 20;
+  m.time_limit = kNoWallClock;
+  m.node_limit = kProofNodes;
   const MipResult mr = solve_mip(m);
   std::printf("enumeration %g (%lld feasible)  mip %s %g bound %g nodes %lld %.2f s\n", best, feasible,
               to_string(mr.status), mr.score.value, mr.bound, mr.nodes, mr.seconds);
@@ -177,7 +186,7 @@ TEST(Mip, WarmStartIsPlacedAndKept) {
   // The enumerated optimum of the ring case, translated, as the start: it is re-placed with a
   // module at the root, its model value (LP with its binaries fixed, cut into the cones) equals
   // its exact value, and Cbc keeps it and proves it optimal.
-  auto [e, m] = ring_of_six(true, 20);
+  auto [e, m] = ring_of_six(true, kProofNodes);
   const EnumerationResult en = enumerate(e);
   ASSERT_TRUE(en.found);
   std::vector<ModuleSpec> start = en.best;
@@ -270,7 +279,7 @@ TEST(MipStructure, ExtendedJointListStiffnessAndHoverLoadMatchTheStructureLibrar
   // structure library's K of the configuration (same frame up to joint permutation), the hover
   // load c is self-equilibrated, has the norm of module_joint_loads' P, and ‖K⁺c‖ by a dense SVD
   // pseudo-inverse on J_V equals uniform_hover_deflection (sparse Cholesky on the library frame).
-  const auto [e, m] = ring_of_six(true, 20);
+  const auto [e, m] = ring_of_six(true, kProofNodes);
   const EnumerationResult en = enumerate(e);
   ASSERT_TRUE(en.found);
   const ModuleParams params;
@@ -370,7 +379,7 @@ TEST(MipStructure, RingOfSixMatchesEnumerationWithTheDeflectionBound) {
   // positions are fixed, so K is too, but the hover load depends on rotors and spins. λ is put
   // halfway between the least deflection of the unconstrained optima and the next smaller one:
   // the MIP's optimum must be the best enumerated configuration with ‖K⁺c‖ ≤ λ.
-  auto [e, m] = ring_of_six(true, 60);
+  auto [e, m] = ring_of_six(true, kProofNodes);
   const std::vector<Candidate> all = fixed_position_candidates(*m.sites, e.constraints.allowed_rotors, e.constraints);
   ASSERT_FALSE(all.empty());
   double best = 0.0;
@@ -428,7 +437,8 @@ TEST(MipStructure, RhombusBelowEveryDeflectionIsInfeasible) {
   m.sites = pos;
   m.fixed_positions = true;
   m.constraints = k;
-  m.time_limit = 30;
+  m.time_limit = kNoWallClock;
+  m.node_limit = kProofNodes;
   m.max_hover_deflection = 0.5 * d_min;
   const MipResult none = solve_mip(m);
   std::printf("%zu feasible, least deflection %.6e m; lambda %.3e: %s %.2f s nodes %lld rows %d cols %d\n", all.size(),
@@ -491,7 +501,8 @@ TEST(MipStructure, FourOfFiveFreeSitesBelowEveryDeflectionIsInfeasible) {
   m.modules = 4;
   m.sites = sites;
   m.constraints = k;
-  m.time_limit = 60;
+  m.time_limit = kNoWallClock;
+  m.node_limit = kProofNodes;
   m.max_hover_deflection = 0.5 * d_min;
   const MipResult r = solve_mip(m);
   std::printf("%zu feasible, least deflection %.6e m; lambda %.3e: %s %.2f s nodes %lld cuts %d rows %d cols %d\n",
@@ -517,6 +528,44 @@ TEST(MipStructure, BadDeflectionBound) {
   }
   m.max_hover_deflection = -0.5;
   EXPECT_EQ(m.validate(), "max_hover_deflection: must be finite and >= 0 (metres, 0 = off), got -0.5");
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
+
+namespace dodeca::optimize {
+namespace {
+
+TEST(MipCertified, SearchNeverExceedsACertifiedOptimum) {
+  // 4 modules, 4DOF (vertical rotors), wake exclusion, uniform hover input, sites G_1: Cbc proves
+  // the optimum within a node budget (status optimal, gap <= 1e-6, re-checked). The search under
+  // the same restriction, free to use any lattice site, must not exceed it (its optimum, the
+  // rhombus, lies in G_1).
+  MipOptions m;
+  m.modules = 4;
+  m.constraints.dof = 4;
+  m.constraints.hover = HoverMode::kUniform;
+  m.constraints.allowed_rotors = {geometry::up_direction()};
+  m.graph_radius = 1;
+  m.time_limit = kNoWallClock;
+  m.node_limit = kProofNodes;
+  const MipResult mr = solve_mip(m);
+  ASSERT_EQ(mr.status, SolveStatus::kOptimal) << mr.message;
+  EXPECT_LE(mr.gap, 1e-6);
+  const Verification v = verify(mr.best, ModuleParams{}, Objective::kTorque, m.constraints);
+  EXPECT_TRUE(v.valid);
+  EXPECT_NEAR(v.value, mr.score.value, 1e-6 * mr.score.value);
+  for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
+    SearchOptions s;
+    s.modules = 4;
+    s.constraints = m.constraints;
+    s.threads = 1;
+    s.iterations = 2000;
+    s.seed = seed;
+    const SearchResult r = search(s);
+    ASSERT_FALSE(r.best.empty()) << r.message;
+    EXPECT_LE(r.score.value, mr.bound * (1.0 + kSameOptimum)) << "seed " << seed;
+  }
 }
 
 }  // namespace

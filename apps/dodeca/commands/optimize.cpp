@@ -7,12 +7,19 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "optimize_hook.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/api/json.hpp"
 #include "dodeca/api/optimize.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::cli {
+
+OptimizeHook& optimize_hook() {
+  static OptimizeHook hook;
+  return hook;
+}
+
 namespace {
 
 struct OptimizeCli {
@@ -24,12 +31,16 @@ struct OptimizeCli {
   int threads = 2;
   unsigned long long seed = 1;
   long long iterations = 200000;
+  int rounds = -1;  ///< −1: until --time-limit unless --iterations is given (then 1)
+  bool iterations_given = false;
   std::vector<std::string> min_authority;
   int layers = 0;
   bool no_wake = false;
   std::string hover = "min-norm";
   double s = 1.0;
   int graph_radius = 1;
+  long long node_limit = 0;
+  long long start_samples = 0;
   double warm_start = -1.0;  ///< seconds of search before the MIP (−1: kWarmStartShare of the limit)
   double max_hover_deflection = 0.0;  ///< λ of eqs. (40)–(44), metres (0: off)
   std::string start;                  ///< a starting configuration (built-in or file), or empty
@@ -60,20 +71,25 @@ api::OptimizeRequest request_of(const OptimizeCli& o) {
   q.threads = o.threads;
   q.seed = o.seed;
   q.iterations = o.iterations;
+  q.rounds = o.rounds >= 0 ? o.rounds : (o.iterations_given ? 1 : 0);
   for (const auto& kv : o.min_authority) q.min_authority.push_back(api::parse_min_authority(kv));
   q.layers = o.layers;
   q.wake = !o.no_wake;
   q.hover = o.hover;
   q.s = o.s;
   q.graph_radius = o.graph_radius;
+  q.node_limit = o.node_limit;
+  q.start_samples = o.start_samples;
   q.warm_start = o.warm_start;
   q.max_hover_deflection = o.max_hover_deflection;
   q.cancel = interrupt_token();
   if (!o.start.empty()) {
-    const Configuration start = load_config(o.start);
+    const auto& map = optimize_hook().start_path;
+    const Configuration start = load_config(map ? map(o.start) : o.start);
     q.start = start.modules();
     q.params = start.params();
   }
+  if (optimize_hook().prepare) optimize_hook().prepare(q);
   return q;
 }
 
@@ -106,8 +122,14 @@ void print_human(const api::OptimizeReport& r, const std::string& output) {
 
 void run(const OptimizeCli& o, ExitCode* code) {
   const api::OptimizeRequest q = request_of(o);
-  const optimize::ProgressCallback progress = o.quiet ? optimize::ProgressCallback{} : print_progress;
-  const api::OptimizeReport r = api::optimize(q, progress);
+  const bool primary = optimize_hook().primary;
+  const optimize::ProgressCallback progress = o.quiet || !primary ? optimize::ProgressCallback{} : print_progress;
+  api::OptimizeReport r = api::optimize(q, progress);
+  if (optimize_hook().finish) optimize_hook().finish(r);
+  if (!primary) {
+    *code = r.best.empty() && r.status == SolveStatus::kInterrupted ? ExitCode::kInterrupted : ExitCode::kOk;
+    return;
+  }
   if (!o.quiet) {
     if (r.extra.contains("warm_start")) {
       const auto& ws = r.extra["warm_start"];
@@ -156,7 +178,13 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--time-limit", o->time_limit, "wall-clock limit in seconds (default 60)");
   cmd->add_option("--threads", o->threads, "worker threads of the search, also the MIP's warm start (default 2; the result depends on seed, threads and iterations, not on the machine); Cbc itself runs on one thread");
   cmd->add_option("--seed", o->seed, "random seed of the search (default 1)");
-  cmd->add_option("--iterations", o->iterations, "annealing iterations per thread (default 200000: about 5-10 s for n = 12 on one core)");
+  cmd->add_option("--iterations", o->iterations,
+                  "annealing iterations per thread and round (default 200000: about 5-10 s for n = 12 on one core); "
+                  "given, the search runs --rounds rounds (default 1) and is reproducible")
+      ->each([o](const std::string&) { o->iterations_given = true; });
+  cmd->add_option("--rounds", o->rounds,
+                  "search rounds of --iterations per thread, each restarting the chains (fresh or from the incumbent) "
+                  "(0..1000000; 0: until --time-limit; default: 0 without --iterations, 1 with it)");
   cmd->add_option("--min-authority", o->min_authority,
                   "AXIS=VALUE lower bound on the Moore-Penrose authority (thrust_3d, torque_3d, fx..tz; N, N m); "
                   "repeatable");
@@ -166,6 +194,12 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--s", o->s, "s of the ellipse objective Q_s (default 1)");
   cmd->add_option("--graph-radius", o->graph_radius, "MIP sites: G_k with k = this, plus the warm start's sites (default 1; the LP of G_2 for "
                   "n = 12 takes longer than a 60 s limit allows)");
+  cmd->add_option("--node-limit", o->node_limit,
+                  "MIP: stop Cbc after this many branch-and-bound nodes (0..2000000000, default 0: none); with a "
+                  "large --time-limit the run no longer depends on the machine's speed");
+  cmd->add_option("--start-samples", o->start_samples,
+                  "MIP: the C3v-symmetric fallback start samples at most this many configurations (default 0: "
+                  "only its share of the warm-start time)");
   cmd->add_option("--warm-start", o->warm_start,
                   "MIP: seconds of the search (uniform hover input, same constraints) run first; its best is "
                   "Cbc's first incumbent; counted in --time-limit (default 25% of it, 0: off)");

@@ -24,6 +24,12 @@ inline constexpr double kWarmStartShare = 0.25;
 /// Least time given to the symmetric-start sampler when the search used up the warm-start share.
 inline constexpr double kMinSymmetricSeconds = 2.0;
 
+/// Largest accepted --rounds and --iterations.
+inline constexpr int kMaxRounds = 1000000;
+inline constexpr long long kMaxIterations = 1000000000000LL;
+/// Largest accepted --node-limit (Cbc counts nodes in an int).
+inline constexpr long long kMaxNodeLimit = 2000000000LL;
+
 struct OptimizeRequest {
   int modules = 12;
   int dof = 6;                          ///< required rank of M_tt: 4, 5 or 6
@@ -32,18 +38,25 @@ struct OptimizeRequest {
   double time_limit = 60.0;             ///< seconds, the whole run (warm start included)
   int threads = 2;
   unsigned long long seed = 1;
-  long long iterations = 200000;        ///< annealing iterations per thread
+  long long iterations = 200000;        ///< annealing iterations per thread and round
+  int rounds = 1;                       ///< search rounds (0: until time_limit, the anytime search; CLI default)
   std::vector<optimize::MinAuthority> min_authority;
   int layers = 0;                       ///< at most this many layers (0: no limit)
   bool wake = true;                     ///< wake exclusion (eq. 38)
   std::string hover = "min-norm";       ///< min-norm | uniform
   double s = 1.0;                       ///< s of the ellipse objective
   int graph_radius = 1;                 ///< MIP sites G_k
+  long long node_limit = 0;             ///< MIP: Cbc stops after this many nodes (0: none)
+  long long start_samples = 0;          ///< MIP: the C3v start sampler stops after this many samples (0: time only)
   double warm_start = -1.0;             ///< MIP: seconds of search first (−1: kWarmStartShare of the limit, 0: off)
   double max_hover_deflection = 0.0;    ///< λ of eqs. (40)–(44), metres (0: off)
   std::optional<std::vector<ModuleSpec>> start;  ///< a starting configuration (search and MIP)
   ModuleParams params;                  ///< module parameters of the candidates
   CancelToken cancel;                   ///< request() ends the run with the best so far (status interrupted)
+  /// Multi-process search (dodeca-mpi): this process's island index (its chains draw from seed +
+  /// island) and the exchange of incumbents after every round (search.hpp); none by default.
+  int island = 0;
+  optimize::IslandExchange exchange;
 };
 
 /// The independent re-check of the returned configuration.

@@ -53,6 +53,11 @@ struct MipOptions {
   /// Refuse models with more sites than this (the model grows as sites × rotors × spins).
   int max_sites = 200;
   double time_limit = 60.0;       ///< seconds (Cbc maximumSeconds)
+  /// Branch-and-bound nodes after which Cbc stops (status kLimit unless it finished); 0: none. A
+  /// machine-independent budget (the time limit is not).
+  long long node_limit = 0;
+  /// symmetric_start stops after this many samples (0: only its time share); machine-independent.
+  long long symmetric_samples = 0;
   /// Requested cancellation stops Cbc at its next event (between nodes and cut passes; a single
   /// LP cannot be interrupted); the incumbent so far is returned with status kInterrupted.
   CancelToken cancel;
@@ -93,7 +98,7 @@ struct MipOptions {
   double fractional_deflection_violation = 1e-3;
   /// Linearise χ_x (k_x w) as k_x (χ_x w) with per-site copies of w on x's joints (big-M λ)
   /// instead of products y_{x,d} = χ_x (k_x w)_d with big-M λ Σ_j |k_x[d, j]| (the stiffness then
-  /// sits in the big-M rows; much slower in Clp, measured in docs/optimize.md). Same integer points.
+  /// sits in the big-M rows; much slower in Clp, measured in bench/README.md). Same integer points.
   bool deflection_copies = true;
   [[nodiscard]] std::string validate() const;
 };
@@ -172,7 +177,8 @@ struct ExtendedJointList {
 /// of the cubic coordinates; mirror images spin the other way). Such a configuration has a
 /// vertical total force and zero torque at u^h = ū 1 (the torque is invariant under the 120°
 /// rotations, so along z, and odd under the mirrors, which contain z), i.e. a uniform hover input
-/// by construction. n/6 orbits of 6 modules are sampled at random (seeded) for `seconds`, each
+/// by construction. n/6 orbits of 6 modules are sampled at random (seeded) for `seconds` (and at
+/// most options.symmetric_samples samples if > 0), each
 /// scored exactly (validity, wake, DOF, objective); the best is returned. Empty (with the reason
 /// in `note`) when n is not a multiple of 6 or no sample is valid.
 [[nodiscard]] std::optional<std::vector<ModuleSpec>> symmetric_start(const MipOptions& options,

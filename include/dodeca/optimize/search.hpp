@@ -42,6 +42,18 @@ struct Progress {
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 
+/// The best configuration of a search so far, as the island exchange passes it between processes.
+struct Incumbent {
+  bool found = false;
+  std::vector<ModuleSpec> best;
+  double merit = 0.0;         ///< Score::merit of `best` at the chains' tolerance
+  double time_to_best = 0.0;  ///< seconds at which `best` was found (by whichever island)
+};
+/// Called after every round with this island's incumbent and whether it wants to stop (time up,
+/// target reached, cancelled); replaces the incumbent by the best over all islands and returns
+/// true if any island wants to stop. Every island must call it the same number of times.
+using IslandExchange = std::function<bool(Incumbent& incumbent, bool stop)>;
+
 /// Options of the simulated-annealing search.
 struct SearchOptions {
   int modules = 12;
@@ -50,8 +62,16 @@ struct SearchOptions {
   ScoreOptions score;
   int threads = 1;
   unsigned long long seed = 1;
-  /// Annealing iterations per chain (the reproducible budget).
+  /// Annealing iterations per chain and round (the reproducible budget).
   long long iterations = 200000;
+  /// Rounds (the anytime search): each round runs `threads` chains of `iterations`; from round 1
+  /// on, chain t of round r starts from the incumbent when t + r is odd (re-heated restarts from
+  /// it) and from a fresh random start otherwise, every chain with its own seed. 0: rounds until
+  /// `time_limit` (> 0 then), which is the normal end (status kLimit). Same seed, threads,
+  /// iterations and rounds ⇒ same result.
+  int rounds = 1;
+  /// Island exchange after every round (multi-process search, dodeca-mpi); empty: none.
+  IslandExchange exchange;
   /// Restarts per chain (each restart re-heats from the chain's best; iterations are split).
   int restarts = 48;
   /// Independent random starts per chain, each cooled once with an equal part of the first
@@ -94,6 +114,7 @@ struct SearchResult {
   double seconds = 0.0;
   long long evaluations = 0;
   double time_to_best = 0.0;     ///< seconds at which the returned best was first found
+  int rounds = 0;                ///< rounds run (the last may have been cut by the time limit)
 };
 
 /// Runs the search. @throws InputError for invalid options.

@@ -42,6 +42,9 @@ constexpr double kOptimalAgreement = 1e-6;
 /// of the same frame (measured agreement ~1e-12).
 constexpr double kDeflectionAgreement = 1e-6;
 
+/// Cbc counts nodes in an int.
+constexpr long long kMaxCbcNodes = 2000000000LL;
+
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 /// Keeps `m` as the incumbent of `out` when it scores feasible and better than the one there.
@@ -157,7 +160,8 @@ RootLp solve_root_lp(OsiClpSolverInterface& solver, bool start_basis, double sec
 /// Cbc's settings: solver type 4 ("cuts are needed for an integral solution") with the cut
 /// generator's mustCallAgain makes Cbc re-solve an integral node with the new cuts (a dummy
 /// branch) instead of accepting it; limits and gaps.
-void configure(CbcModel& model, OsiBabSolver& characteristics, ConeCuts& cuts, double seconds, bool structural) {
+void configure(CbcModel& model, OsiBabSolver& characteristics, ConeCuts& cuts, double seconds, bool structural,
+               long long node_limit) {
   // Cbc checks its time limit between nodes only; a single LP of a large model can run for
   // minutes, so Clp gets the same wall-clock deadline (CoinWallclockTime is absolute).
   if (auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver())) {
@@ -183,6 +187,7 @@ void configure(CbcModel& model, OsiBabSolver& characteristics, ConeCuts& cuts, d
   model.setMaximumCutPassesAtRoot(kRootCutPasses);
   model.setMaximumCutPasses(kNodeCutPasses);
   model.setMaximumSeconds(std::max(0.0, seconds));
+  if (node_limit > 0) model.setMaximumNodes(static_cast<int>(std::min<long long>(node_limit, kMaxCbcNodes)));
   model.setAllowableFractionGap(kCbcRelativeGap);
   model.setAllowableGap(kCbcAbsoluteGap);
 }
@@ -201,7 +206,7 @@ CbcOutcome run_cbc(const Model& m, OsiClpSolverInterface& solver, bool start_bas
   OsiBabSolver characteristics;
   const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop_at));
   ConeCuts cuts(L, params.u_min, params.u_max, o.cone_violation, o.fractional_cone_violation, deadline);
-  configure(model, characteristics, cuts, stop_at - seconds_since(t0), static_cast<bool>(L.st));
+  configure(model, characteristics, cuts, stop_at - seconds_since(t0), static_cast<bool>(L.st), o.node_limit);
   // Deviation: Cbc runs its tree search on one thread whatever `threads` says. Cbc 2.10's threaded
   // mode aborts with the lazy cone cuts of this model (assertion in CbcRowCuts::eraseRowCut,
   // called from CbcModel::moveToModel when the threads' cut pools are merged; reproduced with
@@ -229,6 +234,7 @@ CbcOutcome run_cbc(const Model& m, OsiClpSolverInterface& solver, bool start_bas
   out.cuts_added = (gen ? gen->added() : cuts.added()) + (used ? used->global_cuts : 0);
   const bool timed_out = (used && used->timed_out) || seconds_since(t0) >= stop_at;
   run.proven = run.ran && model.isProvenOptimal() && !timed_out;
+  run.node_limited = run.ran && !run.proven && model.isNodeLimitReached();
   run.infeasible = run.ran && model.isProvenInfeasible() && !timed_out;
   // A valid bound: Cbc's once it has processed the root (nodes > 0 or finished), and the root LP.
   if (run.ran && (run.proven || model.getNodeCount() > 0)) {
@@ -299,7 +305,9 @@ void classify(const CbcOutcome& run, const std::string& deflection_note, double 
   }
   if (!out.found) {
     out.status = limit_run ? SolveStatus::kLimit : SolveStatus::kFailure;
-    out.message = limit_run ? "time limit reached before any configuration was found" : "Cbc stopped without a configuration";
+    out.message = !limit_run        ? "Cbc stopped without a configuration"
+                  : run.node_limited ? "node limit reached before any configuration was found"
+                                     : "time limit reached before any configuration was found";
     out.has_bound = run.has_bound;
     out.bound = run.has_bound ? run.bound : 0.0;
     return;
@@ -321,7 +329,8 @@ void classify(const CbcOutcome& run, const std::string& deflection_note, double 
     out.message = "interrupted: best configuration found so far, gap to the bound reported";
   } else {
     out.status = SolveStatus::kLimit;
-    out.message = "time limit reached: best configuration found, gap to the bound reported";
+    out.message = std::string(run.node_limited ? "node" : "time") +
+                  " limit reached: best configuration found, gap to the bound reported";
   }
   out.message += deflection_note;
 }

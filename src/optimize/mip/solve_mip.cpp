@@ -20,6 +20,8 @@ std::string MipOptions::validate() const {
   if (constraints.dof != 6 && constraints.dof != 4) return "--method mip: --dof must be 6 or 4 (H fixed), got " + std::to_string(constraints.dof);
   if (modules < 1) return "--modules: must be >= 1";
   if (!(time_limit > 0.0)) return "--time-limit: must be > 0";
+  if (node_limit < 0) return "--node-limit: expected >= 0 (0: none), got " + std::to_string(node_limit);
+  if (symmetric_samples < 0) return "--start-samples: expected >= 0 (0: none), got " + std::to_string(symmetric_samples);
   if (threads < 1) return "--threads: must be >= 1";
   if (!(force_big_m > 0.0)) return "force_big_m: must be > 0";
   if (!(cone_violation > 0.0)) return "cone_violation: must be > 0";

@@ -141,7 +141,7 @@ std::optional<std::vector<ModuleSpec>> symmetric_start(const MipOptions& o, cons
   long long tried = 0, valid = 0;
   std::vector<ModuleSpec> m;
   while (std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < seconds &&
-         !o.cancel.requested()) {
+         !o.cancel.requested() && (o.symmetric_samples <= 0 || tried < o.symmetric_samples)) {
     ++tried;
     if (!mip::sample(rng, n, reps, orbits, m) || (o.start_must_fit && !mip::start_fits(m, fit_sites))) continue;
     const Score sc = score(m, params, o.objective, k, o.score);

@@ -27,7 +27,14 @@ constexpr double kMinTemperatureScale = 1e-12;
 constexpr long long kMinExploreIterations = 1000;
 /// Seed stride between chains (the 64-bit golden ratio).
 constexpr unsigned long long kChainSeedStride = 0x9E3779B97F4A7C15ULL;
+/// Seed stride between rounds of the anytime search (an odd constant unrelated to the chains').
+constexpr unsigned long long kRoundSeedStride = 0xD1B54A32D192ED03ULL;
 }  // namespace
+
+unsigned long long chain_seed(unsigned long long seed, int index, int round) {
+  return seed + static_cast<unsigned long long>(index) * kChainSeedStride +
+         static_cast<unsigned long long>(round) * kRoundSeedStride;
+}
 
 SearchContext::SearchContext(const SearchOptions& o, const ModuleParams& p, const ProgressCallback& progress)
     : options(o), params(p), allowed(o.constraints.allowed_rotors.empty() ? upward_rotors() : o.constraints.allowed_rotors),
@@ -68,9 +75,10 @@ void SearchContext::offer_best(const Score& s) {
   }
 }
 
-Chain::Chain(SearchContext& ctx, int index, ChainResult& result)
-    : ctx_(ctx), o_(ctx.options), t_(index), res_(result),
-      rng_(ctx.options.seed + static_cast<unsigned long long>(index) * kChainSeedStride) {}
+Chain::Chain(SearchContext& ctx, int index, ChainResult& result, unsigned long long seed,
+             const std::vector<ModuleSpec>* start)
+    : ctx_(ctx), o_(ctx.options), start_(start ? start : (ctx.options.start ? &*ctx.options.start : nullptr)),
+      t_(index), res_(result), rng_(seed) {}
 
 Score Chain::eval(const std::vector<ModuleSpec>& m, LawsonHint* hint) {
   ++ctx_.evaluations;
@@ -224,9 +232,9 @@ bool Chain::grow_start(std::vector<ModuleSpec>& cur, Score& cur_s) {
   // n: a random multi-layer blob has many modules in wakes), restart from a flat animal with
   // every rotor vertical, which has no wake pair and hovers, so the walk only has to tilt rotors
   // until the DOF is reached.
-  cur = o_.start ? *o_.start : random_rotors(random_animal(o_.modules, rng_.g(), o_.constraints.max_layers));
+  cur = start_ ? *start_ : random_rotors(random_animal(o_.modules, rng_.g(), o_.constraints.max_layers));
   cur_s = eval(cur, nullptr);
-  if (!repair(cur, cur_s, o_.start ? o_.start_attempts : o_.start_attempts / 2) && !o_.start &&
+  if (!repair(cur, cur_s, start_ ? o_.start_attempts : o_.start_attempts / 2) && !start_ &&
       !ctx_.out_of_time.load()) {
     const int up = geometry::up_direction();
     if (std::find(ctx_.allowed.begin(), ctx_.allowed.end(), up) != ctx_.allowed.end()) {
@@ -248,7 +256,7 @@ long long Chain::explore(std::vector<ModuleSpec>& cur, Score& cur_s, long long s
   long long left = o_.iterations;
   const long long per_start =
       static_cast<long long>(o_.explore_share * static_cast<double>(o_.iterations)) / o_.explore_starts;
-  if (o_.start || o_.explore_starts <= 1 || per_start < kMinExploreIterations || start_cost > per_start) return left;
+  if (start_ || o_.explore_starts <= 1 || per_start < kMinExploreIterations || start_cost > per_start) return left;
   for (int k = 0; k < o_.explore_starts && !ctx_.out_of_time.load(); ++k) {
     if (k > 0) {  // start 0 is the one grown by run()
       if (!grow_start(cur, cur_s)) continue;

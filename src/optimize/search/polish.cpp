@@ -64,10 +64,13 @@ std::vector<ModuleSpec> best_neighbour(SearchContext& ctx, const std::vector<Mod
 
 }  // namespace
 
-void polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best) {
+bool polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best, double deadline) {
   // Large n: one round costs n × (rotors + frontier sites + 12 × neighbours) scores.
   long long budget = ctx.options.iterations;
-  for (bool improved = true; improved && budget > 0 && !ctx.time_up();) {
+  if (deadline == 0.0) deadline = ctx.options.time_limit > 0.0 ? ctx.options.time_limit : -1.0;
+  auto out_of_time = [&] { return ctx.options.cancel.requested() || (deadline > 0.0 && ctx.elapsed() > deadline); };
+  bool improved = true;
+  while (improved && budget > 0 && !out_of_time()) {
     Score best_ns = cur_s;
     std::vector<ModuleSpec> best_n = best_neighbour(ctx, cur, best_ns, budget);
     improved = !best_n.empty();
@@ -77,6 +80,7 @@ void polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, doub
       time_to_best = ctx.elapsed();
     }
   }
+  return !improved && budget > 0;
 }
 
 }  // namespace dodeca::optimize::annealing

@@ -16,6 +16,8 @@ std::string SearchOptions::validate() const {
   if (modules < 1 || modules > 1000) return "--modules: expected 1..1000, got " + std::to_string(modules);
   if (threads < 1 || threads > 256) return "--threads: expected 1..256, got " + std::to_string(threads);
   if (iterations < 1) return "--iterations: must be >= 1";
+  if (rounds < 0) return "--rounds: expected >= 0 (0: until --time-limit), got " + std::to_string(rounds);
+  if (rounds == 0 && !(time_limit > 0.0)) return "--rounds 0 (until the time limit) needs --time-limit > 0";
   if (restarts < 1) return "restarts: must be >= 1";
   if (explore_starts < 1) return "explore_starts: must be >= 1";
   if (!(explore_share >= 0.0 && explore_share < 1.0)) return "explore_share: expected [0, 1)";
@@ -53,52 +55,131 @@ std::vector<LatticePoint> random_animal(int n, unsigned long long seed, int max_
   return pts;
 }
 
-SearchResult search(const SearchOptions& options, const ModuleParams& params, const ProgressCallback& progress) {
-  if (std::string why = options.validate(); !why.empty()) throw InputError(why);
-  annealing::SearchContext ctx(options, params, progress);
-  const int T = options.threads;
+namespace {
+
+/// After the time limit, the final polish of a round cut by it may run this share of the limit
+/// longer (at least kPolishGraceSeconds): the anytime search always ends at the limit, and its
+/// incumbent should still be a local optimum.
+constexpr double kPolishGraceShare = 0.05;
+constexpr double kPolishGraceSeconds = 1.0;
+
+/// What the rounds of one search accumulate.
+struct RoundsState {
+  Incumbent incumbent;
+  Score score;               ///< score of incumbent.best at the chains' tolerance
+  bool any_limit = false;    ///< a chain was cut by the time limit (or cancelled)
+  std::string start_failure; ///< chain 0's closest repaired start of round 0 (when nothing was found)
+  int rounds = 0;
+  bool polished = false;     ///< the incumbent is a local optimum of the polish moves
+};
+
+/// Polishes the incumbent (polish.hpp) until `deadline` (0: the time limit).
+void polish_incumbent(annealing::SearchContext& ctx, RoundsState& st, double deadline) {
+  if (!st.incumbent.found || st.polished) return;
+  st.polished = annealing::polish(ctx, st.incumbent.best, st.score, st.incumbent.time_to_best, deadline);
+  st.incumbent.merit = st.score.merit;
+}
+
+/// One round: `threads` chains, chain t starting from the incumbent when r ≥ 1 and t + r is odd
+/// (perturbation from the incumbent by re-heated restarts), from a fresh start otherwise. The
+/// round's best replaces the incumbent if better (ties: the incumbent, then the lowest chain).
+void run_round(annealing::SearchContext& ctx, int r, RoundsState& st) {
+  const SearchOptions& o = ctx.options;
+  const int T = o.threads;
   std::vector<annealing::ChainResult> results(static_cast<std::size_t>(T));
-  auto chain = [&](int t) { annealing::Chain(ctx, t, results[static_cast<std::size_t>(t)]).run(); };
+  const std::vector<ModuleSpec> from = st.incumbent.best;  // read-only copy while the chains run
+  auto chain = [&](int t) {
+    const bool from_incumbent = r > 0 && st.incumbent.found && (t + r) % 2 == 1;
+    annealing::Chain(ctx, t, results[static_cast<std::size_t>(t)], annealing::chain_seed(o.seed, t, r),
+                     from_incumbent ? &from : nullptr)
+        .run();
+  };
   std::vector<std::thread> pool;
   for (int t = 1; t < T; ++t) pool.emplace_back(chain, t);
   chain(0);
   for (auto& th : pool) th.join();
+  ++st.rounds;
+  if (r == 0) st.start_failure = results.front().start_failure;
+  for (const auto& res : results) {
+    st.any_limit = st.any_limit || res.hit_limit;
+    if (res.found && (!st.incumbent.found || res.score.merit > st.incumbent.merit)) {
+      st.incumbent = {true, res.best, res.score.merit, res.time_to_best};
+      st.score = res.score;
+      st.polished = false;
+    }
+  }
+}
 
+/// Target value reached (SearchOptions::target).
+bool target_reached(const annealing::SearchContext& ctx, const RoundsState& st) {
+  const double target = ctx.options.target;
+  if (!(target > 0.0) || !st.incumbent.found) return false;
+  return ctx.maximise ? st.score.value >= target : st.score.value <= target;
+}
+
+/// The exchange between islands after a round; the adopted incumbent is re-scored here
+/// (deterministically, so every island holds the same state). Returns true to stop.
+bool exchange(annealing::SearchContext& ctx, RoundsState& st, bool stop) {
+  const SearchOptions& o = ctx.options;
+  const bool had = st.incumbent.found;
+  const std::vector<ModuleSpec> mine = st.incumbent.best;
+  const bool any_stop = o.exchange(st.incumbent, stop);
+  if (st.incumbent.found && (!had || st.incumbent.best != mine)) {
+    st.score = score(st.incumbent.best, ctx.params, o.objective, o.constraints, ctx.loose);
+    st.incumbent.merit = st.score.merit;
+    st.polished = false;
+    ctx.offer_best(st.score);
+  }
+  return any_stop;
+}
+
+}  // namespace
+
+SearchResult search(const SearchOptions& options, const ModuleParams& params, const ProgressCallback& progress) {
+  if (std::string why = options.validate(); !why.empty()) throw InputError(why);
+  annealing::SearchContext ctx(options, params, progress);
+  RoundsState st;
+  for (int r = 0; options.rounds == 0 || r < options.rounds; ++r) {
+    run_round(ctx, r, st);
+    if (!ctx.out_of_time.load()) polish_incumbent(ctx, st, 0.0);
+    bool stop = ctx.time_up() || target_reached(ctx, st);
+    if (options.exchange) stop = exchange(ctx, st, stop);
+    if (stop) {
+      st.any_limit = st.any_limit || ctx.out_of_time.load();
+      break;
+    }
+  }
   SearchResult out;
   out.evaluations = ctx.evaluations.load();
-  int best = -1;
-  bool any_limit = false;
-  for (int t = 0; t < T; ++t) {
-    const auto& r = results[static_cast<std::size_t>(t)];
-    any_limit = any_limit || r.hit_limit;
-    if (r.found && (best < 0 || r.score.merit > results[static_cast<std::size_t>(best)].score.merit)) best = t;
-  }
+  out.rounds = st.rounds;
   const bool interrupted = options.cancel.requested();
-  if (best < 0) {
-    out.status = interrupted ? SolveStatus::kInterrupted : any_limit ? SolveStatus::kLimit : SolveStatus::kInfeasible;
+  if (!st.incumbent.found) {
+    out.status = interrupted ? SolveStatus::kInterrupted : st.any_limit ? SolveStatus::kLimit : SolveStatus::kInfeasible;
     out.message = interrupted ? "interrupted before any valid configuration was found"
-                  : any_limit ? "time limit reached before any valid configuration was found"
-                            : "no valid configuration found: the repair walk of every chain (" +
-                                  std::to_string(options.start_attempts) +
-                                  " candidates each) left a constraint violated; chain 0 came closest with: " +
-                                  results.front().start_failure;
+                  : st.any_limit ? "time limit reached before any valid configuration was found"
+                               : "no valid configuration found: the repair walk of every chain (" +
+                                     std::to_string(options.start_attempts) +
+                                     " candidates each) left a constraint violated; chain 0 came closest with: " +
+                                     st.start_failure;
     out.seconds = ctx.elapsed();
     return out;
   }
-  const auto& r = results[static_cast<std::size_t>(best)];
-  std::vector<ModuleSpec> cur = r.best;
-  Score cur_s = r.score;
-  double ttb = r.time_to_best;
-  annealing::polish(ctx, cur, cur_s, ttb);
-  out.best = annealing::normalised(cur);
+  const double limit = options.time_limit;
+  polish_incumbent(ctx, st, limit > 0.0 ? limit + std::max(kPolishGraceSeconds, kPolishGraceShare * limit) : -1.0);
+  double ttb = st.incumbent.time_to_best;
+  out.best = annealing::normalised(st.incumbent.best);
   out.score = score(out.best, params, options.objective, options.constraints, options.score);  // tight re-score
   out.time_to_best = ttb;
   if (options.cancel.requested()) {
     out.status = SolveStatus::kInterrupted;
     out.message = "interrupted; best configuration found so far returned";
   } else {
-    out.status = any_limit ? SolveStatus::kLimit : SolveStatus::kFeasible;
-    out.message = any_limit ? "time limit reached; best configuration found returned" : "heuristic search finished";
+    out.status = st.any_limit ? SolveStatus::kLimit : SolveStatus::kFeasible;
+    out.message = !st.any_limit ? "heuristic search finished"
+                  : options.rounds == 0
+                      ? "time limit reached (the budget of the anytime search, " + std::to_string(st.rounds) +
+                            " rounds); best configuration found returned"
+                      : "time limit reached; best configuration found returned";
   }
   out.seconds = ctx.elapsed();
   ctx.report(true);

@@ -19,6 +19,7 @@ struct CbcOutcome {
   bool proven = false;      ///< Cbc proved the outer approximation's optimum within the time
   bool infeasible = false;  ///< Cbc proved the model infeasible within the time
   bool interrupted = false;  ///< cancellation was requested (MipOptions::cancel)
+  bool node_limited = false; ///< Cbc stopped at MipOptions::node_limit
   bool has_bound = false;   ///< a valid upper bound on r: Cbc's (root processed) or the root LP's
   double bound = kInf;
   std::vector<double> best_x;  ///< Cbc's final incumbent (empty if none)

@@ -57,13 +57,18 @@ struct ChainResult {
   std::string start_failure;  ///< why the least violating start of the repair walks was infeasible
 };
 
+/// The seed of chain `index` in round `round` (round 0: seed + index · the 64-bit golden ratio).
+[[nodiscard]] unsigned long long chain_seed(unsigned long long seed, int index, int round);
+
 /// One chain: a start grown at random (or given) and repaired, `explore_starts` independent starts
-/// cooled briefly, then annealing with `restarts` restarts from the best. Chain t draws from the
-/// seed `seed + t · 0x9E3779B97F4A7C15`, so its result depends only on the options and t (as long
-/// as the time limit is not hit).
+/// cooled briefly, then annealing with `restarts` restarts from the best. Chain t of round r draws
+/// from chain_seed(seed, t, r), so its result depends only on the options, t, r and its start (as
+/// long as the time limit is not hit).
 class Chain {
  public:
-  Chain(SearchContext& ctx, int index, ChainResult& result);
+  /// `start` (may be null): the chain's starting configuration, else options.start, else random.
+  Chain(SearchContext& ctx, int index, ChainResult& result, unsigned long long seed,
+        const std::vector<ModuleSpec>* start = nullptr);
   void run();
 
  private:
@@ -87,6 +92,7 @@ class Chain {
 
   SearchContext& ctx_;
   const SearchOptions& o_;
+  const std::vector<ModuleSpec>* start_;  ///< given start (this chain's or the options'), or null
   int t_;
   ChainResult& res_;
   Rng rng_;

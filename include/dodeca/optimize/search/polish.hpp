@@ -9,8 +9,10 @@ namespace dodeca::optimize::annealing {
 
 /// Steepest ascent over every single move (rotor, spin, relocation, branch shift) of `cur`,
 /// repeated while it improves by more than a relative 1e-9, within a budget of
-/// `options.iterations` candidates and the time limit. Updates `cur`, `cur_s` and, on an
-/// improvement, `time_to_best`.
-void polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best);
+/// `options.iterations` candidates and until `deadline` seconds of the search (0: the time limit;
+/// negative: none) or cancellation. Updates `cur`, `cur_s` and, on an improvement,
+/// `time_to_best`. Returns true when it ended at a local optimum (not cut by budget or time).
+bool polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best,
+            double deadline = 0.0);
 
 }  // namespace dodeca::optimize::annealing
