@@ -1,6 +1,7 @@
 #include "dodeca/api/optimize.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "dodeca/api/json.hpp"
@@ -128,8 +129,9 @@ double warm_start(const OptimizeRequest& q, const optimize::Constraints& k, doub
     // construction) for the rest of the warm-start share.
     std::string note;
     const double left = std::max(warm - spent, kMinSymmetricSeconds);
+    const auto t0 = std::chrono::steady_clock::now();
     mo.start = optimize::symmetric_start(mo, q.params, left, q.seed, &note);
-    spent += left;
+    spent += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();  // may stop at its sample limit
     ws["fallback"] = note;
   }
   return spent;

@@ -80,8 +80,10 @@ TEST(OptimizeCli, BudgetOptionsAreRangeChecked) {
 TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
   // --method mip: the warm start (search, else the C3v-symmetric sampler) gives Cbc an incumbent,
   // the JSON carries status, bound, gap and the re-check, and the bound is above the value.
-  const auto r = run_cli("optimize --modules 6 --dof 6 --objective torque --method mip --time-limit 15 "
-                         "--warm-start 3 --json");
+  // Machine-independent budgets: search iterations, C3v samples and Cbc nodes; the time limit is
+  // out of reach. (4DOF: the 6DOF model of 6 modules spends about a minute in its root cut loop.)
+  const auto r = run_cli("optimize --modules 6 --dof 4 --objective torque --method mip --iterations 2000 "
+                         "--start-samples 3000 --node-limit 50 --time-limit 100000 --warm-start 1000 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"status", "bound", "gap", "recheck", "warm_start", "model_value", "nodes"})
@@ -103,7 +105,8 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
   // a module adjacent to all others, so it lies in G_1).
   // --threads 2 drives the warm-start search; Cbc's own tree search stays on one thread (its
   // threaded mode aborts with lazy cuts, src/optimize/mip/cbc_run.cpp).
-  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --threads 2 --time-limit 30 --json --quiet");
+  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --threads 2 --iterations 2000 --node-limit 5000 "
+                         "--time-limit 100000 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "optimal");
@@ -131,7 +134,8 @@ TEST(OptimizeCli, MipWarmStartBadInput) {
 
 TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   // 12 modules in the 13 sites of G_1 with wake exclusion: Cbc proves the model infeasible.
-  auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --time-limit 30 --quiet");
+  auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --node-limit 5000 "
+                   "--time-limit 100000 --quiet");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("optimize --method mip: the model is infeasible: no configuration satisfies the constraints"),
             std::string::npos)

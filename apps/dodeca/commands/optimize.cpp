@@ -31,7 +31,8 @@ struct OptimizeCli {
   int threads = 2;
   unsigned long long seed = 1;
   long long iterations = 200000;
-  int rounds = -1;  ///< −1: until --time-limit unless --iterations is given (then 1)
+  int rounds = 0;  ///< not given: 0 (until --time-limit) unless --iterations is given (then 1)
+  bool rounds_given = false;
   bool iterations_given = false;
   std::vector<std::string> min_authority;
   int layers = 0;
@@ -71,7 +72,7 @@ api::OptimizeRequest request_of(const OptimizeCli& o) {
   q.threads = o.threads;
   q.seed = o.seed;
   q.iterations = o.iterations;
-  q.rounds = o.rounds >= 0 ? o.rounds : (o.iterations_given ? 1 : 0);
+  q.rounds = o.rounds_given ? o.rounds : (o.iterations_given ? 1 : 0);
   for (const auto& kv : o.min_authority) q.min_authority.push_back(api::parse_min_authority(kv));
   q.layers = o.layers;
   q.wake = !o.no_wake;
@@ -184,7 +185,8 @@ void setup(CLI::App& app, ExitCode* code) {
       ->each([o](const std::string&) { o->iterations_given = true; });
   cmd->add_option("--rounds", o->rounds,
                   "search rounds of --iterations per thread, each restarting the chains (fresh or from the incumbent) "
-                  "(0..1000000; 0: until --time-limit; default: 0 without --iterations, 1 with it)");
+                  "(0..1000000; 0: until --time-limit; default: 0 without --iterations, 1 with it)")
+      ->each([o](const std::string&) { o->rounds_given = true; });
   cmd->add_option("--min-authority", o->min_authority,
                   "AXIS=VALUE lower bound on the Moore-Penrose authority (thrust_3d, torque_3d, fx..tz; N, N m); "
                   "repeatable");

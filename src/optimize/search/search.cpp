@@ -142,7 +142,10 @@ SearchResult search(const SearchOptions& options, const ModuleParams& params, co
   for (int r = 0; options.rounds == 0 || r < options.rounds; ++r) {
     run_round(ctx, r, st);
     if (!ctx.out_of_time.load()) polish_incumbent(ctx, st, 0.0);
-    bool stop = ctx.time_up() || target_reached(ctx, st);
+    // A round whose every chain used up its repair walk without a valid start ends the search:
+    // that budget (start_attempts) is what "no valid configuration found" means.
+    const bool nothing = !st.incumbent.found && !st.any_limit;
+    bool stop = ctx.time_up() || target_reached(ctx, st) || nothing;
     if (options.exchange) stop = exchange(ctx, st, stop);
     if (stop) {
       st.any_limit = st.any_limit || ctx.out_of_time.load();
