@@ -28,6 +28,8 @@ PACKAGES=(
   lua5.4 liburdfdom-dev libtinygltf-dev
   # `dodeca serve`: cpp-httplib (Debian builds it with TLS, gzip and brotli, whose headers it includes)
   libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
+  # dodeca-mpi, the optimize search as islands on MPI processes (mpirun, mpicxx)
+  libopenmpi-dev openmpi-bin
   # the designer's browser tests: Chromium and a font for readable screenshots
   chromium fonts-liberation
 )

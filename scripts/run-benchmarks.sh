@@ -18,4 +18,11 @@ for b in "$build"/bench/*_bench; do
   "$b" --benchmark_counters_tabular=true
   echo "== $(basename "$b"): $(( $(date +%s) - t0 )) s (load $(cut -d' ' -f1 /proc/loadavg))"
 done
+# Scripted benchmarks of the executables (bench/*.sh), e.g. the MPI island search.
+for b in "$(dirname "${BASH_SOURCE[0]}")"/../bench/*.sh; do
+  echo "== $(basename "$b")"
+  t0=$(date +%s)
+  bash "$b" "$build"
+  echo "== $(basename "$b"): $(( $(date +%s) - t0 )) s (load $(cut -d' ' -f1 /proc/loadavg))"
+done
 echo "== all benchmarks: $(( $(date +%s) - start )) s, load after: $(cut -d' ' -f1-3 /proc/loadavg)"

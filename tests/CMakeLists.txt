@@ -29,6 +29,19 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli)
   gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# dodeca-mpi under mpirun (2 ranks, oversubscribed, allowed as root for CI containers).
+if(TARGET dodeca_mpi)
+  file(GLOB mpi_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mpi/*_test.cpp)
+  add_executable(dodeca_mpi_tests ${mpi_srcs})
+  target_include_directories(dodeca_mpi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+  target_link_libraries(dodeca_mpi_tests PRIVATE dodeca::dodeca GTest::gtest GTest::gtest_main dodeca_warnings)
+  target_compile_definitions(dodeca_mpi_tests PRIVATE DODECA_CLI="$<TARGET_FILE:dodeca_cli>"
+                                                      DODECA_MPI_CLI="$<TARGET_FILE:dodeca_mpi>"
+                                                      DODECA_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(dodeca_mpi_tests dodeca_mpi dodeca_cli)
+  gtest_discover_tests(dodeca_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
 # Packaging: install this build into a prefix inside the build tree, configure and build the
 # consumer project tests/packaging against it, run it and compare with the installed tool
 # (check_consumer.py); and configure a parent project that adds this tree as a subproject.
