@@ -90,14 +90,15 @@ std::vector<ModuleSpec> array_4x4() {
 std::vector<ModuleSpec> omni_12() {
   // Program V.1 (Section V.G): the best 12-module 6DOF configuration found for the largest
   // torque ball around hover (Program III.3 with Q = S_torque, u^h = M_tt⁺ t^h) under the wake
-  // exclusion of eq. (38): 67.98 N m, by `dodeca optimize --modules 12 --dof 6 --objective
-  // torque --seed 4` with its other defaults (annealing search, 2 threads, 8 s; optimality not
-  // proven, docs/optimize.md). Two layers, a long bent arm of tilted rotors whose tangential
-  // thrust at long radii gives yaw, and vertical rotors for roll and pitch. Same as
-  // examples/omni-12-optimized.json.
+  // exclusion of eq. (38): 67.9914 N m, by the anytime search `dodeca optimize --modules 12
+  // --dof 6 --objective torque --time-limit 40` (and `--seed 7 --iterations 200000 --rounds 2`,
+  // reproducibly); the previous one (67.982 N m, `--seed 4`) with one spin flipped (module at
+  // (-1, 5, -4) to CCW). Optimality not proven (bench/README.md). Two layers, a long bent arm of
+  // tilted rotors whose tangential thrust at long radii gives yaw, and vertical rotors for roll
+  // and pitch. Same as examples/omni-12-optimized.json.
   return {
       {{0, 0, 0}, 0, CCW},   {{0, 1, -1}, 8, CCW},  {{-3, 3, 0}, 2, CCW},   {{-2, 4, -2}, 4, CCW},
-      {{-4, 4, 2}, 2, CW},   {{-4, 3, 1}, 9, CW},   {{-2, 5, -3}, 10, CW},  {{-1, 5, -4}, 15, CW},
+      {{-4, 4, 2}, 2, CW},   {{-4, 3, 1}, 9, CW},   {{-2, 5, -3}, 10, CW},  {{-1, 5, -4}, 15, CCW},
       {{-1, 6, -5}, 10, CCW}, {{-5, 4, 3}, 0, CCW}, {{-2, 3, -1}, 0, CCW},  {{-1, 2, -1}, 1, CW},
   };
 }

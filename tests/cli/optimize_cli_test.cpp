@@ -19,8 +19,10 @@
 
 namespace {
 
-/// Wall-clock slack over --time-limit that still counts as "ended, no hang" under CI load.
-constexpr double kNoHangSlackSeconds = 60.0;
+/// Wall-clock slack over --time-limit that still counts as "ended, no hang" under CI load: the
+/// model build before the limit applies is not interruptible (measured 89 s under `ctest -j2` on
+/// 2 shared cores at load 5); a hang would run into ctest's timeout.
+constexpr double kNoHangSlackSeconds = 300.0;
 
 using dodeca::testing::run_cli;
 

@@ -27,7 +27,7 @@ TEST_P(Builtins, MatchDescription) {
   EXPECT_TRUE(hover_feasibility(c).feasible);
   // Balanced spins (equal CW and CCW, or as close as n allows) where yaw comes from drag alone:
   // the under-actuated built-ins. A 6DOF vehicle balances drag through its allocation, and the
-  // optimised omni-12 (Program V.1) chose 5 CW / 7 CCW.
+  // optimised omni-12 (Program V.1) chose 4 CW / 8 CCW.
   int sum = 0;
   for (int i = 0; i < c.size(); ++i) sum += static_cast<int>(c.spin(i));
   if (e.dof < 6) {
