@@ -14,9 +14,11 @@
 /// `restarts` restarts from the best of them.
 /// Every candidate is scored exactly by `score` (constraints first; Program III.3 by the bracketing
 /// Lawson iteration at `search_tolerance`), the best of each chain is re-scored at the tight
-/// tolerance. Chain t uses the seed `seed + t`; chains run on `threads` std::threads; the result
-/// is the best over chains (ties: lowest chain index). Same seed, threads and iterations ⇒ same
-/// result, provided the time limit is not hit (then `status` is kLimit).
+/// tolerance. The search runs `rounds` rounds (0: until the time limit) of `threads` chains on
+/// std::threads, each chain with its own seed (chain.hpp chain_seed); later rounds restart chains
+/// from the incumbent or from fresh starts; the result is the best over all (ties: the earlier
+/// round, then the lowest chain index). Same seed, threads, iterations and rounds ⇒ same result,
+/// provided the time limit is not hit (then `status` is kLimit, the anytime search's normal end).
 
 #include <functional>
 #include <optional>
