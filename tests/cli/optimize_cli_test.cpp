@@ -19,8 +19,10 @@
 
 namespace {
 
-/// Wall-clock slack over --time-limit that still counts as "ended, no hang" under CI load.
-constexpr double kNoHangSlackSeconds = 60.0;
+/// Wall-clock slack over --time-limit that still counts as "ended, no hang" under CI load: the
+/// model build before the limit applies is not interruptible (measured 89 s under `ctest -j2` on
+/// 2 shared cores at load 5); a hang would run into ctest's timeout.
+constexpr double kNoHangSlackSeconds = 300.0;
 
 using dodeca::testing::run_cli;
 
@@ -48,11 +50,42 @@ TEST(OptimizeCli, SearchTwelveModulesSixDofTorque) {
   std::filesystem::remove(out);
 }
 
+TEST(OptimizeCli, AnytimeSearchSpendsTheTimeLimitAndExitsZero) {
+  // Without --iterations the search runs rounds until --time-limit; ending there is the normal
+  // end (status limit, exit 0). Only what holds at any machine speed is checked.
+  const auto r = run_cli("optimize --modules 4 --dof 4 --time-limit 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "limit");
+  EXPECT_GE(j["rounds"].get<int>(), 1);
+  EXPECT_GE(j["seconds"].get<double>(), 2.0);
+  EXPECT_LE(j["time_to_best_s"].get<double>(), j["seconds"].get<double>());
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  EXPECT_NE(r.err.find("[optimize search]"), std::string::npos);
+}
+
+TEST(OptimizeCli, BudgetOptionsAreRangeChecked) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"--rounds -1", "--rounds: expected 0..1000000 (0: until --time-limit), got -1"},
+      {"--rounds 1000001", "--rounds: expected 0..1000000 (0: until --time-limit), got 1000001"},
+      {"--iterations 0", "--iterations: expected 1..1000000000000, got 0"},
+      {"--node-limit -5", "--node-limit: expected 0..2000000000 (0: none), got -5"},
+      {"--start-samples -1", "--start-samples: expected >= 0 (0: only the time share), got -1"},
+  };
+  for (const auto& [opt, msg] : cases) {
+    const auto r = run_cli(std::string("optimize --modules 6 --quiet ") + opt);
+    EXPECT_EQ(r.exit_code, 2) << opt;
+    EXPECT_NE(r.err.find(msg), std::string::npos) << opt << ": " << r.err;
+  }
+}
+
 TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
   // --method mip: the warm start (search, else the C3v-symmetric sampler) gives Cbc an incumbent,
   // the JSON carries status, bound, gap and the re-check, and the bound is above the value.
-  const auto r = run_cli("optimize --modules 6 --dof 6 --objective torque --method mip --time-limit 15 "
-                         "--warm-start 3 --json");
+  // Machine-independent budgets: search iterations, C3v samples and Cbc nodes; the time limit is
+  // out of reach. (4DOF: the 6DOF model of 6 modules spends about a minute in its root cut loop.)
+  const auto r = run_cli("optimize --modules 6 --dof 4 --objective torque --method mip --iterations 2000 "
+                         "--start-samples 3000 --node-limit 50 --time-limit 100000 --warm-start 1000 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"status", "bound", "gap", "recheck", "warm_start", "model_value", "nodes"})
@@ -74,7 +107,8 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
   // a module adjacent to all others, so it lies in G_1).
   // --threads 2 drives the warm-start search; Cbc's own tree search stays on one thread (its
   // threaded mode aborts with lazy cuts, src/optimize/mip/cbc_run.cpp).
-  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --threads 2 --time-limit 30 --json --quiet");
+  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --threads 2 --iterations 2000 --node-limit 5000 "
+                         "--time-limit 100000 --json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["status"], "optimal");
@@ -102,7 +136,8 @@ TEST(OptimizeCli, MipWarmStartBadInput) {
 
 TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   // 12 modules in the 13 sites of G_1 with wake exclusion: Cbc proves the model infeasible.
-  auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --time-limit 30 --quiet");
+  auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --node-limit 5000 "
+                   "--time-limit 100000 --quiet");
   EXPECT_EQ(r.exit_code, 3);
   EXPECT_NE(r.err.find("optimize --method mip: the model is infeasible: no configuration satisfies the constraints"),
             std::string::npos)
