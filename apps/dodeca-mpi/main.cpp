@@ -68,7 +68,11 @@ bool exchange(dodeca::optimize::Incumbent& inc, bool stop) {
 
 /// A failure on one rank: say which, then end every rank (the others may wait in a collective).
 [[noreturn]] void fail(ExitCode code, const std::string& kind, const std::string& what) {
-  std::cerr << "dodeca-mpi: rank " << g_rank << " of " << g_size << ": " << kind << ": " << what << std::endl;
+  // One write of the whole line: mpirun forwards each rank's stderr as it comes, and a line written
+  // in pieces would interleave with another rank's progress.
+  const std::string line = "dodeca-mpi: rank " + std::to_string(g_rank) + " of " + std::to_string(g_size) + ": " +
+                           kind + ": " + what + "\n";
+  std::cerr << line << std::flush;
   if (g_size > 1) MPI_Abort(MPI_COMM_WORLD, static_cast<int>(code));
   MPI_Finalize();
   std::exit(static_cast<int>(code));
