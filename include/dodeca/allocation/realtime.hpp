@@ -158,7 +158,9 @@ class WlsAllocator {
   Eigen::Matrix<double, 6, Eigen::Dynamic> A_, Af_;
   Wrench wv_ = Wrench::Zero(), Ah_ = Wrench::Zero(), d_ = Wrench::Zero();
   Matrix6 N_ = Matrix6::Zero();
-  Eigen::LLT<Matrix6> llt_;
+  /// Factorised at construction: Eigen's default LLT leaves its ComputationInfo uninitialised, and
+  /// copying or moving the allocator would read it (undefined behaviour, caught by UBSan).
+  Eigen::LLT<Matrix6> llt_{Matrix6::Identity()};
   VectorX u_prev_, ubar_;
   std::vector<int> state_;  ///< −1 at u_min, +1 at u_max, 0 free
 };
