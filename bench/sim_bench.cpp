@@ -4,6 +4,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "dodeca/api/simulate.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/sim/allocation_bridge.hpp"
 #include "dodeca/sim/simulator.hpp"
@@ -55,6 +56,28 @@ void BM_Translate_Array4x4_Sequential_1kHz(benchmark::State& s) {
 }
 void BM_Hover_Quadrotor_1kHz(benchmark::State& s) { run(s, "quadrotor", sim::Scenario::kHover, false, false); }
 
+// Memory of the series a long run keeps (1000 s of hover at the 100 Hz log rate, 100 001 samples):
+// every sample (cap 0, the behaviour before the cap) against the api's cap kMaxKeptSamples.
+// Counter kept_mb: the samples' bytes, their motor-input vectors included.
+void series_memory(benchmark::State& state, std::size_t cap) {
+  const sim::PlantModel plant = sim::plant_from_configuration(builtin("array-4x4"));
+  sim::SimOptions o;
+  o.duration_s = 1000.0;
+  o.max_kept_samples = cap;
+  double bytes = 0.0;
+  for (auto _ : state) {
+    const sim::SimResult r = sim::simulate(plant, o);
+    bytes = static_cast<double>(r.samples.capacity() * sizeof(sim::SimSample));
+    for (const auto& s : r.samples) bytes += static_cast<double>(s.u.size() * sizeof(double));
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["kept_mb"] = bytes / 1e6;
+}
+void BM_SeriesMemory_1000s_AllSamples(benchmark::State& s) { series_memory(s, 0); }
+void BM_SeriesMemory_1000s_Capped(benchmark::State& s) { series_memory(s, api::kMaxKeptSamples); }
+
+BENCHMARK(BM_SeriesMemory_1000s_AllSamples)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(BM_SeriesMemory_1000s_Capped)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_Hover_Quadrotor_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Hover_Array4x4_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Translate_Array4x4_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -24,8 +24,18 @@ void add_config_args(CLI::App* cmd, ConfigArgs& args) {
                   "mass_kg=2.1, u_max=0.9, tube.wall_m=0.0015, preset=prototype); repeatable");
   cmd->add_option("--rotor-tolerance", args.rotor_tol_deg,
                   "angle (deg) within which a file's rotor direction is matched to H")
-      ->default_val(tol::kRotorMatchDeg)
-      ->check(CLI::PositiveNumber);
+      ->default_val(tol::kRotorMatchDeg);
+}
+
+CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& v) {
+        const auto first = v.find_first_not_of(" \t");
+        return first != std::string::npos && v[first] == '-'
+                   ? v + " is out of range (allowed 0 to 18446744073709551615)"
+                   : std::string();
+      },
+      "UINT", "non-negative integer");
 }
 
 Configuration load_config_args(const ConfigArgs& args) { return api::load(args); }

@@ -22,6 +22,9 @@ using ConfigArgs = api::ConfigSource;
 /// Adds the CONFIG positional and --set to `cmd`.
 void add_config_args(CLI::App* cmd, ConfigArgs& args);
 
+/// For an unsigned option (seeds): refuses a negative value, which CLI11 would wrap to 2^64 - 1.
+[[nodiscard]] CLI::Validator non_negative_integer();
+
 /// Loads CONFIG (built-in or file) and applies overrides. @throws InputError.
 Configuration load_config_args(const ConfigArgs& args);
 

@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
       "dodeca: design, analyse and fly modular multirotor vehicles built from dodecahedron-shaped rotor modules.\n"
       "CONFIG is a built-in name (see `dodeca list`) or a configuration file (JSON, format dodeca-config v1).\n"
       "Every verb prints a human-readable summary, or one JSON object with --json.\n"
-      "Exit codes: 0 success, 2 bad input, 3 infeasible or unsolvable request, 4 solver failure or limit."};
+      "Exit codes: 0 success, 2 bad input, 3 infeasible or unsolvable request, 4 solver failure or limit, "
+      "130 interrupted (Ctrl-C; partial output written)."};
   app.require_subcommand(1);
   app.set_version_flag("--version", "dodeca 0.1.0");
   ExitCode code = ExitCode::kOk;

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "dodeca/atomic_file.hpp"
 #include "dodeca/allocation/power.hpp"
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/status.hpp"
@@ -99,14 +100,14 @@ void write_sweep(const SweepData& d, const std::filesystem::path& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("--sweep: cannot create folder '" + dir.string() + "': " + ec.message());
-  auto open = [&](const std::string& name) {
-    std::ofstream f(dir / name);
-    if (!f) throw InputError("--sweep: cannot write '" + (dir / name).string() + "'");
-    return f;
+  // Each file is composed in memory and written whole (AtomicFile), so none is ever half-written.
+  auto save = [&](const std::string& name, const std::ostringstream& f) {
+    if (!write_file_atomically(dir / name, f.str()))
+      throw InputError("--sweep: cannot write '" + (dir / name).string() + "'");
   };
   const auto& names = subspace_names();
   {
-    auto f = open("fig8_authority.csv");
+    std::ostringstream f;
     f << "s";
     for (const char* n : names) f << "," << n;
     f << ",radius,status\n";
@@ -116,12 +117,14 @@ void write_sweep(const SweepData& d, const std::filesystem::path& dir) {
       for (double v : pt.authority.radius) f << "," << v;
       f << "," << pt.radius << "," << to_string(pt.status) << "\n";
     }
+    save("fig8_authority.csv", f);
   }
   {
-    auto f = open("fig9_power.csv");
+    std::ostringstream f;
     f.precision(10);
     f << "s,max_avg_power_Cs,max_avg_power_pinv,max_avg_power_program_iii4\n";
     for (const auto& pt : d.points) f << pt.s << "," << pt.max_avg_power << "," << d.pinv_power << "," << d.power_optimal_power << "\n";
+    save("fig9_power.csv", f);
   }
   nlohmann::json sets = nlohmann::json::array();
   for (const auto& s : d.sets) {
@@ -142,11 +145,12 @@ void write_sweep(const SweepData& d, const std::filesystem::path& dir) {
     sets.push_back(e);
   }
   {
-    auto f = open("fig10_sets.json");
+    std::ostringstream f;
     f << nlohmann::json({{"units", {{"thrust", "N"}, {"torque", "N m"}}},
                          {"note", "points relative to t^h; facets index the points arrays of the hull input"},
                          {"sets", sets}})
              .dump(1);
+    save("fig10_sets.json", f);
   }
 }
 

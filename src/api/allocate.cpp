@@ -2,6 +2,7 @@
 
 #include "dodeca/allocation/sweep.hpp"
 #include "dodeca/api/json.hpp"
+#include "dodeca/api/limits.hpp"
 #include "dodeca/render/sweep_plots.hpp"
 #include "dodeca/status.hpp"
 
@@ -24,10 +25,28 @@ Matrix6 sigma_from_list(const std::vector<double>& v) {
     throw InputError("--sigma: expected 6 variances (diagonal) or 36 entries (row-major 6x6), got " +
                      std::to_string(v.size()) + " numbers");
   }
+  for (double x : v) check(limits::kSigma, x);
   return S;
 }
 
+namespace {
+
+/// Every numeric option in its range (limits.hpp).
+void check_request(const AllocateRequest& q) {
+  check(limits::kEllipseS, q.s);
+  check(limits::kMaxIter, q.max_iterations);
+  check(limits::kGlobalSeconds, q.global_max_seconds);
+  check(limits::kSweepPoints, q.sweep_points);
+  if (q.hover_input)
+    for (Eigen::Index i = 0; i < q.hover_input->size(); ++i) check(limits::kHoverInput, (*q.hover_input)(i));
+  if (q.sigma)
+    for (Eigen::Index i = 0; i < q.sigma->size(); ++i) check(limits::kSigma, (*q.sigma)(i));
+}
+
+}  // namespace
+
 AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
+  check_request(q);
   allocation::AllocateOptions ao;
   ao.method = allocation::method_from_string(q.method);
   ao.s = q.s;

@@ -1,8 +1,10 @@
 #include "dodeca/api/config_source.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include "dodeca/api/limits.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/status.hpp"
@@ -10,8 +12,18 @@
 namespace dodeca::api {
 
 Configuration load(const ConfigSource& source) {
+  check(limits::kRotorTolerance, source.rotor_tol_deg);
   const Configuration c = load_config(source.config, source.rotor_tol_deg);
   return source.overrides.empty() ? c : apply_overrides(c, source.overrides);
+}
+
+void refuse_input_as_output(const ConfigSource& source, const std::string& option, const std::string& output) {
+  namespace fs = std::filesystem;
+  if (output.empty() || is_builtin(source.config)) return;
+  std::error_code ec;
+  bool same = fs::equivalent(source.config, output, ec);
+  if (ec) same = fs::weakly_canonical(source.config, ec) == fs::weakly_canonical(output, ec) && !ec;
+  if (same) throw InputError(option + " " + output + ": is the input configuration file; choose another path");
 }
 
 Configuration apply_overrides(const Configuration& c, const std::vector<std::string>& overrides) {

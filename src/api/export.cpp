@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "dodeca/atomic_file.hpp"
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/problem.hpp"
 #include "dodeca/dynamics/pseudo_inverse.hpp"
@@ -76,11 +77,7 @@ ExportReport export_config(const Configuration& c, const ExportRequest& q) {
 }
 
 void write_export(const ExportReport& r, const std::string& path) {
-  std::ofstream f(path);
-  if (!f) throw InputError("-o: cannot write '" + path + "'");
-  f << r.text;
-  f.close();
-  if (!f) throw InputError("-o: cannot write '" + path + "'");
+  if (!write_file_atomically(path, r.text)) throw InputError("-o: cannot write '" + path + "'");
 }
 
 nlohmann::json to_json(const ExportReport& r, const std::string& file) {

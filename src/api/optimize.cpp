@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dodeca/api/json.hpp"
+#include "dodeca/api/limits.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/status.hpp"
 
@@ -19,6 +20,17 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   k.max_layers = q.layers;
   k.wake = q.wake;
   k.min_authority = q.min_authority;
+  check(limits::kDof, q.dof);
+  check(limits::kModules, q.modules);
+  check(limits::kTimeLimit, q.time_limit);
+  check(limits::kThreads, q.threads);
+  check(limits::kIterations, q.iterations);
+  check(limits::kLayers, q.layers);
+  check(limits::kOptimizeS, q.s);
+  check(limits::kGraphRadius, q.graph_radius);
+  check(limits::kWarmStart, q.warm_start);
+  check(limits::kMaxHoverDeflection, q.max_hover_deflection);
+  for (const auto& m : q.min_authority) check(limits::kMinAuthority, m.value);
   if (q.hover == "uniform") {
     k.hover = optimize::HoverMode::kUniform;
   } else if (q.hover != "min-norm") {
@@ -31,10 +43,6 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   if (!(std::isfinite(q.max_hover_deflection) && q.max_hover_deflection >= 0.0))
     throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " +
                      plain(q.max_hover_deflection));
-  if (q.modules < 1 || q.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(q.modules));
-  if (!(q.time_limit > 0.0) || !std::isfinite(q.time_limit))
-    throw InputError("--time-limit: must be finite and > 0, got " + plain(q.time_limit));
-  if (q.threads < 1 || q.threads > 64) throw InputError("--threads: expected 1..64, got " + std::to_string(q.threads));
   if (q.start && static_cast<int>(q.start->size()) != q.modules)
     throw InputError("start: has " + std::to_string(q.start->size()) + " modules, --modules is " +
                      std::to_string(q.modules));

@@ -2,21 +2,45 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/api/json.hpp"
+#include "dodeca/api/limits.hpp"
 #include "dodeca/sim/allocation_bridge.hpp"
 #include "dodeca/render/flight_plots.hpp"
 #include "dodeca/sim/flight_csv.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::api {
+namespace {
+
+/// Every numeric option in its range (limits.hpp), and the step count duration / dt bounded
+/// before the run starts.
+void check_request(const SimulateRequest& q) {
+  if (q.duration) check(limits::kDuration, *q.duration);
+  check(limits::kDt, q.dt);
+  check(limits::kWakeLoss, q.wake_loss);
+  check(limits::kMotorTau, q.motor_tau);
+  check(limits::kEventTime, q.event_time);
+  check(limits::kPayload, q.payload_kg);
+  check(limits::kPayloadTime, q.payload_time);
+  check(limits::kFailedRotor, q.failed_rotor);
+  if (q.wind)
+    for (int k = 0; k < 3; ++k) check(limits::kWind, (*q.wind)(k));
+  const double duration = q.duration ? *q.duration : kDefaultHoverDuration;
+  if (duration / q.dt > limits::kMaxSimulateSteps)
+    throw InputError("--duration: " + plain(duration) + " s at --dt " + plain(q.dt) + " s is " +
+                     plain(duration / q.dt) + " steps, more than the maximum " + plain(limits::kMaxSimulateSteps) +
+                     " (shorten --duration or raise --dt)");
+}
+
+}  // namespace
 
 SimulateReport simulate(const Configuration& c, const SimulateRequest& q) {
   sim::SimOptions so;
   so.scenario = sim::scenario_from_string(q.scenario);
-  if (q.duration && !(*q.duration > 0.0 && std::isfinite(*q.duration)))
-    throw InputError("--duration: must be > 0 seconds, got " + std::to_string(*q.duration));
+  check_request(q);
   so.duration_s = q.duration ? *q.duration
                              : (so.scenario == sim::Scenario::kHover ? kDefaultHoverDuration : kDefaultManoeuvreDuration);
   so.dt_s = q.dt;
@@ -35,8 +59,19 @@ SimulateReport simulate(const Configuration& c, const SimulateRequest& q) {
   so.allocator_factory = sim::realtime_allocator_factory(
       sim::realtime_allocator_from_string(q.allocator),
       sim::method_allocator_factory(c, allocation::method_from_string(q.allocation)));
+  so.max_kept_samples = q.max_kept_samples;
+  so.cancel = q.cancel;
+  so.progress = q.progress;
+  // The CSV streams during the run (opened first: a bad path fails before a long run starts).
+  std::optional<sim::FlightCsvWriter> csv;
+  if (!q.csv.empty()) {
+    csv.emplace(q.csv);
+    so.on_sample = [&csv](const sim::SimSample& s) { csv->add(s); };
+  }
   SimulateReport out{c.name(), q, so, sim::simulate(sim::plant_from_configuration(c), so)};
+  out.options.on_sample = nullptr;  // it refers to this frame
   if (out.result.samples.empty()) throw InfeasibleError("simulate " + c.name() + ": " + out.result.message);
+  if (csv) csv->commit();
   return out;
 }
 
@@ -70,6 +105,8 @@ nlohmann::json to_json(const SimulateReport& rep) {
       {"mean_input_per_rotor", vector_json(m.mean_input_per_rotor)},
       {"reallocated", r.reallocated},
       {"message", r.message},
+      {"interrupted", r.interrupted},
+      {"samples_recorded", r.recorded_samples},
       {"dt_s", rep.options.dt_s},
       {"motor_time_constant_s", rep.options.motor_time_constant_s},
       {"wake", {{"enabled", r.wake_enabled},

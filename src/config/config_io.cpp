@@ -7,7 +7,9 @@
 #include <set>
 #include <sstream>
 
+#include "dodeca/atomic_file.hpp"
 #include "dodeca/config/builtins.hpp"
+#include "dodeca/config/json_text.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/status.hpp"
 
@@ -46,11 +48,16 @@ int get_int(const json& j, const std::string& path) {
     if (j.is_number_float()) {
       const double v = j.get<double>();
       if (std::isfinite(v) && v == std::floor(v) && std::abs(v) < 1e9) return static_cast<int>(v);
+      if (std::isfinite(v) && v == std::floor(v))
+        fail(path, "integer out of range: " + j.dump() + " (allowed -1000000000 to 1000000000)");
     }
     fail(path, "expected an integer, got " + (j.is_number() ? j.dump() : type_name(j)));
   }
   const auto v = j.get<long long>();
-  if (v > 1000000000LL || v < -1000000000LL) fail(path, "integer out of range: " + j.dump());
+  if (j.is_number_unsigned() && j.get<unsigned long long>() > 1000000000ULL)
+    fail(path, "integer out of range: " + j.dump() + " (allowed -1000000000 to 1000000000)");
+  if (v > 1000000000LL || v < -1000000000LL)
+    fail(path, "integer out of range: " + j.dump() + " (allowed -1000000000 to 1000000000)");
   return static_cast<int>(v);
 }
 
@@ -223,13 +230,7 @@ ModuleSpec module_spec_from_json(const json& m, const std::string& path, double 
 }
 
 Configuration config_from_text(const std::string& text, double rotor_tol_deg) {
-  json j;
-  try {
-    j = json::parse(text);
-  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number beyond double
-    throw InputError(std::string("not valid JSON: ") + e.what());
-  }
-  return config_from_json(j, rotor_tol_deg);
+  return config_from_json(parse_json_strict(text), rotor_tol_deg);
 }
 
 json module_params_to_json(const ModuleParams& p) {
@@ -274,22 +275,17 @@ json config_to_json(const Configuration& c) {
 }
 
 Configuration load_config_file(const std::string& path, double rotor_tol_deg) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open configuration file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = read_text_file(path);  // names the file itself
   try {
-    return config_from_text(text.str(), rotor_tol_deg);
+    return config_from_text(text, rotor_tol_deg);
   } catch (const InputError& e) {
     throw InputError(path + ": " + e.what());
   }
 }
 
 void save_config_file(const Configuration& c, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path + ": cannot write configuration file");
-  out << config_to_json(c).dump(2) << "\n";
-  if (!out) throw InputError(path + ": error while writing configuration file");
+  if (!write_file_atomically(path, config_to_json(c).dump(2) + "\n"))
+    throw InputError(path + ": cannot write configuration file");
 }
 
 Configuration load_config(const std::string& name_or_path, double rotor_tol_deg) {

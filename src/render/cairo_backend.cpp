@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 
+#include "dodeca/atomic_file.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::render {
@@ -185,8 +186,12 @@ void write_image(const std::string& path, int width_px, int height_px, const Rgb
     throw InputError("image size: must be within [1, " + std::to_string(kMaxSidePx) + "] pixels per side, got " +
                      std::to_string(width_px) + " x " + std::to_string(height_px));
   }
+  // cairo writes the temporary file; it replaces `path` only once the picture is complete.
+  AtomicFile out(path, /*open_stream=*/false);
+  if (!out.ok()) write_failed(path, CAIRO_STATUS_WRITE_ERROR);
+  const std::string temp = out.temp_path().string();
   std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(
-      format == ImageFormat::kSvg ? cairo_svg_surface_create(path.c_str(), width_px, height_px)
+      format == ImageFormat::kSvg ? cairo_svg_surface_create(temp.c_str(), width_px, height_px)
                                   : cairo_image_surface_create(CAIRO_FORMAT_ARGB32, width_px, height_px));
   if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
     write_failed(path, cairo_surface_status(surface.get()));
@@ -201,7 +206,7 @@ void write_image(const std::string& path, int width_px, int height_px, const Rgb
   }
   if (format == ImageFormat::kPng) {
     cairo_surface_flush(surface.get());
-    const cairo_status_t st = cairo_surface_write_to_png(surface.get(), path.c_str());
+    const cairo_status_t st = cairo_surface_write_to_png(surface.get(), temp.c_str());
     if (st != CAIRO_STATUS_SUCCESS) write_failed(path, st);
   } else {
     cairo_surface_finish(surface.get());
@@ -209,6 +214,8 @@ void write_image(const std::string& path, int width_px, int height_px, const Rgb
       write_failed(path, cairo_surface_status(surface.get()));
     }
   }
+  surface.reset();  // an SVG surface closes its file here
+  if (!out.commit()) write_failed(path, CAIRO_STATUS_WRITE_ERROR);
 }
 
 }  // namespace dodeca::render

@@ -91,9 +91,9 @@ void add_model_routes(Impl& s) {
   });
   s.http.Post("/api/evaluate", [&s](const httplib::Request& req, httplib::Response& res) {
     guarded(res, [&] {
-      const json cfg = parse_body(req.body);
-      check_size(cfg, s.options);
-      send_json(res, 200, compute(s, [cfg] { return api::to_json(api::evaluate(cfg)); }));
+      check_size(parse_body(req.body), s.options);  // a bad body is answered at once, not queued
+      const std::string body = req.body;
+      send_json(res, 200, compute(s, [body, &s] { return evaluate_body(body, s.options); }));
     });
   });
   s.http.Post("/api/allocate", [&s](const httplib::Request& req, httplib::Response& res) {

@@ -4,9 +4,11 @@
 #include <initializer_list>
 #include <limits>
 
+#include "dodeca/api/evaluate.hpp"
 #include "dodeca/api/json.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/config/json_text.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::server {
@@ -93,12 +95,19 @@ class Fields {
 json parse_body(const std::string& body) {
   json j;
   try {
-    j = json::parse(body);
-  } catch (const json::parse_error& e) {
-    throw InputError(std::string("request body: not valid JSON: ") + e.what());
+    j = parse_json_strict(body, "request body");  // as files: UTF-8, no duplicate keys, no overflow
+  } catch (const InputError& e) {
+    const std::string what = e.what();  // a duplicate key names its JSON path already
+    throw InputError(what.rfind("not ", 0) == 0 ? "request body: " + what : what);
   }
   if (!j.is_object()) throw InputError(std::string("request body: expected a JSON object, got ") + j.type_name());
   return j;
+}
+
+json evaluate_body(const std::string& body, const ServerOptions& o) {
+  const json cfg = parse_body(body);
+  check_size(cfg, o);
+  return api::to_json(api::evaluate(cfg));
 }
 
 void check_size(const json& config, const ServerOptions& o) {

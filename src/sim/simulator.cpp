@@ -75,6 +75,9 @@ std::vector<SimEvent> scheduled_events(int n, const SimOptions& opt) {
   return events;
 }
 
+/// Steps between two looks at the cancel token (1 s of flight at 1 kHz: a prompt Ctrl-C).
+constexpr long kCancelPollSteps = 1000;
+
 /// Sums over the run for the summary statistics of SimMetrics.
 struct RunningStats {
   double sum_u = 0.0, sum_u2 = 0.0;
@@ -110,7 +113,17 @@ class FlightRun {
   void fly() {
     const long steps = static_cast<long>(std::llround(opt_.duration_s / opt_.dt_s));
     const long log_every = std::max(1L, static_cast<long>(std::llround(1.0 / (opt_.log_rate_hz * opt_.dt_s))));
+    const long progress_every = std::max(1L, steps / 100);
     for (long k = 0; k <= steps; ++k) {
+      if (k % kCancelPollSteps == 0 && opt_.cancel.requested()) {
+        res_.interrupted = true;
+        std::ostringstream m;
+        m << "interrupted at t = " << static_cast<double>(k) * opt_.dt_s << " s of " << opt_.duration_s << " s: partial";
+        append_message(m.str());
+        break;
+      }
+      if (opt_.progress && k % progress_every == 0)
+        opt_.progress(static_cast<std::uint64_t>(k), static_cast<std::uint64_t>(steps));
       const double t = static_cast<double>(k) * opt_.dt_s;
       apply_events(t);
       reallocate_due(t);
@@ -121,6 +134,9 @@ class FlightRun {
       body_.step(s_, u_cmd_, loads_, opt_.dt_s);
       shape_reference();
     }
+    // The last sample closes the kept series even when the decimation would have dropped it.
+    if (last_.u.size() > 0 && (res_.samples.empty() || res_.samples.back().t != last_.t)) res_.samples.push_back(last_);
+    if (opt_.progress && !res_.interrupted) opt_.progress(static_cast<std::uint64_t>(steps), static_cast<std::uint64_t>(steps));
   }
 
   /// The summary statistics and the step-response figures of SimMetrics, and the stability verdict.
@@ -257,7 +273,49 @@ class FlightRun {
     smp.yaw_ref_deg = yaw_ref_ * kRadToDeg;
     smp.u = s_.u;
     smp.saturated = ctrl_.last_flags().saturated;
-    res_.samples.push_back(std::move(smp));
+    track_step(smp);
+    if (opt_.on_sample) opt_.on_sample(smp);
+    keep(std::move(smp));
+  }
+
+  /// Keeps every keep_every_-th sample; at the cap, halves the kept series (evenly spaced still).
+  void keep(SimSample&& smp) {
+    const long r = res_.recorded_samples++;
+    last_ = smp;
+    if (r % keep_every_ != 0) return;
+    auto& kept = res_.samples;
+    if (opt_.max_kept_samples > 0 && kept.size() >= opt_.max_kept_samples) {
+      std::size_t w = 0;
+      for (std::size_t i = 0; i < kept.size(); i += 2) kept[w++] = std::move(kept[i]);
+      kept.resize(w);
+      keep_every_ *= 2;
+      if (r % keep_every_ != 0) return;
+    }
+    kept.push_back(std::move(smp));
+  }
+
+  /// The step-response figures of SimMetrics, sample by sample (independent of what is kept).
+  void track_step(const SimSample& sm) {
+    step_.t_end = sm.t;
+    step_.any = true;
+    const int axis = step_axis();
+    if (axis < 0 || sm.t < opt_.step_time_s) return;
+    const double y = (axis == 3 ? sm.rpy_deg(2) : sm.x(axis)) / step_size();  // progress toward the step
+    if (std::abs(y - 1.0) > opt_.settling_band) step_.last_out = sm.t;
+    if (step_.t10 < 0.0 && y >= 0.1) step_.t10 = sm.t;
+    if (step_.t90 < 0.0 && y >= 0.9) step_.t90 = sm.t;
+    step_.peak = std::max(step_.peak, y);
+  }
+
+  /// The axis a step scenario moves (0 x, 2 z, 3 yaw) or -1, and its size (m or deg).
+  [[nodiscard]] int step_axis() const {
+    if (opt_.scenario == Scenario::kStep) return 2;
+    if (opt_.scenario == Scenario::kTranslate) return 0;
+    if (opt_.scenario == Scenario::kYawStep) return 3;
+    return -1;
+  }
+  [[nodiscard]] double step_size() const {
+    return opt_.scenario == Scenario::kYawStep ? opt_.yaw_step_rad * kRadToDeg : opt_.step_m;
   }
 
   /// The controller's measurement: the true state, with seeded Gaussian noise if enabled.
@@ -303,24 +361,10 @@ class FlightRun {
 
   /// Step response figures from the recorded samples.
   void step_response() {
-    int axis = -1;
-    double step = 0.0;
-    if (opt_.scenario == Scenario::kStep) { axis = 2; step = opt_.step_m; }
-    if (opt_.scenario == Scenario::kTranslate) { axis = 0; step = opt_.step_m; }
-    if (opt_.scenario == Scenario::kYawStep) { axis = 3; step = opt_.yaw_step_rad * kRadToDeg; }
-    if (axis < 0 || step == 0.0 || res_.samples.empty()) return;
-    auto value = [&](const SimSample& sm) { return axis == 3 ? sm.rpy_deg(2) : sm.x(axis); };
-    double last_out = -1.0, t10 = -1.0, t90 = -1.0, peak = 0.0;
-    for (const SimSample& sm : res_.samples) {
-      if (sm.t < opt_.step_time_s) continue;
-      const double y = value(sm) / step;  // normalised progress toward the step
-      if (std::abs(y - 1.0) > opt_.settling_band) last_out = sm.t;
-      if (t10 < 0.0 && y >= 0.1) t10 = sm.t;
-      if (t90 < 0.0 && y >= 0.9) t90 = sm.t;
-      peak = std::max(peak, y);
-    }
+    if (step_axis() < 0 || step_size() == 0.0 || !step_.any) return;
+    const double last_out = step_.last_out, t10 = step_.t10, t90 = step_.t90, peak = step_.peak;
     SimMetrics& mt = res_.metrics;
-    const double t_end = res_.samples.back().t;
+    const double t_end = step_.t_end;
     mt.settling_time_s = (last_out < t_end && !diverged_) ? std::max(0.0, last_out - opt_.step_time_s) : -1.0;
     if (last_out < 0.0) mt.settling_time_s = 0.0;
     mt.overshoot_percent = std::max(0.0, (peak - 1.0) * 100.0);
@@ -354,6 +398,12 @@ class FlightRun {
   Matrix3 R_ = Matrix3::Identity();  ///< attitude of the true state at the current step
   bool diverged_ = false;
   bool cannot_fly_ = false;
+  long keep_every_ = 1;  ///< of the recorded samples, every keep_every_-th is kept
+  SimSample last_;       ///< the latest recorded sample
+  struct StepTrack {
+    bool any = false;
+    double t_end = 0.0, last_out = -1.0, t10 = -1.0, t90 = -1.0, peak = 0.0;
+  } step_;
 };
 
 }  // namespace

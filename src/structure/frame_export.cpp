@@ -3,6 +3,7 @@
 #include <fstream>
 #include <iomanip>
 #include <sstream>
+#include "dodeca/atomic_file.hpp"
 
 namespace dodeca::structure {
 
@@ -21,10 +22,7 @@ void write_vector_array(std::ostream& os, const char* name, const MatrixX& m) {
 }
 
 void write_file(const std::string& path, const std::string& text) {
-  std::ofstream f(path);
-  if (!f) throw InputError("cannot write '" + path + "'");
-  f << text;
-  if (!f) throw InputError("cannot write '" + path + "'");
+  if (!write_file_atomically(path, text)) throw InputError("cannot write '" + path + "'");
 }
 
 }  // namespace

@@ -163,7 +163,7 @@ TEST(ApiSimulate, SeriesIsDecimatedFromFirstToLastSample) {
   SimulateRequest bad = q;
   bad.duration = -1.0;
   EXPECT_EQ(input_error_of([&] { (void)simulate(builtin("quadrotor"), bad); }),
-            "--duration: must be > 0 seconds, got -1.000000");
+            "--duration: -1 is out of range (allowed 0.001 to 86400 s)");
 }
 
 TEST(ApiSimulate, AttitudeQuaternionIsTheZyxRotation) {

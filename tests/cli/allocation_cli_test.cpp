@@ -87,7 +87,7 @@ TEST(AllocateCli, PinvAndPowerRun) {
 TEST(AllocateCli, BadInputExitCodesAndMessages) {
   auto r = run_cli("allocate omni-12 --method ellipse --s 0");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("s: must be a finite number > 0, got 0"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--s: 0 is out of range (allowed 1e-06 to 1000000)"), std::string::npos) << r.err;
   r = run_cli("allocate omni-12 --method power --sigma 1,1,1,1,1,-1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("Sigma: must be positive semidefinite, smallest eigenvalue -1"), std::string::npos) << r.err;

@@ -105,7 +105,7 @@ TEST(SimulateCli, BadInputExitsWithTwoAndNamesTheOption) {
       << r.err;
   r = run_cli("simulate quadrotor --duration -3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--duration: must be > 0 seconds, got -3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--duration: -3 is out of range (allowed 0.001 to 86400 s)"), std::string::npos) << r.err;
   r = run_cli("simulate quadrotor --scenario failure --failed-rotor 7");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--failed-rotor: must be in [0, 3], got 7"), std::string::npos) << r.err;

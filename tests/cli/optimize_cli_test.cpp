@@ -93,7 +93,7 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
 TEST(OptimizeCli, MipWarmStartBadInput) {
   auto r = run_cli("optimize --modules 6 --method mip --warm-start -3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--warm-start: must be >= 0 seconds (0: off), got -3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--warm-start: -3 is out of range (allowed -1 to 604800 s)"), std::string::npos) << r.err;
   r = run_cli("optimize --modules 6 --method mip --time-limit 10 --warm-start 10");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--warm-start: 10 s leaves no time for the MIP within --time-limit 10 s"), std::string::npos)
@@ -175,7 +175,7 @@ TEST(OptimizeCli, MipMaxHoverDeflection) {
   // Bad input: negative values are refused.
   auto b = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection -1");
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--max-hover-deflection: must be finite and >= 0 metres (0: off), got -1"), std::string::npos)
+  EXPECT_NE(b.err.find("--max-hover-deflection: -1 is out of range (allowed 0 to 10 m)"), std::string::npos)
       << b.err;
 }
 

@@ -68,7 +68,7 @@ TEST(RenderCli, BadViewIsExit2WithMessage) {
 TEST(RenderCli, BadWidthIsExit2WithMessage) {
   const auto r = run_cli("render quadrotor -o " + scratch("w.svg").string() + " --width 50");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "dodeca: error: width: must be within [200, 8000] pixels, got 50\n");
+  EXPECT_EQ(r.err, "dodeca: error: --width: 50 is out of range (allowed 200 to 8000 px)\n");
 }
 
 TEST(RenderCli, MissingOutputIsExit2) {

@@ -21,6 +21,7 @@ struct ExportCli {
 
 void run(const ExportCli& o, ExitCode* code) {
   if (o.output.empty()) throw InputError("-o: an output file is required");
+  api::refuse_input_as_output(o.config, "-o", o.output);
   const Configuration c = load_config_args(o.config);
   const api::ExportReport r = api::export_config(c, {o.format, o.allocation});
   api::write_export(r, o.output);

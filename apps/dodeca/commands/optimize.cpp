@@ -105,6 +105,7 @@ void print_human(const api::OptimizeReport& r, const std::string& output) {
 }
 
 void run(const OptimizeCli& o, ExitCode* code) {
+  api::refuse_input_as_output(api::ConfigSource{o.start, {}, tol::kRotorMatchDeg}, "-o", o.output);
   const api::OptimizeRequest q = request_of(o);
   const optimize::ProgressCallback progress = o.quiet ? optimize::ProgressCallback{} : print_progress;
   const api::OptimizeReport r = api::optimize(q, progress);
@@ -155,7 +156,7 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--method", o->method, "search (default) | mip");
   cmd->add_option("--time-limit", o->time_limit, "wall-clock limit in seconds (default 60)");
   cmd->add_option("--threads", o->threads, "worker threads of the search, also the MIP's warm start (default 2; the result depends on seed, threads and iterations, not on the machine); Cbc itself runs on one thread");
-  cmd->add_option("--seed", o->seed, "random seed of the search (default 1)");
+  cmd->add_option("--seed", o->seed, "random seed of the search (default 1)")->check(non_negative_integer());
   cmd->add_option("--iterations", o->iterations, "annealing iterations per thread (default 200000: about 5-10 s for n = 12 on one core)");
   cmd->add_option("--min-authority", o->min_authority,
                   "AXIS=VALUE lower bound on the Moore-Penrose authority (thrust_3d, torque_3d, fx..tz; N, N m); "

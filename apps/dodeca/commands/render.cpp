@@ -5,6 +5,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "dodeca/api/limits.hpp"
 #include "dodeca/render/vehicle_render.hpp"
 
 namespace dodeca::cli {
@@ -47,8 +48,10 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->callback([a, code] {
     render::RenderOptions o;
     o.view = render::parse_view(a->view);
+    api::check(api::limits::kWidth, a->width_px);
     o.width_px = a->width_px;
     o.labels = !a->no_labels;
+    api::refuse_input_as_output(a->config, "-o", a->out);
     (void)render::image_format_for_path(a->out);  // reject a bad extension before loading anything
     const Configuration c = load_config_args(a->config);
     const render::RenderResult r = render::render_vehicle(c, o, a->out);

@@ -13,6 +13,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "dodeca/atomic_file.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
 
@@ -201,10 +202,8 @@ void setup(CLI::App& app, ExitCode* code) {
 
     const fs::path file = ctx.out_dir / "report.html";
     {
-      std::ofstream f(file);
-      if (!f) throw InputError("--out " + a->out + ": cannot write " + file.string());
-      f << html.str();
-      if (!f) throw InputError("--out " + a->out + ": cannot write " + file.string());
+      if (!write_file_atomically(file, html.str()))
+        throw InputError("--out " + a->out + ": cannot write " + file.string());
     }
     const auto failed = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& s) { return !s.ok; });
     if (a->json) {

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
@@ -37,6 +38,8 @@ struct SimulateCli {
 };
 
 void run(const SimulateCli& o, ExitCode* code) {
+  api::refuse_input_as_output(o.config, "--csv", o.csv);
+  api::refuse_input_as_output(o.config, "--plot", o.plot);
   const Configuration c = load_config_args(o.config);
   api::SimulateRequest q;
   q.scenario = o.scenario;
@@ -57,10 +60,14 @@ void run(const SimulateCli& o, ExitCode* code) {
   }
   q.payload_kg = o.payload_kg;
   q.payload_time = o.payload_time;
+  q.csv = o.csv;  // streamed while the run goes
+  q.cancel = interrupt_token();
+  if (::isatty(STDERR_FILENO)) q.progress = stderr_progress("simulate", "steps");
   const api::SimulateReport rep = api::simulate(c, q);
   const sim::SimResult& r = rep.result;
   const sim::SimOptions& so = rep.options;
-  api::write_flight_files(rep, o.csv, o.plot);
+  api::write_flight_files(rep, "", o.plot);
+  if (r.interrupted) std::cerr << "dodeca simulate: interrupted; the output is partial (" << r.message << ")\n";
   const auto& m = r.metrics;
   const auto& g = r.gains;
   if (o.json) {
@@ -102,7 +109,7 @@ void run(const SimulateCli& o, ExitCode* code) {
     if (!o.csv.empty()) std::cout << "time series written to " << o.csv << "\n";
     if (!o.plot.empty()) std::cout << "plot written to " << o.plot << "\n";
   }
-  *code = ExitCode::kOk;
+  *code = r.interrupted ? ExitCode::kInterrupted : ExitCode::kOk;
 }
 
 void setup(CLI::App& app, ExitCode* code) {
@@ -130,7 +137,7 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--failed-rotor", o->failed_rotor, "rotor that fails in the failure scenario (default 0)");
   cmd->add_option("--event-time", o->event_time, "time of the step / failure in s (default 1)");
   cmd->add_flag("--noise", o->noise, "add Gaussian sensor noise (seeded)");
-  cmd->add_option("--seed", o->seed, "noise seed (default 1)");
+  cmd->add_option("--seed", o->seed, "noise seed (default 1)")->check(non_negative_integer());
   cmd->add_option("--wind", o->wind, "constant wind force fx,fy,fz in N (inertial frame)")->delimiter(',');
   cmd->add_option("--payload", o->payload_kg, "payload mass in kg added at --payload-time (default none)");
   cmd->add_option("--payload-time", o->payload_time, "time of the payload change in s (default 1)");

@@ -90,6 +90,9 @@ void setup(CLI::App& app, ExitCode* code) {
                 "also the 6 lowest elastic natural frequencies (consistent mass + lumped module mass) and the "
                 "rotor frequency at hover");
   cmd->callback([opt, code] {
+    api::refuse_input_as_output(opt->config, "--render", opt->render);
+    api::refuse_input_as_output(opt->config, "--vtu", opt->vtu);
+    api::refuse_input_as_output(opt->config, "--frame3dd", opt->frame3dd);
     const Configuration c = load_config_args(opt->config);
     api::StructureRequest q;
     q.load_case = opt->load_case;

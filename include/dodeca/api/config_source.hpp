@@ -27,4 +27,10 @@ struct ConfigSource {
 /// position in the list. @throws InputError naming the override (prefixed `--set`).
 [[nodiscard]] Configuration apply_overrides(const Configuration& c, const std::vector<std::string>& overrides);
 
+/// Refuses an output path that names the same file as the configuration file read (compared with
+/// std::filesystem::equivalent, or the normalised paths when the output does not exist yet), so
+/// that no verb overwrites its own input. Empty `output` and built-in names pass.
+/// @throws InputError "<option> <output>: is the input configuration file; choose another path".
+void refuse_input_as_output(const ConfigSource& source, const std::string& option, const std::string& output);
+
 }  // namespace dodeca::api

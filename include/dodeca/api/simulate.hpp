@@ -4,6 +4,8 @@
 /// matrices in the loop; the summary metrics, the time series, and its CSV and fig. 18 plot.
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -15,6 +17,9 @@ namespace dodeca::api {
 /// Default durations: hover long enough for Table II-like statistics, manoeuvres to settle.
 inline constexpr double kDefaultHoverDuration = 30.0;
 inline constexpr double kDefaultManoeuvreDuration = 20.0;
+/// Samples kept in memory for the plot, the JSON series and Python (SimOptions::max_kept_samples):
+/// 655 s at the 100 Hz log rate in full, evenly decimated beyond; about 20 MB for 16 rotors.
+inline constexpr std::size_t kMaxKeptSamples = std::size_t{1} << 16;
 
 struct SimulateRequest {
   std::string scenario = "hover";      ///< hover | step | yaw-step | translate | failure
@@ -32,6 +37,10 @@ struct SimulateRequest {
   std::optional<Vector3> wind;         ///< constant wind force (N, inertial frame)
   double payload_kg = 0.0;             ///< added at payload_time (0: none)
   double payload_time = 1.0;
+  std::string csv;                     ///< non-empty: every sample streamed to this CSV file during the run
+  std::size_t max_kept_samples = kMaxKeptSamples;
+  CancelToken cancel;                  ///< request(): the run stops with what it has (result.interrupted)
+  std::function<void(std::uint64_t, std::uint64_t)> progress;  ///< (steps done, steps), or empty
 };
 
 struct SimulateReport {
@@ -54,7 +63,8 @@ struct SimulateReport {
 /// {t, position (k × 3), position_ref, rpy_deg (k × 3), yaw_ref_deg, inputs (k × n), saturated}.
 [[nodiscard]] nlohmann::json series_json(const SimulateReport& r, int max_points);
 
-/// Writes what the user asked for: the time series as CSV and a fig. 18-style plot (.png/.svg)
+/// Writes what the user asked for after the run: the kept time series as CSV (prefer
+/// SimulateRequest::csv, which streams every sample) and a fig. 18-style plot (.png/.svg)
 /// titled "<name>: <scenario>" (each skipped when its path is empty). @throws InputError naming a
 /// file that cannot be written.
 void write_flight_files(const SimulateReport& r, const std::string& csv, const std::string& plot);

@@ -20,6 +20,10 @@ namespace dodeca::server {
 /// (with the parser's position) or not an object.
 [[nodiscard]] nlohmann::json parse_body(const std::string& body);
 
+/// The whole of POST /api/evaluate but the HTTP: the body parsed, its size checked, evaluated and
+/// written as the response JSON. @throws InputError / InfeasibleError like the api.
+[[nodiscard]] nlohmann::json evaluate_body(const std::string& body, const ServerOptions& options);
+
 /// Checks that a configuration object (the body of /api/evaluate) has at most
 /// options.max_modules modules. @throws InputError naming `modules`.
 void check_size(const nlohmann::json& config, const ServerOptions& options);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dodeca/cancel.hpp"
 #include "dodeca/sim/allocator.hpp"
 #include "dodeca/sim/controller.hpp"
 #include "dodeca/sim/rigid_body.hpp"
@@ -51,6 +52,8 @@ struct SimEvent {
 using AllocatorFactory = std::function<std::unique_ptr<Allocator>(const ActuationMatrix& M_tt, const Wrench& t_h,
                                                                   double u_min, double u_max, const VectorX& u_h)>;
 
+struct SimSample;
+
 struct SimOptions {
   Scenario scenario = Scenario::kHover;
   double duration_s = 10.0;
@@ -80,6 +83,17 @@ struct SimOptions {
   /// Settled at the end: position error over the last second below this (m).
   double final_position_tolerance_m = 0.25;
   AllocatorFactory allocator_factory;  ///< empty: pseudo-inverse with a-posteriori scaling
+  /// Long runs: every recorded sample is passed to on_sample as it is taken (the CSV streams
+  /// through it), and SimResult::samples keeps at most max_kept_samples of them (0: all). At the
+  /// cap every second kept sample is dropped and the keep interval doubles, so the kept series stays
+  /// evenly spaced over the whole run (plus the last sample) and memory does not grow with the
+  /// duration. The metrics are computed as the run goes and do not depend on the cap.
+  std::function<void(const SimSample&)> on_sample;
+  std::size_t max_kept_samples = 0;
+  /// Stops the run at the next step with what it has (SimResult::interrupted).
+  CancelToken cancel;
+  /// (steps done, steps in all), called about 100 times per run; empty: none.
+  std::function<void(std::uint64_t, std::uint64_t)> progress;
   [[nodiscard]] std::string validate() const;
 };
 
@@ -119,7 +133,9 @@ struct SimResult {
   ControllerGains gains;
   std::string allocator_name;
   SimMetrics metrics;
-  std::vector<SimSample> samples;
+  std::vector<SimSample> samples;      ///< at most SimOptions::max_kept_samples (+ the last) when capped
+  long recorded_samples = 0;           ///< samples taken (passed to on_sample), kept or not
+  bool interrupted = false;            ///< stopped by SimOptions::cancel before the end: partial
   std::vector<int> failed_rotors;
   bool reallocated = false;
   std::string message;                 ///< why not stable / what the failure did
