@@ -25,7 +25,7 @@ option(DODECA_BUILD_TESTS "Build the GoogleTest suites and the packaging tests (
 option(DODECA_BUILD_BENCH "Build the Google Benchmark drivers" ${PROJECT_IS_TOP_LEVEL})
 option(DODECA_BUILD_EXAMPLES "Build the C++ examples of examples/cpp and run them as tests" ${PROJECT_IS_TOP_LEVEL})
 option(DODECA_BUILD_PYTHON "Build the Python package dodeca (pybind11)" ${PROJECT_IS_TOP_LEVEL})
-option(DODECA_BUILD_FUZZ "Build the libFuzzer target of the configuration parser (clang only)" OFF)
+option(DODECA_BUILD_FUZZ "Build the libFuzzer targets of the parsers of user input (clang only)" OFF)
 option(DODECA_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(DODECA_INSTALL "Generate the install rules (headers, libraries, CLI, CMake package)" ${PROJECT_IS_TOP_LEVEL})
 if(DODECA_BUILD_TESTS AND NOT DODECA_BUILD_CLI)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench fuzz clean
+.PHONY: all deps configure build demo test bench fuzz sanitize clean
 
 all: build
 
@@ -29,9 +29,21 @@ bench: build
 	@bash scripts/run-benchmarks.sh $(BUILD)
 
 clean:
-	@rm -rf $(BUILD) build-fuzz out
+	@rm -rf $(BUILD) build-fuzz build-sanitize out
 
-# Fuzz the configuration parser (libFuzzer): a clang build in build-fuzz/ (its own folder, so
-# `make test` never needs clang), target fuzz_config_run; FUZZ_SECONDS=60 by default.
+# Fuzz the parsers of user input (libFuzzer): a clang build in build-fuzz/ (its own folder, so
+# `make test` never needs clang): the configuration loader, --set overrides and the HTTP API's
+# evaluate body, FUZZ_SECONDS=60 each by default.
 fuzz: deps
 	@bash scripts/fuzz-config.sh $(or $(FUZZ_SECONDS),60)
+
+# The test suite under AddressSanitizer and UBSan in build-sanitize/ (-DDODECA_SANITIZE=ON); any
+# report fails the test. TESTS=REGEX runs a subset (ctest -R). The whole suite takes about 50 min
+# on 2 cores; third-party leaks are suppressed by scripts/lsan.supp, nothing else.
+SANITIZE_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	LSAN_OPTIONS=suppressions=$(CURDIR)/scripts/lsan.supp:print_suppressions=0
+sanitize: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDODECA_SANITIZE=ON >/dev/null
+	@cmake --build build-sanitize -j $(JOBS)
+	@cd build-sanitize && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) $(if $(TESTS),-R '$(TESTS)')

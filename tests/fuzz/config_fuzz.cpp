@@ -13,14 +13,10 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  nlohmann::json j;
   try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {  // not JSON, or a number beyond double (as load_config_file)
-    return 0;
-  }
-  try {
-    const dodeca::Configuration c = dodeca::config_from_json(j);
+    // The loader's own path from text (load_config_file reads the file, then this): the strict
+    // JSON checks (UTF-8, duplicate keys, depth, overflow) and the configuration's validation.
+    const dodeca::Configuration c = dodeca::config_from_text(text);
     // A parsed configuration must round-trip exactly.
     const auto out = dodeca::config_to_json(c);
     if (dodeca::config_to_json(dodeca::config_from_json(out)) != out) __builtin_trap();
