@@ -130,12 +130,21 @@ def test_bad_files_give_the_clis_messages(path):
     with pytest.raises(dodeca.InputError) as e:
         dodeca.Configuration.load(str(path))
     assert str(e.value) == message
+    if path.is_dir():
+        return  # a directory where a file is expected: there is no text to give
+    try:
+        text = path.read_bytes().decode("utf-8")
+    except UnicodeDecodeError:
+        return  # not UTF-8: Python cannot hold it as text either
     # The same text, not read from a file: the same message without the file's name.
     with pytest.raises(dodeca.InputError) as e:
-        dodeca.Configuration.from_json(path.read_text())
+        dodeca.Configuration.from_json(text)
     assert f"{path}: {e.value}" == message
+    if "duplicate key" in message or "nested deeper" in message or path.stem == "lattice-huge":
+        return  # properties of the text that Python's json module does not keep (last key wins, any depth,
+        # a 21-digit integer that is no JSON value for the binding): no keywords to compare
     try:
-        content = json.loads(path.read_text(), parse_constant=not_json, parse_float=finite_float)
+        content = json.loads(text.removeprefix("\ufeff"), parse_constant=not_json, parse_float=finite_float)
     except ValueError:
         return  # not JSON for the CLI's reader (NaN, a number beyond double): no keywords to give
     if isinstance(content, dict) and set(content) <= {"format", "version", "name", "module", "modules"} \
@@ -148,7 +157,7 @@ def test_bad_files_give_the_clis_messages(path):
 def test_builtin_and_load_errors():
     with pytest.raises(dodeca.InputError, match=r"^configuration: unknown built-in 'octo' \(built-ins: quadrotor"):
         dodeca.Configuration.builtin("octo")
-    with pytest.raises(dodeca.InputError, match=r"^/no/such\.json: cannot open configuration file$"):
+    with pytest.raises(dodeca.InputError, match=r"^/no/such\.json: cannot open file \(No such file or directory\)$"):
         dodeca.Configuration.load("/no/such.json")
     with pytest.raises(dodeca.InputError, match=r"^/no/such/dir/x\.json: cannot write configuration file$"):
         dodeca.Configuration.builtin("quadrotor").save("/no/such/dir/x.json")
