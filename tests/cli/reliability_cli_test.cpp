@@ -3,7 +3,11 @@
 // that must not overwrite their input, and output files that are never left half-written.
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
@@ -108,6 +112,47 @@ TEST(CliReliability, AFailedWriteLeavesNoFileBehind) {
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
   }
   EXPECT_EQ(files, 2);  // input.json and q.urdf, no temporary file
+  fs::remove_all(tmp);
+}
+
+// Ctrl-C during a long `simulate`: the run stops, the streamed CSV is completed with what was
+// flown, the JSON says interrupted and the exit code is 130. The signal is sent once the CSV's
+// temporary file has grown (the run is under way); no other timing assumption.
+TEST(CliReliability, SigintEndsSimulateWithAPartialResultAnd130) {
+  const fs::path tmp = scratch("sigint");
+  const fs::path csv = tmp / "flight.csv", out = tmp / "out.json", err = tmp / "err.txt";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(out.c_str(), "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    ::execl(DODECA_CLI, DODECA_CLI, "simulate", "quadrotor", "--duration", "80000", "--csv", csv.c_str(), "--json",
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  constexpr int kMaxWaitSeconds = 120;  // for the run to write its first 100 kB
+  bool running = false;
+  for (int k = 0; k < kMaxWaitSeconds * 10 && !running; ++k) {
+    ::usleep(100000);
+    for (const auto& e : fs::directory_iterator(tmp))
+      if (e.path().filename().string().rfind(".flight.csv.tmp-", 0) == 0 && fs::file_size(e.path()) > 100000)
+        running = true;
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(running) << read_file(err);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(err);
+  const auto j = nlohmann::json::parse(read_file(out));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_LT(j["samples_recorded"].get<long>(), 8000001);  // fewer than the full run's samples
+  // The CSV holds every sample taken, one line each after the header.
+  std::ifstream in(csv);
+  long lines = 0;
+  for (std::string l; std::getline(in, l);) ++lines;
+  EXPECT_EQ(lines, j["samples_recorded"].get<long>() + 1);
+  EXPECT_NE(read_file(err).find("interrupted; the output is partial"), std::string::npos) << read_file(err);
   fs::remove_all(tmp);
 }
 
