@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dodeca/api/json.hpp"
+#include "dodeca/api/limits.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/status.hpp"
 
@@ -20,6 +21,17 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   k.max_layers = q.layers;
   k.wake = q.wake;
   k.min_authority = q.min_authority;
+  check(limits::kDof, q.dof);
+  check(limits::kModules, q.modules);
+  check(limits::kTimeLimit, q.time_limit);
+  check(limits::kThreads, q.threads);
+  check(limits::kIterations, q.iterations);
+  check(limits::kLayers, q.layers);
+  check(limits::kOptimizeS, q.s);
+  check(limits::kGraphRadius, q.graph_radius);
+  check(limits::kWarmStart, q.warm_start);
+  check(limits::kMaxHoverDeflection, q.max_hover_deflection);
+  for (const auto& m : q.min_authority) check(limits::kMinAuthority, m.value);
   if (q.hover == "uniform") {
     k.hover = optimize::HoverMode::kUniform;
   } else if (q.hover != "min-norm") {
@@ -34,20 +46,9 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   if (!(std::isfinite(q.max_hover_deflection) && q.max_hover_deflection >= 0.0))
     throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " +
                      plain(q.max_hover_deflection));
-  if (q.modules < 1 || q.modules > 100) throw InputError("--modules: expected 1..100, got " + std::to_string(q.modules));
-  if (!(q.time_limit > 0.0) || !std::isfinite(q.time_limit))
-    throw InputError("--time-limit: must be finite and > 0, got " + plain(q.time_limit));
-  if (q.node_limit < 0 || q.node_limit > kMaxNodeLimit)
-    throw InputError("--node-limit: expected 0.." + std::to_string(kMaxNodeLimit) + " (0: none), got " +
-                     std::to_string(q.node_limit));
-  if (q.start_samples < 0)
-    throw InputError("--start-samples: expected >= 0 (0: only the time share), got " + std::to_string(q.start_samples));
-  if (q.rounds < 0 || q.rounds > kMaxRounds)
-    throw InputError("--rounds: expected 0.." + std::to_string(kMaxRounds) + " (0: until --time-limit), got " +
-                     std::to_string(q.rounds));
-  if (q.iterations < 1 || q.iterations > kMaxIterations)
-    throw InputError("--iterations: expected 1.." + std::to_string(kMaxIterations) + ", got " + std::to_string(q.iterations));
-  if (q.threads < 1 || q.threads > 64) throw InputError("--threads: expected 1..64, got " + std::to_string(q.threads));
+  check(limits::kRounds, q.rounds);
+  check(limits::kNodeLimit, q.node_limit);
+  check(limits::kStartSamples, q.start_samples);
   if (q.start && static_cast<int>(q.start->size()) != q.modules)
     throw InputError("start: has " + std::to_string(q.start->size()) + " modules, --modules is " +
                      std::to_string(q.modules));

@@ -66,11 +66,11 @@ TEST(OptimizeCli, AnytimeSearchSpendsTheTimeLimitAndExitsZero) {
 
 TEST(OptimizeCli, BudgetOptionsAreRangeChecked) {
   const std::pair<const char*, const char*> cases[] = {
-      {"--rounds -1", "--rounds: expected 0..1000000 (0: until --time-limit), got -1"},
-      {"--rounds 1000001", "--rounds: expected 0..1000000 (0: until --time-limit), got 1000001"},
-      {"--iterations 0", "--iterations: expected 1..1000000000000, got 0"},
-      {"--node-limit -5", "--node-limit: expected 0..2000000000 (0: none), got -5"},
-      {"--start-samples -1", "--start-samples: expected >= 0 (0: only the time share), got -1"},
+      {"--rounds -1", "--rounds: -1 is out of range (allowed 0 to 1000000)"},
+      {"--rounds 1000001", "--rounds: 1000001 is out of range (allowed 0 to 1000000)"},
+      {"--iterations 0", "--iterations: 0 is out of range (allowed 1 to 1000000000000)"},
+      {"--node-limit -5", "--node-limit: -5 is out of range (allowed 0 to 2000000000)"},
+      {"--start-samples -1", "--start-samples: -1 is out of range (allowed 0 to 1000000000)"},
   };
   for (const auto& [opt, msg] : cases) {
     const auto r = run_cli(std::string("optimize --modules 6 --quiet ") + opt);
@@ -127,7 +127,7 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
 TEST(OptimizeCli, MipWarmStartBadInput) {
   auto r = run_cli("optimize --modules 6 --method mip --warm-start -3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--warm-start: must be >= 0 seconds (0: off), got -3"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--warm-start: -3 is out of range (allowed -1 to 604800 s)"), std::string::npos) << r.err;
   r = run_cli("optimize --modules 6 --method mip --time-limit 10 --warm-start 10");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--warm-start: 10 s leaves no time for the MIP within --time-limit 10 s"), std::string::npos)
@@ -210,7 +210,7 @@ TEST(OptimizeCli, MipMaxHoverDeflection) {
   // Bad input: negative values are refused.
   auto b = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection -1");
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--max-hover-deflection: must be finite and >= 0 metres (0: off), got -1"), std::string::npos)
+  EXPECT_NE(b.err.find("--max-hover-deflection: -1 is out of range (allowed 0 to 10 m)"), std::string::npos)
       << b.err;
 }
 

@@ -24,12 +24,6 @@ inline constexpr double kWarmStartShare = 0.25;
 /// Least time given to the symmetric-start sampler when the search used up the warm-start share.
 inline constexpr double kMinSymmetricSeconds = 2.0;
 
-/// Largest accepted --rounds and --iterations.
-inline constexpr int kMaxRounds = 1000000;
-inline constexpr long long kMaxIterations = 1000000000000LL;
-/// Largest accepted --node-limit (Cbc counts nodes in an int).
-inline constexpr long long kMaxNodeLimit = 2000000000LL;
-
 struct OptimizeRequest {
   int modules = 12;
   int dof = 6;                          ///< required rank of M_tt: 4, 5 or 6
