@@ -47,3 +47,17 @@ sanitize: deps
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDODECA_SANITIZE=ON >/dev/null
 	@cmake --build build-sanitize -j $(JOBS)
 	@cd build-sanitize && $(SANITIZE_ENV) ctest --output-on-failure -j $(JOBS) $(if $(TESTS),-R '$(TESTS)')
+
+# The sanitizer run of CI: the same build folder, only the fast module suites (geometry, config,
+# dynamics, allocation), run directly; about 10 min from scratch on 2 cores.
+SANITIZE_FAST_MODULES ?= geometry config dynamics allocation
+sanitize-fast: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDODECA_SANITIZE=ON >/dev/null
+	@cmake --build build-sanitize -j $(JOBS) --target $(SANITIZE_FAST_MODULES:%=dodeca_%_tests)
+	@set -e; for m in $(SANITIZE_FAST_MODULES); do \
+	  echo "sanitize-fast: $$m"; $(SANITIZE_ENV) ./build-sanitize/tests/dodeca_$${m}_tests --gtest_brief=1; done
+
+# The fuzz smoke of CI: the configuration loader's target for 60 s from its committed corpus (the
+# other targets link every module and need a full clang build; `make fuzz` runs them).
+fuzz-smoke: deps
+	@TARGETS=config bash scripts/fuzz-config.sh $(or $(FUZZ_SECONDS),60)
