@@ -35,6 +35,7 @@ namespace {
 void check_request(const AllocateRequest& q) {
   check(limits::kEllipseS, q.s);
   check(limits::kMaxIter, q.max_iterations);
+  check(limits::kLawsonMaxIter, q.lawson_max_iterations);
   check(limits::kGlobalSeconds, q.global_max_seconds);
   check(limits::kSweepPoints, q.sweep_points);
   if (q.hover_input)
@@ -53,6 +54,7 @@ AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
   if (ao.method == allocation::Method::kEllipse) (void)allocation::ellipse_Qs(q.s);  // validates s
   ao.program.solver = allocation::backend_from_string(q.solver);
   ao.program.max_iterations = q.max_iterations;
+  ao.program.lawson_max_iterations = q.lawson_max_iterations;
   if (const std::string why = ao.program.validate(); !why.empty()) throw InputError("--max-iter: " + why);
   ao.sigma = q.sigma;
   AllocateReport out{c.name(), q, allocation::prepare(allocation::make_problem(c, q.hover_input)), {}, {}, {}, {}};

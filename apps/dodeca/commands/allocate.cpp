@@ -21,6 +21,7 @@ struct AllocateCli {
   std::vector<double> hover_input;
   std::vector<double> sigma;
   int max_iter = 1000;
+  int lawson_max_iter = 5000;
   bool json = false;
   bool failures = false;
   std::string sweep_dir;
@@ -83,6 +84,7 @@ void run(const AllocateCli& o, ExitCode* code) {
   q.s = o.s;
   q.solver = o.solver;
   q.max_iterations = o.max_iter;
+  q.lawson_max_iterations = o.lawson_max_iter;
   q.global_max_seconds = o.global_seconds;
   q.global_progress = stderr_progress("global authority", "generator subsets");
   if (!o.sigma.empty()) q.sigma = api::sigma_from_list(o.sigma);
@@ -129,7 +131,11 @@ void setup(CLI::App& app, ExitCode* code) {
                   "command covariance (eq. 12): 6 variances or 36 entries row-major, SI units squared "
                   "(default: std 10% of the hover thrust on forces, times the arm |M_to|/|M_th| on torques)")
       ->delimiter(',');
-  cmd->add_option("--max-iter", o->max_iter, "solver iteration limit (default 1000)");
+  cmd->add_option("--max-iter", o->max_iter,
+                  "iteration limit of Ipopt (default 1000; also the Ipopt stage after a Lawson iteration that stopped "
+                  "short; CSDP keeps its built-in limit)");
+  cmd->add_option("--lawson-max-iter", o->lawson_max_iter,
+                  "iteration limit of the Lawson iteration (default 5000); reached, Ipopt finishes the program");
   cmd->add_flag("--failures", o->failures,
                 "analyse every single rotor failure (and every pair when n >= 8): DOF, hover feasibility, "
                 "authority after re-optimising Program III.2, exact global authority");

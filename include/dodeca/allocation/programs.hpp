@@ -41,7 +41,7 @@ struct ProgramOptions {
   /// Ipopt `tol` (scaled NLP error), CSDP `objtol`/`axtol`/`atytol` and the Lawson relative gap
   /// (upper − lower)/upper. The programs are scaled by σ_max(M_tt) so this is relative.
   double tolerance = 1e-10;
-  int max_iterations = 1000;       ///< iteration limit of Ipopt and CSDP
+  int max_iterations = 1000;       ///< iteration limit of Ipopt (CSDP's easy_sdp has no such argument: its own limit)
   int lawson_max_iterations = 5000;  ///< iteration limit of the Lawson iteration (linear convergence), then Ipopt
   double max_seconds = 120.0;      ///< Ipopt CPU-time limit
   /// Reason the options are invalid, or empty.

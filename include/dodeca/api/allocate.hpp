@@ -22,7 +22,8 @@ struct AllocateRequest {
   std::string method = "sphere";        ///< pinv | sphere | ellipse | power
   double s = 1.0;                       ///< Q_s = diag(I/s, s I) of the ellipse method
   std::string solver = "lawson";        ///< back-end of Programs III.2–III.4 (allocation::backend_from_string)
-  int max_iterations = 1000;            ///< solver iteration limit
+  int max_iterations = 1000;            ///< iteration limit of Ipopt (CSDP keeps its built-in limit)
+  int lawson_max_iterations = 5000;     ///< iteration limit of the Lawson iteration (then Ipopt takes over)
   std::optional<VectorX> hover_input;   ///< u^h (n values, M_tt u^h = t^h); default M_tt⁺ t^h
   std::optional<Matrix6> sigma;         ///< command covariance Σ of eq. (12); default default_command_covariance
   bool global_authority = true;         ///< also the exact authority of the reachable set T (zonotope)

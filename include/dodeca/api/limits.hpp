@@ -34,6 +34,7 @@ inline constexpr Limit kFailedRotor{"--failed-rotor", 0.0, 999.0, ""};
 inline constexpr Limit kEllipseS{"--s", 1e-6, 1e6, ""};
 inline constexpr Limit kGlobalSeconds{"--global-seconds", 0.0, 86400.0, "s"};
 inline constexpr Limit kMaxIter{"--max-iter", 1.0, 1e7, ""};
+inline constexpr Limit kLawsonMaxIter{"--lawson-max-iter", 1.0, 1e7, ""};
 inline constexpr Limit kSweepPoints{"--sweep-points", 2.0, 10000.0, ""};
 inline constexpr Limit kHoverInput{"--hover-input", -1e3, 1e3, ""};
 inline constexpr Limit kSigma{"--sigma", -1e12, 1e12, "SI units squared"};
