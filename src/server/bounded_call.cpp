@@ -29,6 +29,14 @@ nlohmann::json BoundedCalls::run(std::function<nlohmann::json()> fn, std::chrono
     } catch (...) {
       e = std::current_exception();
     }
+    // The slot is released before the caller is woken: a client that sends its next request
+    // as soon as it has the answer must not find its own finished call still counted (the load
+    // test saw "busy: 8 computations running" from 4 clients).
+    {
+      std::lock_guard lock(state->mutex);
+      --state->running;
+    }
+    state->idle.notify_all();
     {
       std::lock_guard lock(call->mutex);
       call->result = std::move(r);
@@ -36,9 +44,6 @@ nlohmann::json BoundedCalls::run(std::function<nlohmann::json()> fn, std::chrono
       call->done = true;
     }
     call->done_cv.notify_all();
-    std::lock_guard lock(state->mutex);
-    --state->running;
-    state->idle.notify_all();
   }).detach();
   std::unique_lock lock(call->mutex);
   if (!call->done_cv.wait_for(lock, limit, [&] { return call->done; }))
