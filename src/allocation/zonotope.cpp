@@ -65,8 +65,22 @@ Setup make_setup(const PreparedProblem& p) {
     if (!merged) gens.push_back(g);
   }
   // Longest first: the pruned support sums of global_authority reach their threshold sooner.
-  std::stable_sort(gens.begin(), gens.end(),
-                   [](const Eigen::VectorXd& a, const Eigen::VectorXd& b) { return a.norm() > b.norm(); });
+  // The order of a stable sort, by an index tie-break: std::stable_sort's temporary buffer trips
+  // AddressSanitizer's alloc-dealloc check when a linked solver library replaces operator delete.
+  std::vector<int> order(gens.size());
+  std::vector<double> norms(gens.size());
+  for (std::size_t i = 0; i < gens.size(); ++i) {
+    order[i] = static_cast<int>(i);
+    norms[i] = gens[i].norm();
+  }
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    const auto ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+    return norms[ua] != norms[ub] ? norms[ua] > norms[ub] : a < b;
+  });
+  std::vector<Eigen::VectorXd> sorted;
+  sorted.reserve(gens.size());
+  for (int i : order) sorted.push_back(std::move(gens[static_cast<std::size_t>(i)]));
+  gens = std::move(sorted);
   s.m = static_cast<int>(gens.size());
   s.G = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::RowMajor>::Zero(6, s.m);
   for (int i = 0; i < s.m; ++i) s.G.col(i).head(s.r) = gens[static_cast<std::size_t>(i)];
