@@ -43,9 +43,6 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
     throw InputError("--method: expected mip or search, got '" + q.method + "'");
   if (q.exchange && q.method != "search")
     throw InputError("--method " + q.method + ": runs in one process; the multi-process (island) search is --method search");
-  if (!(std::isfinite(q.max_hover_deflection) && q.max_hover_deflection >= 0.0))
-    throw InputError("--max-hover-deflection: must be finite and >= 0 metres (0: off), got " +
-                     plain(q.max_hover_deflection));
   check(limits::kRounds, q.rounds);
   check(limits::kNodeLimit, q.node_limit);
   check(limits::kStartSamples, q.start_samples);
