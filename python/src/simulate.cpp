@@ -130,10 +130,11 @@ void expose_simulate(py::module_& m) {
         q.wind = wind;
         q.payload_kg = payload;
         q.payload_time = payload_time;
+        q.csv = csv.value_or("");  // streamed as the run goes: every sample, whatever the length of the run
         api::SimulateReport r = [&] {
           py::gil_scoped_release release;
           api::SimulateReport out = api::simulate(c, q);
-          api::write_flight_files(out, csv.value_or(""), plot.value_or(""));
+          api::write_flight_files(out, "", plot.value_or(""));
           return out;
         }();
         nlohmann::json j = api::to_json(r);

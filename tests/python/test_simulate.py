@@ -96,3 +96,19 @@ def test_errors_are_the_clis():
         with pytest.raises(dodeca.InputError) as e:
             dodeca.simulate(c, **kwargs)
         assert str(e.value) == message
+
+
+def test_csv_streams_every_sample_while_the_arrays_are_thinned(out_dir):
+    # 700 s sampled every 10 ms is 70,001 samples, more than the 65,536 the result keeps in memory:
+    # the CSV is written as the run goes and holds every one of them, as the CLI's --csv does.
+    c = dodeca.Configuration.builtin("quadrotor")
+    path = out_dir / "quadrotor-long.csv"
+    r = dodeca.simulate(c, duration=700.0, csv=str(path))
+    header, data = read_csv(path)
+    assert len(data) == 70001
+    np.testing.assert_allclose(data[:, header.index("t")], np.arange(70001) * 1e-2, atol=1e-9)
+    assert len(r.t) <= 65536 < len(data)
+    assert r.json["samples_recorded"] == len(data)  # samples taken, kept or not
+    # the kept samples are samples of the stream
+    kept = np.searchsorted(data[:, 0], r.t - 1e-9)
+    np.testing.assert_allclose(data[kept, 0], r.t, atol=1e-9)
