@@ -168,6 +168,8 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   out.extra["warm_start"] = ws;
   out.status = r.status;
   out.message = r.message;
+  // Nothing found although a start was offered: say why the start was not taken.
+  if (!r.found && !r.start_used && !r.start_message.empty()) out.message += " (" + r.start_message + ")";
   out.best = r.best;
   out.score = r.score;
   out.seconds = r.seconds;

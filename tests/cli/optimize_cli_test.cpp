@@ -142,16 +142,17 @@ TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   EXPECT_NE(r.err.find("optimize --method mip: the model is infeasible: no configuration satisfies the constraints"),
             std::string::npos)
       << r.err;
-  // G_2 without a warm start: the root LP does not finish in 3 s, nothing found: exit 4, no hang.
+  // G_2 without a warm start and 0.01 s: no machine solves this model's root LP in that time, so
+  // nothing is found: exit 4 with the time-limit message, and no hang.
   const auto t0 = std::chrono::steady_clock::now();
-  r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 2 --warm-start 0 --time-limit 3 --quiet");
+  r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 2 --warm-start 0 --time-limit 0.01 --quiet");
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.err.find("time limit reached before any configuration was found"), std::string::npos) << r.err;
   // No hang: building the G_2 model (~30 000 rows, about 5 s on an idle machine, twice that when
   // ctest runs other solvers beside it) is not interruptible, every LP after it gets the
   // deadline. A hang would take minutes; the slack only absorbs machine load.
-  EXPECT_LT(wall, 3.0 + kNoHangSlackSeconds);
+  EXPECT_LT(wall, 0.01 + kNoHangSlackSeconds);
 }
 
 TEST(OptimizeCli, SearchMaxHoverDeflection) {
@@ -189,24 +190,29 @@ TEST(OptimizeCli, SearchMaxHoverDeflection) {
 }
 
 TEST(OptimizeCli, MipMaxHoverDeflection) {
-  // The structural constraint of eqs. (40)-(44): 4 modules, 4DOF, λ = 1 mm. The warm start (the
-  // rhombus, 0.35 mm) is placed and kept; the JSON carries the deflection recomputed by the
-  // structure library, which equals an independent recomputation from the written file and is
-  // within λ, and the model's own value agrees.
+  // The structural constraint of eqs. (40)-(44): 4 modules, 4DOF, λ = 1 mm. The given start (the
+  // rhombus, 0.35 mm) is placed and kept whatever the machine's speed (placing it is set-up, not
+  // bounded by --time-limit); the JSON carries the deflection recomputed by the structure library,
+  // which equals an independent recomputation from the written file and is within λ, and the
+  // model's own value agrees. The MIP cannot do better than keep it within 3 s or with no time.
   const auto out = std::filesystem::temp_directory_path() / "dodeca_opt_deflection.json";
-  const auto r = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection 1e-3 --time-limit 8 "
-                         "--warm-start 2 --json --quiet -o " + out.string());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
-  ASSERT_TRUE(j.contains("hover_deflection_m")) << r.out;
-  const double d = j["hover_deflection_m"].get<double>();
-  EXPECT_LE(d, 1e-3 * (1.0 + 1e-6));
-  EXPECT_NEAR(j["model_hover_deflection_m"].get<double>(), d, 1e-6 * d);
-  EXPECT_TRUE(j["warm_start"]["used"].get<bool>()) << j["warm_start"].dump();
-  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
-  const dodeca::Configuration c = dodeca::load_config_file(out.string());
-  EXPECT_NEAR(dodeca::optimize::uniform_hover_deflection(c.modules(), c.params()), d, 1e-9 * d);
-  std::filesystem::remove(out);
+  for (const char* limit : {"3", "0.01"}) {
+    const auto r = run_cli(std::string("optimize --modules 4 --dof 4 --method mip --max-hover-deflection 1e-3 ") +
+                           "--start quadrotor --warm-start 0 --time-limit " + limit + " --json --quiet -o " +
+                           out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("hover_deflection_m")) << r.out;
+    const double d = j["hover_deflection_m"].get<double>();
+    EXPECT_LE(d, 1e-3 * (1.0 + 1e-6));
+    EXPECT_NEAR(j["model_hover_deflection_m"].get<double>(), d, 1e-6 * d);
+    EXPECT_TRUE(j["warm_start"]["used"].get<bool>()) << j["warm_start"].dump();
+    EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+    const dodeca::Configuration c = dodeca::load_config_file(out.string());
+    EXPECT_NEAR(dodeca::optimize::uniform_hover_deflection(c.modules(), c.params()), d, 1e-9 * d);
+    EXPECT_TRUE(j["status"] == "limit" || j["status"] == "optimal") << limit << ": " << j["status"];
+    std::filesystem::remove(out);
+  }
   // Bad input: negative values are refused.
   auto b = run_cli("optimize --modules 4 --dof 4 --method mip --max-hover-deflection -1");
   EXPECT_EQ(b.exit_code, 2);

@@ -22,6 +22,10 @@ namespace {
 
 /// Cut-and-resolve rounds for the LP of a warm start (binaries fixed) to reach the cones.
 constexpr int kStartCutRounds = 500;
+/// Wall seconds the start's LP gets at least, whatever is left of --time-limit: placing a given
+/// start is set-up (like building the model, one LP with every binary fixed, milliseconds at 12
+/// modules), so a short limit returns the start as the incumbent instead of losing it.
+constexpr double kMinStartLpSeconds = 30.0;
 
 /// The options of `m` (rotated `rot` times by 120° about z) at the sites, with module `root` at
 /// the root; empty (and `why` set where it says more) if a module falls outside the sites or its
@@ -150,7 +154,7 @@ WarmStart warm_start(const Model& m, const OsiClpSolverInterface& solver, const 
   }
   OsiClpSolverInterface lp(solver);
   lp.messageHandler()->setLogLevel(0);
-  lp.getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(0.0, seconds));
+  lp.getModelPtr()->setMaximumWallSeconds(CoinWallclockTime() + std::max(kMinStartLpSeconds, seconds));
   fix_binaries(m, placement, lp);
   lp.initialSolve();
   // Structural constraint at the start's binaries: decided exactly by its deflection.
@@ -163,9 +167,11 @@ WarmStart warm_start(const Model& m, const OsiClpSolverInterface& solver, const 
        << m.L.st->lambda << " m";
     ws.message = os.str();
   } else if (!lp.isProvenOptimal()) {
-    ws.message = "start: the model has no point with the start's binaries (" +
-                 std::string(lp.isProvenPrimalInfeasible() ? "infeasible" : "LP failed") +
-                 "; e.g. a wake row, or force-allocation entries beyond force_big_m)";
+    ws.message = lp.isIterationLimitReached()
+                     ? "start: the LP with the start's binaries did not finish within its time"
+                     : "start: the model has no point with the start's binaries (" +
+                           std::string(lp.isProvenPrimalInfeasible() ? "infeasible" : "LP failed") +
+                           "; e.g. a wake row, or force-allocation entries beyond force_big_m)";
   } else if (cone_violation(m.L, lp.getColSolution(), m.d.u_min, m.d.u_max) > o.cone_violation) {
     ws.message = "start: the cone cuts did not converge at the start";
   } else {
