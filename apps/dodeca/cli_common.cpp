@@ -41,20 +41,32 @@ CLI::Validator non_negative_integer() {
 Configuration load_config_args(const ConfigArgs& args) { return api::load(args); }
 
 namespace {
+const CancelToken& the_token() {
+  static const CancelToken token;
+  return token;
+}
 std::atomic<bool>* g_interrupt_flag = nullptr;
+/// Set once the running verb has taken the token (it stops cleanly when asked). The verbs that do
+/// not are short, and a Ctrl-C must never be swallowed: for them the first one ends the process.
+std::atomic<bool> g_cooperative{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "read in a signal handler");
 extern "C" void on_sigint(int) {
-  if (g_interrupt_flag) g_interrupt_flag->store(true, std::memory_order_relaxed);
   std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C ends the process
+  if (!g_cooperative.load(std::memory_order_relaxed)) {
+    std::raise(SIGINT);  // the default action, as if no handler had been installed
+    return;
+  }
+  if (g_interrupt_flag) g_interrupt_flag->store(true, std::memory_order_relaxed);
 }
 }  // namespace
 
 const CancelToken& interrupt_token() {
-  static const CancelToken token;
-  return token;
+  g_cooperative.store(true, std::memory_order_relaxed);
+  return the_token();
 }
 
 void install_interrupt_handler() {
-  g_interrupt_flag = interrupt_token().flag();
+  g_interrupt_flag = the_token().flag();
   std::signal(SIGINT, on_sigint);
 }
 

@@ -29,7 +29,8 @@ void add_config_args(CLI::App* cmd, ConfigArgs& args);
 Configuration load_config_args(const ConfigArgs& args);
 
 /// The token every long-running verb passes to the library: Ctrl-C (SIGINT) requests it once the
-/// handler is installed; a second Ctrl-C ends the process at once.
+/// handler is installed; a second Ctrl-C ends the process at once. A verb that never asks for the
+/// token is ended by the first Ctrl-C (the default action).
 [[nodiscard]] const CancelToken& interrupt_token();
 /// Installs the SIGINT handler that requests interrupt_token() (async-signal-safe: it only stores
 /// to a lock-free atomic and restores the default action).

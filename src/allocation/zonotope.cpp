@@ -313,7 +313,8 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
     std::vector<double> qx, qy;
     Minima& mn = local[static_cast<std::size_t>(t)];
     std::array<int, 6> idx{};
-    for (int item = next_item++; item < items && !stop.load(std::memory_order_relaxed); item = next_item++) {
+    for (int item = next_item++; item < items && !stop.load(std::memory_order_relaxed) && !options.cancel.requested();
+         item = next_item++) {
       const std::uint64_t before = mn.subsets;
       if (k == 0) {
         score_group(s, idx.data(), 0, qx, qy, mn);
@@ -324,8 +325,10 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
           std::uint64_t count = 0;
           do {
             score_group(s, idx.data(), k, qx, qy, mn);
-            if ((++count & 255u) == 0 && options.max_seconds > 0.0 &&
-                std::chrono::duration<double>(Clock::now() - t0).count() > options.max_seconds) {
+            if ((++count & 255u) == 0 &&
+                (options.cancel.requested() ||
+                 (options.max_seconds > 0.0 &&
+                  std::chrono::duration<double>(Clock::now() - t0).count() > options.max_seconds))) {
               stop = true;
               break;
             }
@@ -342,11 +345,16 @@ GlobalAuthority global_authority(const PreparedProblem& p, const ZonotopeOptions
   const bool complete = total.subsets >= out.total_subsets;
   finish(p, s, total, complete, out);
   if (!complete && out.status == SolveStatus::kOptimal) {
-    out.status = SolveStatus::kLimit;
+    const bool cancelled = options.cancel.requested();
+    out.status = cancelled ? SolveStatus::kInterrupted : SolveStatus::kLimit;
     std::ostringstream os;
-    os << "global authority: time budget of " << options.max_seconds << " s reached after " << total.subsets
-       << " of " << out.total_subsets << " generator subsets; authority is the certified lower bound and upper the "
-       << "certified upper bound";
+    os << "global authority: ";
+    if (cancelled)
+      os << "interrupted";
+    else
+      os << "time budget of " << options.max_seconds << " s reached";
+    os << " after " << total.subsets << " of " << out.total_subsets
+       << " generator subsets; authority is the certified lower bound and upper the certified upper bound";
     out.message = os.str();
   }
   out.seconds = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -72,7 +72,9 @@ AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
     allocation::ZonotopeOptions zo;
     zo.max_seconds = q.global_max_seconds;
     zo.progress = q.global_progress;
+    zo.cancel = q.cancel;
     out.global = allocation::global_authority(p, zo);
+    if (out.global->status == SolveStatus::kInterrupted) return out;
   }
   if (q.failures) {
     allocation::FailureOptions fo;
@@ -135,7 +137,10 @@ nlohmann::json to_json(const AllocateReport& rep) {
   nlohmann::json global = nullptr, ratio = nullptr;
   // A run stopped by its time budget reports the certified bracket: the lower bound here (with
   // exact = false) and the upper bound under global_authority_upper.
-  const bool bracket = rep.global && rep.global->status == SolveStatus::kLimit && rep.global->subsets > 0;
+  const bool interrupted = rep.global && rep.global->status == SolveStatus::kInterrupted;
+  const bool bracket =
+      rep.global && (rep.global->status == SolveStatus::kLimit || interrupted) && rep.global->subsets > 0;
+  if (interrupted) j["interrupted"] = true;  // Ctrl-C: the bracket so far; failures and sweep skipped
   if (bracket) {
     j["global_authority_upper"] = authority_json(rep.global->upper);
     j["global_authority_upper"]["sphere"] = rep.global->sphere_upper;

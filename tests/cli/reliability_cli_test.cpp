@@ -10,10 +10,13 @@
 #include <csignal>
 
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <string>
 
 #include "cli_runner.hpp"
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
 
 namespace dodeca {
 namespace {
@@ -153,6 +156,98 @@ TEST(CliReliability, SigintEndsSimulateWithAPartialResultAnd130) {
   for (std::string l; std::getline(in, l);) ++lines;
   EXPECT_EQ(lines, j["samples_recorded"].get<long>() + 1);
   EXPECT_NE(read_file(err).find("interrupted; the output is partial"), std::string::npos) << read_file(err);
+  fs::remove_all(tmp);
+}
+
+/// A configuration file of n modules: the first n lattice sites (i + j + k even) by distance to the
+/// origin, rotors cycling through the directions tilted at most 41.8 deg (6DOF), alternating spins.
+fs::path write_block(const fs::path& dir, int n) {
+  std::vector<LatticePoint> pts;
+  for (int i = -6; i <= 6; ++i)
+    for (int j = -6; j <= 6; ++j)
+      for (int k = -6; k <= 6; ++k)
+        if (((i + j + k) % 2 + 2) % 2 == 0) pts.push_back({i, j, k});
+  std::sort(pts.begin(), pts.end(), [](const LatticePoint& a, const LatticePoint& b) {
+    const auto d = [](const LatticePoint& p) { return p[0] * p[0] + p[1] * p[1] + p[2] * p[2]; };
+    return d(a) != d(b) ? d(a) < d(b) : a < b;
+  });
+  std::vector<Vector3> dirs;
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_deg < 45.0) dirs.push_back(d.eta);
+  nlohmann::json modules = nlohmann::json::array();
+  for (int m = 0; m < n; ++m) {
+    const auto& p = pts[static_cast<std::size_t>(m)];
+    const Vector3& e = dirs[static_cast<std::size_t>(m) % dirs.size()];
+    modules.push_back({{"lattice", {p[0], p[1], p[2]}}, {"rotor", {e.x(), e.y(), e.z()}},
+                       {"spin", m % 2 == 0 ? "ccw" : "cw"}});
+  }
+  const fs::path f = dir / ("block-" + std::to_string(n) + ".json");
+  std::ofstream(f) << nlohmann::json{{"format", "dodeca-config"}, {"version", 1}, {"name", "block"},
+                                     {"modules", modules}}.dump(1);
+  return f;
+}
+
+/// Starts DODECA_CLI with `args`, stdout and stderr to files; waits (at most kMaxWaitSeconds) until
+/// stderr contains `marker`, sends SIGINT and returns the wait status. `seen` says whether the
+/// marker appeared (the signal is sent in any case, so that a missing marker cannot hang the test).
+int interrupt_when(const std::vector<std::string>& args, const fs::path& out, const fs::path& err,
+                   const std::string& marker, bool& seen) {
+  constexpr int kMaxWaitSeconds = 300;
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(out.c_str(), "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    std::vector<char*> argv{const_cast<char*>(DODECA_CLI)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(DODECA_CLI, argv.data());
+    std::_Exit(127);
+  }
+  seen = false;
+  for (int k = 0; k < kMaxWaitSeconds * 10 && !seen; ++k) {
+    ::usleep(100000);
+    seen = read_file(err).find(marker) != std::string::npos;
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return status;
+}
+
+// Ctrl-C during allocate's exact global authority (a 100-module 6DOF vehicle, C(100, 5) subsets,
+// tens of seconds): the enumeration stops, the certified bracket so far is printed with
+// "interrupted": true, and the exit code is 130. Sent once the progress line shows (after 1 s).
+TEST(CliReliability, SigintStopsTheGlobalAuthorityWithItsBracketAnd130) {
+  const fs::path tmp = scratch("sigint-allocate");
+  const fs::path cfg = write_block(tmp, 100), out = tmp / "out.json", err = tmp / "err.txt";
+  bool seen = false;
+  const int status = interrupt_when({"allocate", cfg.string(), "--json"}, out, err, "global authority: ", seen);
+  ASSERT_TRUE(seen) << read_file(err);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(err);
+  const auto j = nlohmann::json::parse(read_file(out));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  ASSERT_TRUE(j["global_authority"].is_object()) << j.dump();
+  EXPECT_FALSE(j["global_authority"]["exact"].get<bool>());
+  // A bracket: the certified lower bound below the certified upper bound, axis by axis.
+  for (const char* axis : {"torque_3d", "thrust_3d", "fz", "tz"})
+    EXPECT_LE(j["global_authority"][axis].get<double>(), j["global_authority_upper"][axis].get<double>() + 1e-12)
+        << axis;
+  EXPECT_NE(read_file(err).find("interrupted; the output is partial"), std::string::npos) << read_file(err);
+  fs::remove_all(tmp);
+}
+
+// A verb that does not stop cooperatively is ended by the first Ctrl-C (the default action), so a
+// Ctrl-C is never swallowed: structure on a 1000-module frame, during its member solves.
+TEST(CliReliability, SigintEndsAVerbWithoutPartialResultsAtOnce) {
+  const fs::path tmp = scratch("sigint-structure");
+  const fs::path cfg = write_block(tmp, 1000), out = tmp / "out.json", err = tmp / "err.txt";
+  bool seen = false;
+  const int status = interrupt_when({"structure", cfg.string(), "--json"}, out, err, "structure: sigma2", seen);
+  ASSERT_TRUE(seen) << read_file(err);
+  ASSERT_TRUE(WIFSIGNALED(status)) << read_file(err);
+  EXPECT_EQ(WTERMSIG(status), SIGINT);
+  EXPECT_EQ(read_file(out), "");  // nothing printed, nothing half-written
   fs::remove_all(tmp);
 }
 

@@ -53,7 +53,8 @@ void print_human(const api::AllocateReport& rep) {
   }
   std::cout << tc.str();
   if (rep.global && (rep.global->status == SolveStatus::kOptimal ||
-                     (rep.global->status == SolveStatus::kLimit && rep.global->subsets > 0))) {
+                     ((rep.global->status == SolveStatus::kLimit || rep.global->status == SolveStatus::kInterrupted) &&
+                      rep.global->subsets > 0))) {
     std::cout << "\nglobal reachable set T (ideal real-time allocation, "
               << (rep.global->status == SolveStatus::kOptimal ? "exact" : "certified lower bound: " + rep.global->message)
               << "):\n";
@@ -87,6 +88,7 @@ void run(const AllocateCli& o, ExitCode* code) {
   q.lawson_max_iterations = o.lawson_max_iter;
   q.global_max_seconds = o.global_seconds;
   q.global_progress = stderr_progress("global authority", "generator subsets");
+  q.cancel = interrupt_token();
   if (!o.sigma.empty()) q.sigma = api::sigma_from_list(o.sigma);
   q.failures = o.failures;
   q.sweep_dir = o.sweep_dir;
@@ -100,7 +102,9 @@ void run(const AllocateCli& o, ExitCode* code) {
   } else {
     print_human(rep);
   }
-  *code = ExitCode::kOk;
+  const bool interrupted = rep.global && rep.global->status == SolveStatus::kInterrupted;
+  if (interrupted) std::cerr << "dodeca allocate: interrupted; the output is partial (" << rep.global->message << ")\n";
+  *code = interrupted ? ExitCode::kInterrupted : ExitCode::kOk;
 }
 
 void setup(CLI::App& app, ExitCode* code) {

@@ -20,6 +20,7 @@
 #include <functional>
 
 #include "dodeca/allocation/authority.hpp"
+#include "dodeca/cancel.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::allocation {
@@ -36,6 +37,8 @@ struct ZonotopeOptions {
   int threads = 0;
   /// Called from the calling thread about every 0.2 s with (subsets examined, total); may be empty.
   std::function<void(std::uint64_t, std::uint64_t)> progress;
+  /// Requested (e.g. by Ctrl-C): stop as at the time budget, certified bracket, status kInterrupted.
+  CancelToken cancel;
   /// Reason the options are invalid, or empty.
   [[nodiscard]] std::string validate() const;
 };
@@ -54,7 +57,7 @@ struct GlobalAuthority {
   std::uint64_t subsets = 0;  ///< (r − 1)-generator subsets examined (candidate facet normals)
   std::uint64_t total_subsets = 0;  ///< C(n', r − 1)
   std::uint64_t facets = 0;   ///< candidate normals that were facet normals (each ±ν counted once)
-  SolveStatus status = SolveStatus::kOptimal;  ///< kLimit if max_subsets or max_seconds was exceeded, kInfeasible if t^h ∉ T (beyond tol::kLpFeasibility relative)
+  SolveStatus status = SolveStatus::kOptimal;  ///< kLimit if max_subsets or max_seconds was exceeded, kInterrupted if cancelled, kInfeasible if t^h ∉ T (beyond tol::kLpFeasibility relative)
   std::string message;
   double seconds = 0.0;
 };

@@ -14,6 +14,7 @@
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/failures.hpp"
 #include "dodeca/allocation/zonotope.hpp"
+#include "dodeca/cancel.hpp"
 #include "dodeca/config/configuration.hpp"
 
 namespace dodeca::api {
@@ -29,6 +30,9 @@ struct AllocateRequest {
   bool global_authority = true;         ///< also the exact authority of the reachable set T (zonotope)
   double global_max_seconds = 0.0;      ///< time budget of the global authority (0 = none; see ZonotopeOptions)
   std::function<void(std::uint64_t, std::uint64_t)> global_progress;  ///< its progress callback, or empty
+  /// Requested (Ctrl-C): the global authority stops with its certified bracket and the report
+  /// carries "interrupted": true (failures and sweep are then skipped).
+  CancelToken cancel;
   bool failures = false;                ///< every single rotor failure (and pair when n ≥ 8)
   std::string sweep_dir;                ///< non-empty: write the data and pictures of Figs. 8–10 here
   int sweep_points = 41;                ///< s values of the sweep
