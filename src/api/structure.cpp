@@ -74,6 +74,7 @@ StructureReport structure(const Configuration& c, const StructureRequest& q) {
   so.balanced_forces_only = q.balanced_only;
   so.compliance.backend = q.backend == "ldlt" ? SparseBackend::kEigenLdlt : SparseBackend::kCholmod;
   so.progress = q.progress;
+  so.cancel = q.cancel;
   StructureReport out;
   out.name = c.name();
   out.modules = c.size();
@@ -85,8 +86,16 @@ StructureReport structure(const Configuration& c, const StructureRequest& q) {
   out.result = analyze(*fa, so);
   const StructureResult& r = out.result;
   if (r.status == SolveStatus::kInfeasible) throw InfeasibleError(r.message);
-  if (r.status != SolveStatus::kOptimal) throw SolverError(r.message, r.status);
+  const bool interrupted = r.status == SolveStatus::kInterrupted;
+  if (r.status != SolveStatus::kOptimal && !interrupted) throw SolverError(r.message, r.status);
   out.sigma1_rel_quadrotor = out.sigma2_rel_quadrotor = std::numeric_limits<double>::quiet_NaN();
+  // Interrupted (Ctrl-C during the member solves): σ1 and the partial σ2 are reported as they are;
+  // the reference, the load case and the modal analysis are not computed.
+  if (interrupted) {
+    out.load_case.name = q.load_case;
+    out.load_case.json = nullptr;
+    return out;
+  }
   if (q.relative) {
     StructureOptions ro = so;
     ro.progress = nullptr;  // the 4-module reference is instantaneous
@@ -156,6 +165,11 @@ nlohmann::json to_json(const StructureReport& rep) {
         {"lanczos_operations", r.lanczos_operations},
         {"members_solved", r.sigma2_members_solved}}},
   };
+  if (r.status == SolveStatus::kInterrupted) {
+    j["interrupted"] = true;  // Ctrl-C: sigma2 over the members solved (solver.members_solved)
+    j["message"] = r.message;
+    for (auto& [k, v] : j["companions"].items()) v = nullptr;
+  }
   if (rep.modal)
     j["modal"] = {{"frequencies_hz", vector_json(rep.modal->frequencies_hz)},
                   {"hover_rotor_hz", rep.modal->hover_rotor_hz},

@@ -302,14 +302,15 @@ class BlasThreadsGuard {
 
 VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
                                                     int threads,
-                                                    const std::function<void(std::uint64_t, std::uint64_t)>& progress) const {
+                                                    const std::function<void(std::uint64_t, std::uint64_t)>& progress,
+                                                    const CancelToken& cancel) const {
   if (!ok()) throw std::logic_error("CompliancePseudoInverse::translation_norms2: " + message_);
   if (loads.rows() != n_)
     throw InputError("loads: expected " + std::to_string(n_) + " rows, got " + std::to_string(loads.rows()));
   if (block < 1) throw InputError("block: must be >= 1, got " + std::to_string(block));
   const int nr = n_ - 6;
   const auto m = static_cast<int>(ids.size());
-  VectorX out(m);
+  VectorX out = VectorX::Constant(m, -1.0);  // −1: not solved (cancelled)
   if (m == 0) return out;
   // Rigid modes on the reduced DOFs and on the pinned joint's translations: v = u − B Bᵀu with
   // u = 0 on the pinned joint (step 3), so ‖M^tr v‖² = Σ_tr,r (x − B_r c)² + ‖B_pin,tr c‖², c = B_rᵀ x.
@@ -336,7 +337,7 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
     }
     MatrixX rhs(nr, block), x(nr, block), c(6, block);
     cholmod_dense *X = nullptr, *Y = nullptr, *E = nullptr;
-    for (int b = next++; b < nblocks && !failed; b = next++) {
+    for (int b = next++; b < nblocks && !failed && !cancel.requested(); b = next++) {
       const int q0 = b * block, k = std::min(block, m - q0);
       rhs.leftCols(k).setZero();
       for (int q = 0; q < k; ++q)

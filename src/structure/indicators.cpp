@@ -206,12 +206,12 @@ void solve_members(const IndicatorContext& c, const SparseMatrix& At, const std:
   const StructureOptions& o = c.o;
   if (!c.bal) {
     // One right-hand side per member, blocked and threaded on the shared factorisation.
-    const VectorX r2 = c.fa.solver().translation_norms2(At, ids, o.solve_block, threads, o.progress);
+    const VectorX r2 = c.fa.solver().translation_norms2(At, ids, o.solve_block, threads, o.progress, o.cancel);
     for (std::size_t q = 0; q < ids.size(); ++q) row_norm2[ids[q]] = r2(static_cast<Eigen::Index>(q));
-    res.sigma2_members_solved += static_cast<int>(ids.size());
+    res.sigma2_members_solved += static_cast<int>((r2.array() >= 0.0).count());
     return;
   }
-  for (std::size_t b0 = 0; b0 < ids.size(); b0 += static_cast<std::size_t>(o.solve_block)) {
+  for (std::size_t b0 = 0; b0 < ids.size() && !o.cancel.requested(); b0 += static_cast<std::size_t>(o.solve_block)) {
     const std::size_t b1 = std::min(ids.size(), b0 + static_cast<std::size_t>(o.solve_block));
     MatrixX rhs = MatrixX::Zero(At.rows(), static_cast<Eigen::Index>(b1 - b0));
     for (std::size_t q = b0; q < b1; ++q)
@@ -251,7 +251,7 @@ void sigma2_screened(const IndicatorContext& c, const SparseMatrix& At, int thre
   std::size_t next = 0;
   double best = 0.0;
   const auto cap = static_cast<std::size_t>(o.sigma2_max_screened_solves);
-  while (next < order.size() && next < cap && est[order[next]] / q > best) {
+  while (next < order.size() && next < cap && est[order[next]] / q > best && !o.cancel.requested()) {
     const std::size_t end = std::min({order.size(), next + static_cast<std::size_t>(o.solve_block), cap});
     solve_members(c, At, std::vector<int>(order.begin() + static_cast<long>(next), order.begin() + static_cast<long>(end)),
                   threads, row_norm2, res);
@@ -278,14 +278,14 @@ void sigma2_into(const IndicatorContext& c, StructureResult& res) {
     std::iota(all.begin(), all.end(), 0);
     solve_members(c, At, all, threads, row_norm2, res);
     res.sigma2_method = "exact-all-members";
-    res.sigma2_certified = true;
+    res.sigma2_certified = res.sigma2_members_solved == nm;  // false when interrupted
   } else {
     sigma2_screened(c, At, threads, row_norm2, res);
   }
   Eigen::Index worst = 0;
-  res.sigma2 = std::sqrt(row_norm2.maxCoeff(&worst));
+  res.sigma2 = std::sqrt(std::max(0.0, row_norm2.maxCoeff(&worst)));  // 0 if interrupted before any solve
   res.worst_member = static_cast<int>(worst);
-  if (res.sigma2_method == "exact-all-members") res.sigma2_upper_bound = res.sigma2;
+  if (res.sigma2_method == "exact-all-members" && res.sigma2_certified) res.sigma2_upper_bound = res.sigma2;
   MatrixX r = c.fa.translations(c.fa.displacements(MatrixX(At.col(worst))));
   if (c.bal) r = c.fa.balance_forces(r);
   // Worst load x = −r/‖r‖: the worst member's axial load is −σ2 (compression, buckling side).
@@ -339,6 +339,14 @@ StructureResult analyze(const FrameAnalysis& fa, const StructureOptions& o) {
   const IndicatorContext ctx{fa, o, 3 * static_cast<Eigen::Index>(fa.num_joints()), o.balanced_forces_only};
   if (!sigma1_into(ctx, res)) return res;
   sigma2_into(ctx, res);
+  if (o.cancel.requested()) {
+    res.status = SolveStatus::kInterrupted;
+    res.sigma2_certified = false;
+    res.message = "structure: interrupted after " + std::to_string(res.sigma2_members_solved) + " of " +
+                  std::to_string(res.members) +
+                  " member solves: sigma2 is the largest over the members solved (a lower bound); companions skipped";
+    return res;
+  }
   if (o.companions && !companions_into(ctx, res)) return res;
   res.status = SolveStatus::kOptimal;
   return res;

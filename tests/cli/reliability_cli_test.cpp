@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -237,17 +239,97 @@ TEST(CliReliability, SigintStopsTheGlobalAuthorityWithItsBracketAnd130) {
   fs::remove_all(tmp);
 }
 
-// A verb that does not stop cooperatively is ended by the first Ctrl-C (the default action), so a
-// Ctrl-C is never swallowed: structure on a 1000-module frame, during its member solves.
-TEST(CliReliability, SigintEndsAVerbWithoutPartialResultsAtOnce) {
+// Ctrl-C during structure's member solves (a 1000-module frame, 30,000 members): the solves stop,
+// sigma1 and sigma2 over the members solved are printed with "interrupted": true, exit 130.
+TEST(CliReliability, SigintStopsStructureWithSigma2SoFarAnd130) {
   const fs::path tmp = scratch("sigint-structure");
   const fs::path cfg = write_block(tmp, 1000), out = tmp / "out.json", err = tmp / "err.txt";
   bool seen = false;
   const int status = interrupt_when({"structure", cfg.string(), "--json"}, out, err, "structure: sigma2", seen);
   ASSERT_TRUE(seen) << read_file(err);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(err);
+  const auto j = nlohmann::json::parse(read_file(out));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_FALSE(j["sigma2_certified"].get<bool>());
+  EXPECT_GT(j["sigma1"].get<double>(), 0.0);
+  const int solved = j["solver"]["members_solved"].get<int>();
+  EXPECT_GT(solved, 0);
+  EXPECT_LT(solved, j["members"].get<int>());
+  EXPECT_GT(j["sigma2"].get<double>(), 0.0);  // the largest over the members solved
+  EXPECT_NE(read_file(err).find("interrupted; the output is partial"), std::string::npos) << read_file(err);
+  fs::remove_all(tmp);
+}
+
+// Ctrl-C during report: the section under way finishes, the page is written with the sections
+// done and a "partial" notice, "interrupted": true, exit 130. Sent once the first section's first
+// picture exists.
+TEST(CliReliability, SigintEndsReportWithThePagesDoneAnd130) {
+  const fs::path tmp = scratch("sigint-report");
+  const fs::path dir = tmp / "out", out = tmp / "out.json", err = tmp / "err.txt";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(out.c_str(), "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    ::execl(DODECA_CLI, DODECA_CLI, "report", "--out", dir.c_str(), "--json", static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  constexpr int kMaxWaitSeconds = 300;  // for the first picture
+  bool started = false;
+  for (int k = 0; k < kMaxWaitSeconds * 10 && !started; ++k) {
+    ::usleep(100000);
+    if (fs::is_directory(dir))
+      for (const auto& e : fs::directory_iterator(dir))
+        if (e.path().filename().string().rfind("overview_", 0) == 0) started = true;
+  }
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(started) << read_file(err);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130) << read_file(err);
+  const auto j = nlohmann::json::parse(read_file(out));
+  EXPECT_TRUE(j["interrupted"].get<bool>());
+  EXPECT_GE(j["sections"].size(), 1u);
+  EXPECT_EQ(j["sections"][0]["title"], "Configurations");
+  EXPECT_NE(read_file(dir / "report.html").find("Partial report:"), std::string::npos);
+  fs::remove_all(tmp);
+}
+
+// A verb that does not stop cooperatively is ended by the first Ctrl-C (the default action): a
+// Ctrl-C is never swallowed. `info` on a FIFO blocks in open() until a writer appears; if the
+// signal were swallowed the test would unblock it by opening the FIFO itself (the run then ends
+// with a parse error, not by the signal, and the test fails instead of hanging).
+TEST(CliReliability, SigintEndsAVerbThatCannotStopCleanlyAtOnce) {
+  const fs::path tmp = scratch("sigint-info");
+  const fs::path fifo = tmp / "config.json", out = tmp / "out.txt", err = tmp / "err.txt";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen(out.c_str(), "w", stdout);
+    std::freopen(err.c_str(), "w", stderr);
+    ::execl(DODECA_CLI, DODECA_CLI, "info", fifo.c_str(), static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  ::usleep(500000);  // the handler is installed before the file is opened; either way the result is the same
+  ::kill(pid, SIGINT);
+  int status = 0;
+  constexpr int kMaxWaitSeconds = 30;
+  bool ended = false;
+  for (int k = 0; k < kMaxWaitSeconds * 10 && !ended; ++k) {
+    ended = ::waitpid(pid, &status, WNOHANG) == pid;
+    if (!ended) ::usleep(100000);
+  }
+  if (!ended) {
+    const int fd = ::open(fifo.c_str(), O_WRONLY | O_NONBLOCK);
+    if (fd >= 0) ::close(fd);
+    ::waitpid(pid, &status, 0);
+  }
+  EXPECT_TRUE(ended) << "the Ctrl-C was swallowed: " << read_file(err);
   ASSERT_TRUE(WIFSIGNALED(status)) << read_file(err);
   EXPECT_EQ(WTERMSIG(status), SIGINT);
-  EXPECT_EQ(read_file(out), "");  // nothing printed, nothing half-written
   fs::remove_all(tmp);
 }
 

@@ -10,6 +10,7 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
@@ -145,7 +146,14 @@ void setup(CLI::App& app, ExitCode* code) {
     std::stable_sort(entries.begin(), entries.end(), [](const auto& x, const auto& y) { return x.order < y.order; });
     std::vector<std::string> used_ids;
     std::vector<SectionOutcome> outcomes;
+    // Ctrl-C ends the report after the section under way; the page then holds the sections done.
+    const CancelToken& cancel = interrupt_token();
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
     for (const ReportEntry& e : entries) {
+      if (cancel.requested()) break;
+      if (tty)
+        std::cerr << "\rdodeca report: section " << outcomes.size() + 1 << " of " << entries.size() << ": " << e.title
+                  << "\x1b[K" << std::flush;
       SectionOutcome s;
       s.title = e.title;
       s.id = slug(e.title, used_ids);
@@ -165,6 +173,8 @@ void setup(CLI::App& app, ExitCode* code) {
       if (!s.ok) std::cerr << "dodeca report: section '" << s.title << "' failed: " << s.error << "\n";
       outcomes.push_back(std::move(s));
     }
+    if (tty) std::cerr << "\r\x1b[K" << std::flush;
+    const bool interrupted = outcomes.size() < entries.size();
 
     std::ostringstream html;
     html << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -179,6 +189,9 @@ void setup(CLI::App& app, ExitCode* code) {
             }())
          << " &middot; generated " << utc_now() << (ctx.quick ? " &middot; quick mode" : "")
          << "</p></div></header>\n<div class=\"wrap\">\n";
+    if (interrupted)
+      html << "<div class=\"error-box\"><strong>Partial report:</strong> interrupted (Ctrl-C) after " << outcomes.size()
+           << " of " << entries.size() << " sections.</div>\n";
     html << "<nav class=\"toc\"><h2>Contents</h2><ol>\n";
     for (const auto& s : outcomes) {
       html << "<li" << (s.ok ? "" : " class=\"failed\"") << "><a href=\"#" << s.id << "\">" << html_escape(s.title)
@@ -211,7 +224,9 @@ void setup(CLI::App& app, ExitCode* code) {
       for (const auto& s : outcomes) {
         secs.push_back({{"title", s.title}, {"id", s.id}, {"ok", s.ok}, {"seconds", s.seconds}, {"error", s.error}});
       }
-      print_json({{"file", file.string()}, {"sections", secs}, {"failed", failed}});
+      nlohmann::json j = {{"file", file.string()}, {"sections", secs}, {"failed", failed}};
+      if (interrupted) j["interrupted"] = true;
+      print_json(j);
     } else {
       Table t({"section", "status", "seconds"});
       for (const auto& s : outcomes) t.add_row({s.title, s.ok ? "ok" : "FAILED", fmt(s.seconds, 2)});
@@ -225,7 +240,10 @@ void setup(CLI::App& app, ExitCode* code) {
       }
       std::cerr << "\n";
     }
-    *code = failed > 0 ? ExitCode::kSolverFailure : ExitCode::kOk;
+    if (interrupted)
+      std::cerr << "dodeca report: interrupted; the output is partial (" << outcomes.size() << " of " << entries.size()
+                << " sections)\n";
+    *code = interrupted ? ExitCode::kInterrupted : failed > 0 ? ExitCode::kSolverFailure : ExitCode::kOk;
   });
 }
 

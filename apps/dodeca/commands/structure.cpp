@@ -101,7 +101,20 @@ void setup(CLI::App& app, ExitCode* code) {
     q.relative = !opt->no_relative;
     q.modal = opt->modal;
     q.progress = stderr_progress("structure: sigma2", "members");
+    q.cancel = interrupt_token();
     const api::StructureReport rep = api::structure(c, q);
+    if (rep.result.status == SolveStatus::kInterrupted) {
+      // What there is: sigma1 and sigma2 over the members solved; no files (they need the load case).
+      if (opt->json)
+        print_json(api::to_json(rep));
+      else
+        std::cout << c.name() << ": sigma1 " << fmt(rep.result.sigma1 * 1e3, 6) << "e-3 m/N, sigma2 >= "
+                  << fmt(rep.result.sigma2, 4) << " N/N (" << rep.result.sigma2_members_solved << " of "
+                  << rep.result.members << " members solved)\n";
+      std::cerr << "dodeca structure: interrupted; the output is partial (" << rep.result.message << ")\n";
+      *code = ExitCode::kInterrupted;
+      return;
+    }
     api::write_structure_files(rep, opt->render, opt->vtu, opt->frame3dd);
     if (opt->json)
       print_json(api::to_json(rep));

@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "dodeca/cancel.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/structure/frame_export.hpp"
 #include "dodeca/structure/indicators.hpp"
@@ -26,6 +27,9 @@ struct StructureRequest {
   bool modal = false;                   ///< also the lowest natural frequencies
   /// Progress of the σ2 member solves (members done, total), or empty (StructureOptions::progress).
   std::function<void(std::uint64_t, std::uint64_t)> progress;
+  /// Requested (Ctrl-C): the σ2 member solves stop; the report then has result.status
+  /// kInterrupted, σ2 over the members solved (not certified) and no load case, reference or modes.
+  CancelToken cancel;
 };
 
 /// The frame fields of a load case: displacements, rotations, member axial loads and applied forces.

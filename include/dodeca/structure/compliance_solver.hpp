@@ -24,6 +24,7 @@
 #include <memory>
 #include <string>
 
+#include "dodeca/cancel.hpp"
 #include "dodeca/status.hpp"
 #include "dodeca/structure/stiffness.hpp"
 
@@ -81,11 +82,13 @@ class CompliancePseudoInverse {
   /// Bᵀ l = 0, so step 1 is the identity), solved `block` right-hand sides at a time (one
   /// supernodal multi-RHS solve each) on `threads` threads, each with its own CHOLMOD workspace
   /// (the factor is shared read-only). Entry q of the result belongs to ids[q]. `progress`, if
-  /// set, is called from the calling thread with (columns done, total) about every 0.2 s.
+  /// set, is called from the calling thread with (columns done, total) about every 0.2 s. Once
+  /// `cancel` is requested no new block is started: the entries not solved are −1.
   /// @throws std::logic_error if !ok(), InputError on size, SolverError if a solve fails.
   [[nodiscard]] VectorX translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
                                            int threads,
-                                           const std::function<void(std::uint64_t, std::uint64_t)>& progress = {}) const;
+                                           const std::function<void(std::uint64_t, std::uint64_t)>& progress = {},
+                                           const CancelToken& cancel = CancelToken()) const;
 
  private:
   struct Impl;

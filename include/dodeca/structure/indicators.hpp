@@ -14,6 +14,7 @@
 #include <memory>
 #include <string>
 
+#include "dodeca/cancel.hpp"
 #include "dodeca/status.hpp"
 #include "dodeca/structure/compliance_solver.hpp"
 
@@ -57,6 +58,9 @@ struct StructureOptions {
   /// Called about every 0.2 s during the σ2 member solves with (members done, members to solve);
   /// may be empty.
   std::function<void(std::uint64_t, std::uint64_t)> progress;
+  /// Requested (Ctrl-C): the member solves stop; σ2 is then the largest over the members solved (a
+  /// lower bound, not certified), the companions are skipped and the status is kInterrupted.
+  CancelToken cancel;
   /// Seed of the screening probes (reproducible).
   unsigned sigma2_seed = 12345u;
   /// Reason the options are invalid, or empty.
