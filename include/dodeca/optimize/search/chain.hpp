@@ -22,7 +22,7 @@ class SearchContext {
  public:
   SearchContext(const SearchOptions& options, const ModuleParams& params, const ProgressCallback& progress);
   const SearchOptions& options;
-  const ModuleParams& params;
+  const ModuleParams params;  ///< a copy: a context must not outlive a caller's temporary (ASan found one)
   std::vector<int> allowed;  ///< allowed rotors (default: upward_rotors())
   ScoreOptions loose;        ///< the scorer inside the chains (search_tolerance, search_lawson_iterations)
   bool maximise = true;      ///< the objective is maximised
@@ -38,7 +38,7 @@ class SearchContext {
   void offer_best(const Score& s);
 
  private:
-  const ProgressCallback& progress_;
+  const ProgressCallback progress_;  ///< a copy, for the same reason
   Clock::time_point start_;
   std::mutex mutex_;
   double last_report_ = -1.0;
