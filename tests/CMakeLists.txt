@@ -54,6 +54,10 @@ set(pkg_cmake_args -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPIL
 if(CMAKE_CXX_COMPILER_LAUNCHER)
   list(APPEND pkg_cmake_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
 endif()
+if(DODECA_SANITIZE)
+  # The installed libraries are instrumented: a consumer must link the sanitizer runtimes too.
+  list(APPEND pkg_cmake_args "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+endif()
 add_test(NAME packaging_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${pkg_prefix})
 add_test(NAME packaging_consumer_configure
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/packaging -B ${pkg_consumer} ${pkg_cmake_args}

@@ -106,7 +106,11 @@ TEST(ServerLoad, FourClientsTenThousandMixedRequests) {
   EXPECT_EQ(wrong.load(), 0) << first_wrong;
   EXPECT_EQ(server_errors.load(), 0);
   ASSERT_GT(after_warm_up, 0);
+#if !defined(__SANITIZE_ADDRESS__)
+  // Under AddressSanitizer freed memory sits in its quarantine (256 MB by default), so resident
+  // memory grows without a leak; LeakSanitizer checks leaks there instead.
   EXPECT_LT(at_end - after_warm_up, kMaxGrowthKiB) << "resident memory " << after_warm_up << " KiB -> " << at_end << " KiB";
+#endif
   RecordProperty("rss_after_warm_up_kib", std::to_string(after_warm_up));
   RecordProperty("rss_at_end_kib", std::to_string(at_end));
 }
