@@ -28,7 +28,13 @@ CliResult run_mpi(int np, const std::string& args) {
   const auto dir = fs::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(std::rand());
   const auto out = dir / ("dodeca_mpi_out_" + tag), err = dir / ("dodeca_mpi_err_" + tag);
-  const std::string cmd = "timeout " + std::to_string(kHangSeconds) + " " + DODECA_MPIEXEC +
+  // Under `make sanitize`: Open MPI's libraries are built without frame pointers, so the fast
+  // unwinder stops at their first frame and LeakSanitizer cannot match the suppressions (by
+  // library) of their start-up allocations; the slow unwinder sees the whole stack. Ignored by
+  // an uninstrumented build.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string env = "ASAN_OPTIONS='" + std::string(asan ? asan : "") + ":fast_unwind_on_malloc=0' ";
+  const std::string cmd = env + "timeout " + std::to_string(kHangSeconds) + " " + DODECA_MPIEXEC +
                           " --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " " + DODECA_MPI_CLI +
                           " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
