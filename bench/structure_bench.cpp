@@ -29,6 +29,7 @@
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/structure/indicators.hpp"
+#include "../tests/support/synthetic_vehicles.hpp"
 
 namespace {
 
@@ -36,16 +37,8 @@ using namespace dodeca;
 using namespace dodeca::structure;
 using Clock = std::chrono::steady_clock;
 
-/// An a × b × c block of modules: a × b rhombus per layer, c layers (lattice basis
-/// (1,−1,0), (1,0,−1) in the layer and (1,1,0) up).
-Configuration block(int a, int b, int c) {
-  std::vector<ModuleSpec> m;
-  for (int w = 0; w < c; ++w)
-    for (int v = 0; v < b; ++v)
-      for (int u = 0; u < a; ++u)
-        m.push_back({{u + v + w, -u + w, -v}, 0, (u + v + w) % 2 == 0 ? Spin::kCW : Spin::kCCW});
-  return Configuration::create("block", m, ModuleParams{});
-}
+/// An a × b × c block of modules (the tests' synthetic block).
+Configuration block(int a, int b, int c) { return dodeca::testing::lattice_block(a, b, c); }
 
 /// A random connected vehicle of n modules (optimize::random_animal, seeded), rotors up.
 Configuration random_vehicle(int n, unsigned long long seed) {

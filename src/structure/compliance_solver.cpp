@@ -10,12 +10,14 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <numeric>
 #include <thread>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "dodeca/worker_pool.hpp"
+#include "supernodal_solve.hpp"
 
 namespace dodeca::structure {
 
@@ -240,6 +242,10 @@ CompliancePseudoInverse::CompliancePseudoInverse(const SparseMatrix& K, const Ma
   status_ = SolveStatus::kOptimal;
 }
 
+bool CompliancePseudoInverse::supernodal() const noexcept {
+  return impl_ && impl_->backend == SparseBackend::kCholmod && impl_->L != nullptr && impl_->L->is_super != 0;
+}
+
 CompliancePseudoInverse::~CompliancePseudoInverse() = default;
 CompliancePseudoInverse::CompliancePseudoInverse(CompliancePseudoInverse&&) noexcept = default;
 CompliancePseudoInverse& CompliancePseudoInverse::operator=(CompliancePseudoInverse&&) noexcept = default;
@@ -298,6 +304,16 @@ class BlasThreadsGuard {
   int old_ = 0;
 };
 
+/// Runs `worker` on `threads` threads with BLAS single-threaded meanwhile, polling `progress`.
+void run_norms_workers(const std::function<void(int)>& worker, int threads, int total,
+                       const std::atomic<std::uint64_t>& done,
+                       const std::function<void(std::uint64_t, std::uint64_t)>& progress) {
+  BlasThreadsGuard guard(threads);
+  std::function<void()> poll;
+  if (progress) poll = [&] { progress(done.load(), static_cast<std::uint64_t>(total)); };
+  run_workers(threads, worker, poll);
+}
+
 }  // namespace
 
 VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
@@ -327,9 +343,63 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
   std::atomic<bool> failed{false};
   std::string failure;
   std::mutex mu;  // guards `failure`
-  auto worker = [&](int) {
+  std::function<void(int)> worker;
+  const bool chol = impl_->backend == SparseBackend::kCholmod;
+  if (chol && impl_->L->is_super != 0) {
+    // Supernodal factor (every frame big enough to matter): the sparse-right-hand-side solver. The
+    // members are taken in the order of their first permuted row, so a block's loads lie in
+    // neighbouring subtrees and share most of their forward paths.
+    const detail::SupernodalSolver sn(*impl_->L);
+    std::vector<int> first(static_cast<std::size_t>(m), nr), order(static_cast<std::size_t>(m));
+    for (int q = 0; q < m; ++q)
+      for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(q)]); it; ++it) {
+        const int r = reduced_of_[static_cast<std::size_t>(it.row())];
+        if (r >= 0) first[static_cast<std::size_t>(q)] = std::min(first[static_cast<std::size_t>(q)], sn.permuted_row(r));
+      }
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return first[static_cast<std::size_t>(a)] < first[static_cast<std::size_t>(b)];
+    });
+    // The rigid-mode correction in permuted rows: c = Brᵀ x, v = x − Br c on the reduced DOFs.
+    MatrixX Brp(nr, 6);
+    std::vector<int> trp;  // permuted rows of translational DOFs
+    for (int p = 0; p < nr; ++p) {
+      const int r = sn.original_row(p);
+      Brp.row(p) = Br.row(r);
+      if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) trp.push_back(p);
+    }
+    worker = [&, sn = &sn](int) {
+      detail::SupernodalSolver::Workspace w;
+      MatrixX C, BpinC;
+      VectorX s2, resid;
+      for (int b = next++; b < nblocks && !failed && !cancel.requested(); b = next++) {
+        const int q0 = b * block, k = std::min(block, m - q0);
+        sn->begin(w, k);
+        for (int q = 0; q < k; ++q)
+          for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(order[static_cast<std::size_t>(q0 + q)])]);
+               it; ++it) {
+            const int r = reduced_of_[static_cast<std::size_t>(it.row())];
+            if (r >= 0 && it.value() != 0.0) sn->set(w, q, sn->permuted_row(r), it.value());
+          }
+        sn->solve(w);
+        const Eigen::Map<const MatrixX> X(w.y.data(), k, nr);  // row q = solution q, permuted
+        C.noalias() = X * Brp;                                  // k × 6
+        BpinC.noalias() = C * Bpin.transpose();                 // k × 3
+        s2 = BpinC.rowwise().squaredNorm();
+        for (int p : trp) {
+          resid.noalias() = X.col(p) - C * Brp.row(p).transpose();
+          s2 += resid.cwiseAbs2();
+        }
+        for (int q = 0; q < k; ++q) out(order[static_cast<std::size_t>(q0 + q)]) = s2(q);
+        done += static_cast<std::uint64_t>(k);
+      }
+    };
+    run_norms_workers(worker, nthreads, m, done, progress);
+    if (failed) throw SolverError(failure);
+    return out;
+  }
+  worker = [&](int) {
     cholmod_common common{};
-    const bool chol = impl_->backend == SparseBackend::kCholmod;
     if (chol) {
       cholmod_start(&common);
       common.print = 0;
@@ -373,14 +443,8 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
       cholmod_finish(&common);
     }
   };
-  {
-    // The Eigen back-end's solve is not documented as thread-safe: it runs on one thread.
-    const int use = impl_->backend == SparseBackend::kCholmod ? nthreads : 1;
-    BlasThreadsGuard guard(use);
-    std::function<void()> poll;
-    if (progress) poll = [&] { progress(done.load(), static_cast<std::uint64_t>(m)); };
-    run_workers(use, worker, poll);
-  }
+  // The Eigen back-end's solve is not documented as thread-safe: it runs on one thread.
+  run_norms_workers(worker, chol ? nthreads : 1, m, done, progress);
   if (failed) throw SolverError(failure);
   return out;
 }

@@ -6,6 +6,7 @@
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/structure/dense_reference.hpp"
 #include "dodeca/structure/indicators.hpp"
+#include "../support/synthetic_vehicles.hpp"
 
 namespace dodeca::structure {
 namespace {
@@ -152,6 +153,27 @@ TEST(Indicators, BlockedThreadedMemberSolvesMatchOneByOne) {
   const StructureResult a = analyze(*fa, t1), b = analyze(*fa, t2);
   EXPECT_NEAR(a.sigma2, b.sigma2, 1e-12 * a.sigma2);
   EXPECT_EQ(a.worst_member, b.worst_member);
+}
+
+TEST(Indicators, SupernodalMemberSolvesMatchCholmodSolve) {
+  // A frame large enough for a supernodal factor: the sparse-right-hand-side solver of
+  // translation_norms2 (forward solve over the reached supernodes only, row-major panels) against
+  // K⁺ by cholmod_solve one member at a time, and across block sizes and threads.
+  auto fa = make_frame_analysis(dodeca::testing::lattice_block(4, 4, 3));
+  ASSERT_TRUE(fa->solver().supernodal());
+  const SparseMatrix At = fa->axial_rows().transpose();
+  std::vector<int> ids;
+  for (int i = fa->num_members() - 1; i >= 0; i -= 5) ids.push_back(i);  // not in member order
+  const VectorX one = fa->solver().translation_norms2(At, ids, 1, 1);
+  const VectorX many = fa->solver().translation_norms2(At, ids, 64, 2);
+  double scale = 0.0;
+  for (std::size_t q = 0; q < ids.size(); ++q) {
+    const MatrixX v = fa->displacements(MatrixX(At.col(ids[q])));
+    const double ref = fa->translations(v).squaredNorm();
+    scale = std::max(scale, ref);
+    EXPECT_NEAR(one(static_cast<Eigen::Index>(q)), ref, 1e-9 * ref) << ids[q];
+  }
+  EXPECT_LT((one - many).cwiseAbs().maxCoeff(), 1e-10 * scale);
 }
 
 TEST(Indicators, BackendsAgree) {

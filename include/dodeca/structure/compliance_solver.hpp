@@ -70,6 +70,9 @@ class CompliancePseudoInverse {
   [[nodiscard]] double rcond() const noexcept { return rcond_; }
   /// Number of non-zeros of the factor (memory indicator).
   [[nodiscard]] long factor_nonzeros() const noexcept { return factor_nnz_; }
+  /// Whether the factor is CHOLMOD's supernodal LLᵀ (chosen by CHOLMOD for all but small frames);
+  /// translation_norms2 then uses the sparse-right-hand-side solver.
+  [[nodiscard]] bool supernodal() const noexcept;
   [[nodiscard]] int size() const noexcept { return n_; }
   [[nodiscard]] int pinned_joint() const noexcept { return pin_; }
 
