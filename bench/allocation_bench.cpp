@@ -26,6 +26,7 @@
 #include <sys/wait.h>
 
 #include "../tests/allocation/wls_reference.hpp"
+#include "../tests/support/synthetic_vehicles.hpp"
 #include "dodeca/allocation/programs.hpp"
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/allocation/realtime.hpp"
@@ -50,18 +51,8 @@ double cap_seconds() {
 /// the origin, rotors cycling through the directions of H with tilt ≤ 41.8° (up and the first tilt group), alternating spins,
 /// prototype constants (k_th 55.6 N, k_to 0.89 N m, inradius 0.193 m, 1.7 kg per module).
 AllocationProblem lattice_block(int n) {
-  std::vector<LatticePoint> pts;
-  for (int i = -8; i <= 8; ++i)
-    for (int j = -8; j <= 8; ++j)
-      for (int k = -8; k <= 8; ++k)
-        if (((i + j + k) % 2 + 2) % 2 == 0) pts.push_back({i, j, k});
-  std::sort(pts.begin(), pts.end(), [](const LatticePoint& a, const LatticePoint& b) {
-    const auto d = [](const LatticePoint& p) { return p[0] * p[0] + p[1] * p[1] + p[2] * p[2]; };
-    return d(a) != d(b) ? d(a) < d(b) : a < b;
-  });
-  std::vector<Vector3> dirs;
-  for (const auto& d : geometry::rotor_directions())
-    if (d.tilt_deg < 45.0) dirs.push_back(d.eta);
+  const std::vector<LatticePoint> pts = dodeca::testing::nearest_lattice_sites(n, 8);
+  const std::vector<Vector3> dirs = dodeca::testing::low_tilt_rotor_directions();
   constexpr double kTh = 55.6, kTo = 0.89, kInradius = 0.193, kMass = 1.7;
   std::vector<Vector3> pos;
   Vector3 mean = Vector3::Zero();

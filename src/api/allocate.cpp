@@ -138,14 +138,13 @@ nlohmann::json to_json(const AllocateReport& rep) {
   // A run stopped by its time budget reports the certified bracket: the lower bound here (with
   // exact = false) and the upper bound under global_authority_upper.
   const bool interrupted = rep.global && rep.global->status == SolveStatus::kInterrupted;
-  const bool bracket =
-      rep.global && (rep.global->status == SolveStatus::kLimit || interrupted) && rep.global->subsets > 0;
+  const bool bracket = rep.global && rep.global->is_bracket();
   if (interrupted) j["interrupted"] = true;  // Ctrl-C: the bracket so far; failures and sweep skipped
   if (bracket) {
     j["global_authority_upper"] = authority_json(rep.global->upper);
     j["global_authority_upper"]["sphere"] = rep.global->sphere_upper;
   }
-  if (rep.global && (rep.global->status == SolveStatus::kOptimal || bracket)) {
+  if (rep.global && rep.global->usable()) {
     global = authority_json(rep.global->authority);
     global["sphere"] = rep.global->sphere_radius;
     global["exact"] = rep.global->status == SolveStatus::kOptimal;

@@ -19,6 +19,7 @@
 #include "cli_runner.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "../support/synthetic_vehicles.hpp"
 
 namespace dodeca {
 namespace {
@@ -161,21 +162,12 @@ TEST(CliReliability, SigintEndsSimulateWithAPartialResultAnd130) {
   fs::remove_all(tmp);
 }
 
-/// A configuration file of n modules: the first n lattice sites (i + j + k even) by distance to the
-/// origin, rotors cycling through the directions tilted at most 41.8 deg (6DOF), alternating spins.
+/// A configuration file of n modules: the first n lattice sites (i + j + k even, |i|,|j|,|k| ≤ 6)
+/// by distance to the origin, rotors cycling through the directions tilted at most 41.8 deg (6DOF),
+/// alternating spins.
 fs::path write_block(const fs::path& dir, int n) {
-  std::vector<LatticePoint> pts;
-  for (int i = -6; i <= 6; ++i)
-    for (int j = -6; j <= 6; ++j)
-      for (int k = -6; k <= 6; ++k)
-        if (((i + j + k) % 2 + 2) % 2 == 0) pts.push_back({i, j, k});
-  std::sort(pts.begin(), pts.end(), [](const LatticePoint& a, const LatticePoint& b) {
-    const auto d = [](const LatticePoint& p) { return p[0] * p[0] + p[1] * p[1] + p[2] * p[2]; };
-    return d(a) != d(b) ? d(a) < d(b) : a < b;
-  });
-  std::vector<Vector3> dirs;
-  for (const auto& d : geometry::rotor_directions())
-    if (d.tilt_deg < 45.0) dirs.push_back(d.eta);
+  const std::vector<LatticePoint> pts = dodeca::testing::nearest_lattice_sites(n, 6);
+  const std::vector<Vector3> dirs = dodeca::testing::low_tilt_rotor_directions();
   nlohmann::json modules = nlohmann::json::array();
   for (int m = 0; m < n; ++m) {
     const auto& p = pts[static_cast<std::size_t>(m)];

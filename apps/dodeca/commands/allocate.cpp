@@ -52,9 +52,7 @@ void print_human(const api::AllocateReport& rep) {
     tc.add_row(rr);
   }
   std::cout << tc.str();
-  if (rep.global && (rep.global->status == SolveStatus::kOptimal ||
-                     ((rep.global->status == SolveStatus::kLimit || rep.global->status == SolveStatus::kInterrupted) &&
-                      rep.global->subsets > 0))) {
+  if (rep.global && rep.global->usable()) {
     std::cout << "\nglobal reachable set T (ideal real-time allocation, "
               << (rep.global->status == SolveStatus::kOptimal ? "exact" : "certified lower bound: " + rep.global->message)
               << "):\n";

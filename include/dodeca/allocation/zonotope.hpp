@@ -60,6 +60,14 @@ struct GlobalAuthority {
   SolveStatus status = SolveStatus::kOptimal;  ///< kLimit if max_subsets or max_seconds was exceeded, kInterrupted if cancelled, kInfeasible if t^h ∉ T (beyond tol::kLpFeasibility relative)
   std::string message;
   double seconds = 0.0;
+
+  /// A run stopped early (time budget or cancel) after examining some subsets: `authority` and
+  /// `upper` are then a certified bracket worth reporting.
+  [[nodiscard]] bool is_bracket() const noexcept {
+    return (status == SolveStatus::kLimit || status == SolveStatus::kInterrupted) && subsets > 0;
+  }
+  /// Exact, or a certified bracket: something to report.
+  [[nodiscard]] bool usable() const noexcept { return status == SolveStatus::kOptimal || is_bracket(); }
 };
 
 /// Exact global authority (see the file comment). The (r − 1)-subsets are grouped by their first
