@@ -55,8 +55,12 @@ if(CMAKE_CXX_COMPILER_LAUNCHER)
   list(APPEND pkg_cmake_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER})
 endif()
 if(DODECA_SANITIZE)
-  # The installed libraries are instrumented: a consumer must link the sanitizer runtimes too.
-  list(APPEND pkg_cmake_args "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  # The installed libraries are instrumented: a consumer must be compiled and linked with the same
+  # sanitizers. Linking is not enough: under ASan Eigen allocates with its own aligned malloc
+  # (__SANITIZE_ADDRESS__), so an Eigen destructor inlined into uninstrumented code frees a
+  # pointer malloc never returned.
+  list(APPEND pkg_cmake_args "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
+                             "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
 endif()
 add_test(NAME packaging_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${pkg_prefix})
 add_test(NAME packaging_consumer_configure
