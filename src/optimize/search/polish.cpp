@@ -13,15 +13,19 @@ namespace {
 constexpr double kPolishMinGain = 1e-9;
 
 /// One round: the best single move of `cur` better than `cur_s` by kPolishMinGain (empty if
-/// none), each candidate counted against `budget`.
+/// none), each candidate counted against `budget`. Once `stop()` holds no further candidate is
+/// scored (the best so far is returned): at 100 modules one round scores thousands of candidates,
+/// seconds of work that would otherwise overrun the time limit.
+template <class Stop>
 std::vector<ModuleSpec> best_neighbour(SearchContext& ctx, const std::vector<ModuleSpec>& cur, Score& best_ns,
-                                       long long& budget) {
+                                       long long& budget, const Stop& stop) {
   const SearchOptions& o = ctx.options;
   std::vector<ModuleSpec> best_n;
   LawsonHint base;
   (void)score(cur, ctx.params, o.objective, o.constraints, ctx.loose, &base);
+  bool stopped = false;
   auto consider = [&](const std::vector<ModuleSpec>& m) {
-    if (budget <= 0) return;
+    if (budget <= 0 || stopped || (stopped = stop())) return;
     --budget;
     ++ctx.evaluations;
     const double floor = best_ns.merit + kPolishMinGain * std::abs(best_ns.merit);
@@ -69,10 +73,12 @@ bool polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, doub
   long long budget = ctx.options.iterations;
   if (deadline == 0.0) deadline = ctx.options.time_limit > 0.0 ? ctx.options.time_limit : -1.0;
   auto out_of_time = [&] { return ctx.options.cancel.requested() || (deadline > 0.0 && ctx.elapsed() > deadline); };
+  bool cut = false;  // a neighbourhood was left unfinished: no claim of a local optimum
+  auto stop = [&] { return cut = cut || out_of_time(); };
   bool improved = true;
   while (improved && budget > 0 && !out_of_time()) {
     Score best_ns = cur_s;
-    std::vector<ModuleSpec> best_n = best_neighbour(ctx, cur, best_ns, budget);
+    std::vector<ModuleSpec> best_n = best_neighbour(ctx, cur, best_ns, budget, stop);
     improved = !best_n.empty();
     if (improved) {
       cur = std::move(best_n);
@@ -80,7 +86,7 @@ bool polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, doub
       time_to_best = ctx.elapsed();
     }
   }
-  return !improved && budget > 0;
+  return !improved && budget > 0 && !cut;
 }
 
 }  // namespace dodeca::optimize::annealing
