@@ -57,8 +57,8 @@ sanitize-fast: deps
 	@set -e; for m in $(SANITIZE_FAST_MODULES); do \
 	  echo "sanitize-fast: $$m"; $(SANITIZE_ENV) ./build-sanitize/tests/dodeca_$${m}_tests --gtest_brief=1; done
 
-# The fuzz smoke of CI: the configuration loader's and the --set parser's targets for 60 s each
-# from their committed corpora (both need only the config module). The HTTP evaluate target links
-# every module, a full clang build of about 20 min here, so it runs in `make fuzz`, not in CI.
+# The fuzz smoke of CI: every target (configuration loader, --set parser, HTTP evaluate body) for
+# 60 s each from its committed corpus. The evaluate target links every module: from scratch the
+# clang build takes about 7 min on 2 idle cores, the other two need only the config module.
 fuzz-smoke: deps
-	@TARGETS="config override" bash scripts/fuzz-config.sh $(or $(FUZZ_SECONDS),60)
+	@bash scripts/fuzz-config.sh $(or $(FUZZ_SECONDS),60)

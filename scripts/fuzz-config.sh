@@ -4,7 +4,7 @@
 # config_fuzz, override_fuzz and evaluate_fuzz and runs each (targets fuzz_<name>_run,
 # tests/fuzz/CMakeLists.txt); TARGETS="config" runs a subset. Crashes are written to
 # build-fuzz/tests/fuzz/. A first build from scratch compiles every module with clang and the
-# sanitizers: about 20 min on 2 cores; later runs rebuild only what changed.
+# sanitizers: about 7 min on 2 idle cores; later runs rebuild only what changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
