@@ -333,19 +333,13 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
   MatrixX Br(nr, 6);
   for (int r = 0; r < nr; ++r) Br.row(r) = B_.row(global_of_[static_cast<std::size_t>(r)]);
   const MatrixX Bpin = B_.middleRows(6 * pin_, 3);
-  std::vector<int> tr;  // reduced indices of translational DOFs
-  for (int r = 0; r < nr; ++r)
-    if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) tr.push_back(r);
   const int nblocks = (m + block - 1) / block;
   const int nthreads = std::max(1, std::min(threads, nblocks));
   std::atomic<int> next{0};
   std::atomic<std::uint64_t> done{0};
-  std::atomic<bool> failed{false};
-  std::string failure;
-  std::mutex mu;  // guards `failure`
   std::function<void(int)> worker;
   const bool chol = impl_->backend == SparseBackend::kCholmod;
-  if (chol && impl_->L->is_super != 0) {
+  if (supernodal()) {
     // Supernodal factor (every frame big enough to matter): the sparse-right-hand-side solver. The
     // members are taken in the order of their first permuted row, so a block's loads lie in
     // neighbouring subtrees and share most of their forward paths.
@@ -368,20 +362,20 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
       Brp.row(p) = Br.row(r);
       if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) trp.push_back(p);
     }
-    worker = [&, sn = &sn](int) {
+    worker = [&](int) {
       detail::SupernodalSolver::Workspace w;
       MatrixX C, BpinC;
       VectorX s2, resid;
-      for (int b = next++; b < nblocks && !failed && !cancel.requested(); b = next++) {
+      for (int b = next++; b < nblocks && !cancel.requested(); b = next++) {
         const int q0 = b * block, k = std::min(block, m - q0);
-        sn->begin(w, k);
+        sn.begin(w, k);
         for (int q = 0; q < k; ++q)
           for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(order[static_cast<std::size_t>(q0 + q)])]);
                it; ++it) {
             const int r = reduced_of_[static_cast<std::size_t>(it.row())];
-            if (r >= 0 && it.value() != 0.0) sn->set(w, q, sn->permuted_row(r), it.value());
+            if (r >= 0 && it.value() != 0.0) sn.set(w, q, sn.permuted_row(r), it.value());
           }
-        sn->solve(w);
+        sn.solve(w);
         const Eigen::Map<const MatrixX> X(w.y.data(), k, nr);  // row q = solution q, permuted
         C.noalias() = X * Brp;                                  // k × 6
         BpinC.noalias() = C * Bpin.transpose();                 // k × 3
@@ -395,9 +389,14 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
       }
     };
     run_norms_workers(worker, nthreads, m, done, progress);
-    if (failed) throw SolverError(failure);
     return out;
   }
+  std::atomic<bool> failed{false};
+  std::string failure;
+  std::mutex mu;  // guards `failure`
+  std::vector<int> tr;  // reduced indices of translational DOFs
+  for (int r = 0; r < nr; ++r)
+    if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) tr.push_back(r);
   worker = [&](int) {
     cholmod_common common{};
     if (chol) {

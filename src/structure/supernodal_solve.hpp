@@ -24,7 +24,6 @@ class SupernodalSolver {
   /// so one solver serves every thread, each with its own Workspace.
   explicit SupernodalSolver(const cholmod_factor& factor);
 
-  [[nodiscard]] int size() const noexcept { return n_; }
   /// Row of the permuted system that holds row `r` of the original one (L Lᵀ = P A Pᵀ).
   [[nodiscard]] int permuted_row(int r) const noexcept { return iperm_[static_cast<std::size_t>(r)]; }
   /// Original row of permuted row `p`.

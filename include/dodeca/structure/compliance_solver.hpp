@@ -84,8 +84,9 @@ class CompliancePseudoInverse {
   /// ‖M^tr K⁺ l‖² (eq. 27) for the balanced loads l = columns `ids` of `loads` (6n × m sparse,
   /// Bᵀ l = 0, so step 1 is the identity), solved `block` right-hand sides at a time on `threads`
   /// threads (the factor is shared read-only): with a supernodal factor by the sparse-right-hand-
-  /// side solver (forward solve over the supernodes the loads reach), else by cholmod_solve2. Entry q of the result belongs to ids[q]. `progress`, if
-  /// set, is called from the calling thread with (columns done, total) about every 0.2 s. Once
+  /// side solver (forward solve over the supernodes the loads reach), else by cholmod_solve2.
+  /// Entry q of the result belongs to ids[q]. `progress`, if set, is called from the calling
+  /// thread with (columns done, total) about every 0.2 s. Once
   /// `cancel` is requested no new block is started: the entries not solved are −1.
   /// @throws std::logic_error if !ok(), InputError on size, SolverError if a solve fails.
   [[nodiscard]] VectorX translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
