@@ -128,22 +128,32 @@ TEST(Indicators, ScreenedSigma2EqualsExact) {
   EXPECT_NEAR(a.sigma2, b.sigma2, 1e-12 * a.sigma2);
 }
 
+/// Checks translation_norms2's values `norms` for members `ids` against K⁺ applied to each member's
+/// axial load alone (FrameAnalysis::displacements, both projections, cholmod_solve) to 1e-9
+/// relative; returns the largest reference value, the scale of round-off comparisons.
+double expect_each_member_equals_one_by_one(const FrameAnalysis& fa, const SparseMatrix& At,
+                                            const std::vector<int>& ids, const VectorX& norms) {
+  double scale = 0.0;
+  for (std::size_t q = 0; q < ids.size(); ++q) {
+    const MatrixX v = fa.displacements(MatrixX(At.col(ids[q])));
+    const double ref = fa.translations(v).squaredNorm();
+    scale = std::max(scale, ref);
+    EXPECT_NEAR(norms(static_cast<Eigen::Index>(q)), ref, 1e-9 * ref) << ids[q];
+  }
+  return scale;
+}
+
 TEST(Indicators, BlockedThreadedMemberSolvesMatchOneByOne) {
   // The σ2 route (translation_norms2: multi-RHS blocks, several threads, step 1 skipped because
-  // member loads are balanced) against K⁺ applied one member at a time with both projections.
+  // member loads are balanced) on a simplicial factor against K⁺ applied one member at a time.
   auto fa = make_frame_analysis(builtin("tetra-hexadeca"));
+  ASSERT_FALSE(fa->solver().supernodal());  // this frame exercises the cholmod_solve2 route
   const SparseMatrix At = fa->axial_rows().transpose();
   std::vector<int> ids;
   for (int i = 0; i < fa->num_members(); i += 7) ids.push_back(i);
   const VectorX one = fa->solver().translation_norms2(At, ids, 1, 1);
   const VectorX many = fa->solver().translation_norms2(At, ids, 5, 2);
-  double scale = 0.0;
-  for (std::size_t q = 0; q < ids.size(); ++q) {
-    const MatrixX v = fa->displacements(MatrixX(At.col(ids[q])));
-    const double ref = fa->translations(v).squaredNorm();
-    scale = std::max(scale, ref);
-    EXPECT_NEAR(one(static_cast<Eigen::Index>(q)), ref, 1e-9 * ref) << ids[q];
-  }
+  const double scale = expect_each_member_equals_one_by_one(*fa, At, ids, one);
   // Blocking and threads change the order of round-off only.
   EXPECT_LT((one - many).cwiseAbs().maxCoeff(), 1e-12 * scale);
   StructureOptions t1, t2;
@@ -166,13 +176,7 @@ TEST(Indicators, SupernodalMemberSolvesMatchCholmodSolve) {
   for (int i = fa->num_members() - 1; i >= 0; i -= 5) ids.push_back(i);  // not in member order
   const VectorX one = fa->solver().translation_norms2(At, ids, 1, 1);
   const VectorX many = fa->solver().translation_norms2(At, ids, 64, 2);
-  double scale = 0.0;
-  for (std::size_t q = 0; q < ids.size(); ++q) {
-    const MatrixX v = fa->displacements(MatrixX(At.col(ids[q])));
-    const double ref = fa->translations(v).squaredNorm();
-    scale = std::max(scale, ref);
-    EXPECT_NEAR(one(static_cast<Eigen::Index>(q)), ref, 1e-9 * ref) << ids[q];
-  }
+  const double scale = expect_each_member_equals_one_by_one(*fa, At, ids, one);
   EXPECT_LT((one - many).cwiseAbs().maxCoeff(), 1e-10 * scale);
 }
 
