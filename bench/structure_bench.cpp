@@ -37,8 +37,6 @@ using namespace dodeca;
 using namespace dodeca::structure;
 using Clock = std::chrono::steady_clock;
 
-/// An a × b × c block of modules (the tests' synthetic block).
-Configuration block(int a, int b, int c) { return dodeca::testing::lattice_block(a, b, c); }
 
 /// A random connected vehicle of n modules (optimize::random_animal, seeded), rotors up.
 Configuration random_vehicle(int n, unsigned long long seed) {
@@ -158,8 +156,8 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);  // accepts the common flags of scripts/run-benchmarks.sh
   std::vector<Row> rows;
   if (const char* e = std::getenv("DODECA_BENCH_1000"); e == nullptr || std::string(e) != "0")
-    rows.push_back(measure("block 10x10x10", block(10, 10, 10), false));
-  rows.push_back(measure("block 5x5x4", block(5, 5, 4), true));
+    rows.push_back(measure("block 10x10x10", dodeca::testing::lattice_block(10, 10, 10), false));
+  rows.push_back(measure("block 5x5x4", dodeca::testing::lattice_block(5, 5, 4), true));
   rows.push_back(measure("random (seed 1)", random_vehicle(100, 1), true));
   if (const char* e = std::getenv("DODECA_BENCH_3000"); e != nullptr && std::string(e) == "1")
     rows.push_back(measure("random (seed 1)", random_vehicle(3000, 1), false));

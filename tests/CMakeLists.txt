@@ -59,8 +59,9 @@ if(DODECA_SANITIZE)
   # sanitizers. Linking is not enough: under ASan Eigen allocates with its own aligned malloc
   # (__SANITIZE_ADDRESS__), so an Eigen destructor inlined into uninstrumented code frees a
   # pointer malloc never returned.
-  list(APPEND pkg_cmake_args "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -fno-omit-frame-pointer"
-                             "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  list(JOIN DODECA_SANITIZE_COMPILE_FLAGS " " consumer_cxx_flags)
+  list(JOIN DODECA_SANITIZE_LINK_FLAGS " " consumer_link_flags)
+  list(APPEND pkg_cmake_args "-DCMAKE_CXX_FLAGS=${consumer_cxx_flags}" "-DCMAKE_EXE_LINKER_FLAGS=${consumer_link_flags}")
 endif()
 add_test(NAME packaging_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${pkg_prefix})
 add_test(NAME packaging_consumer_configure

@@ -2,10 +2,11 @@
 # package was built for, importing it from the build tree.
 # Under DODECA_SANITIZE the compiled module is instrumented but the interpreter is not: the ASan
 # runtime must be loaded first (LD_PRELOAD), and libstdc++ with it, or ASan finds no __cxa_throw
-# to forward to and aborts at the first C++ exception the bindings throw. Leak detection is off for these tests: CPython does
-# not free its heap at exit, and every allocation the bindings make has interpreter frames on its
-# stack, so a suppression broad enough to pass would hide the bindings' leaks as well. The
-# library's own leaks are checked by the C++ suites; ASan's memory errors and UBSan stay on here.
+# to forward to and aborts at the first C++ exception the bindings throw. Leak detection is off
+# for these tests: CPython does not free its heap at exit, and every allocation the bindings make
+# has interpreter frames on its stack, so a suppression broad enough to pass would hide the
+# bindings' leaks as well. The library's own leaks are checked by the C++ suites; ASan's memory
+# errors and UBSan stay on here.
 set(py_sanitize_env "")
 if(DODECA_SANITIZE)
   execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
