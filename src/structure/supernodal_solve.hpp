@@ -1,8 +1,8 @@
 #pragma once
 /// @file Multi-right-hand-side solves with a CHOLMOD supernodal LLᵀ factor, for right-hand sides
-/// that are sparse (a member's load touches two joints): the forward solve visits only the
-/// supernodes on the paths from the right-hand sides' rows to the root of the supernodal
-/// elimination tree, the backward solve all of them.
+/// that are sparse (a member's load touches two joints; σ2's rows, eq. (31), need one such solve
+/// per member): the forward solve visits only the supernodes on the paths from the right-hand
+/// sides' rows to the root of the supernodal elimination tree, the backward solve all of them.
 ///
 /// Why not cholmod_solve2: it keeps the right-hand sides column-major, so every supernode gathers
 /// and scatters its rows with a stride of n, and its forward solve runs over every supernode. Here
