@@ -1,5 +1,6 @@
 // The moves and the polish of the annealing search: every move keeps a valid lattice animal,
-// branch shifts move the smaller side, and the polish ends at a local optimum.
+// branch shifts move the smaller side, the polish ends at a local optimum, and a chain keeps the
+// polished optimum of its coolings.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/search/chain.hpp"
 #include "dodeca/optimize/search/polish.hpp"
 
 namespace dodeca::optimize {
@@ -119,6 +121,44 @@ TEST(SearchPolish, EndsAtALocalOptimumOfRotorAndSpinChanges) {
           EXPECT_LE(sc.merit, cur_s.merit + 1e-6 * std::abs(cur_s.merit)) << i << " " << a;
         }
       }
+}
+
+TEST(SearchPolish, AChainKeepsThePolishedOptimumOfItsCoolings) {
+  // One chain, two restarts of a cooling of 1200 iterations, for twelve seeds: with polish_coolings
+  // every chain's best is a local optimum of every polish move (a further polish changes
+  // nothing); without it, some chain ends short of one (the polish finds a better neighbour),
+  // which shows the check can tell the two apart.
+  auto chain_best = [](bool polish_coolings, unsigned long long seed, SearchOptions& o) {
+    o.modules = 8;
+    o.iterations = 2400;
+    o.restarts = 2;
+    o.explore_starts = 1;
+    o.seed = seed;
+    o.polish_coolings = polish_coolings;
+    annealing::SearchContext ctx(o, ModuleParams{}, {});
+    annealing::ChainResult res;
+    annealing::Chain(ctx, 0, res, annealing::chain_seed(o.seed, 0, 0)).run();
+    return res;
+  };
+  auto polish_gain = [](SearchOptions o, const annealing::ChainResult& res) {
+    o.iterations = 1000000;  // the check's polish budget: a full climb, never cut
+    annealing::SearchContext ctx(o, ModuleParams{}, {});
+    std::vector<ModuleSpec> cur = res.best;
+    Score cur_s = res.score;
+    double ttb = 0.0;
+    EXPECT_TRUE(annealing::polish(ctx, cur, cur_s, ttb));
+    return cur_s.merit - res.score.merit;
+  };
+  int unpolished_short = 0;
+  for (unsigned long long seed = 1; seed <= 12; ++seed) {
+    SearchOptions with, without;
+    const annealing::ChainResult a = chain_best(true, seed, with);
+    const annealing::ChainResult b = chain_best(false, seed, without);
+    ASSERT_TRUE(a.found && b.found) << "seed " << seed;
+    EXPECT_EQ(polish_gain(with, a), 0.0) << "seed " << seed;
+    if (polish_gain(without, b) > 0.0) ++unpolished_short;
+  }
+  EXPECT_GT(unpolished_short, 0) << unpolished_short << " of 12 unpolished chains short of a local optimum";
 }
 
 }  // namespace

@@ -11,7 +11,8 @@
 ///  - branch shift: the part hanging at a module off one of its neighbours moves by a lattice
 ///    offset with its rotors (an arm grows, shrinks or turns in one step).
 /// Each chain first cools `explore_starts` independent random starts briefly, then anneals with
-/// `restarts` restarts from the best of them.
+/// `restarts` restarts from the best of them; every cooling ends with the steepest-ascent polish
+/// of the final result (polish.hpp), so restarts go from local optima (an iterated local search).
 /// Every candidate is scored exactly by `score` (constraints first; Program III.3 by the bracketing
 /// Lawson iteration at `search_tolerance`), the best of each chain is re-scored at the tight
 /// tolerance. The search runs `rounds` rounds (0: until the time limit) of `threads` chains on
@@ -76,6 +77,10 @@ struct SearchOptions {
   IslandExchange exchange;
   /// Restarts per chain (each restart re-heats from the chain's best; iterations are split).
   int restarts = 48;
+  /// Every cooling (each explored start, each restart) ends with the polish's steepest ascent over
+  /// all single moves, and its local optimum is what the chain keeps and restarts from; skipped
+  /// for a cooling of fewer iterations than one neighbourhood scan has candidates (large n).
+  bool polish_coolings = true;
   /// Independent random starts per chain, each cooled once with an equal part of the first
   /// `explore_share` of `iterations` (skipped when a start is given, or when growing a valid
   /// start costs more candidates than its cooling would get, as for large n).

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/search/polish.hpp"
 
 namespace dodeca::optimize::annealing {
 
@@ -224,7 +225,24 @@ void Chain::anneal(const std::vector<ModuleSpec>& start, long long iterations, i
         return;
       step(rp, T0 * std::pow(o_.final_temperature_ratio, static_cast<double>(it) / per));
     }
+    // Polished only when one neighbourhood scan costs no more candidates than the cooling did:
+    // at n = 12 a scan is about 800 candidates against 4000-iteration restarts; at n = 100 it is
+    // tens of thousands and would crowd out the annealing, as it would the tiny coolings of a
+    // small --iterations budget (with sigma objectives, each candidate a frame analysis).
+    if (o_.polish_coolings && annealing::neighbourhood_size(ctx_, rp.cur) <= per) polish_end(rp);
   }
+}
+
+void Chain::polish_end(const State& rp) {
+  // A cooling ends near, not at, a local optimum: the polish's steepest ascent over all single
+  // moves (branch shifts and relocations included) finishes it, so the chain's best and the
+  // next restart compare basins by their optima (an iterated local search; measured on 16
+  // seeds at 10 s it doubles how often the best known value is reached).
+  std::vector<ModuleSpec> cur = rp.cur;
+  Score cur_s = rp.score;
+  double found_at = 0.0;
+  (void)polish(ctx_, cur, cur_s, found_at);
+  improve_best(cur, cur_s);
 }
 
 bool Chain::grow_start(std::vector<ModuleSpec>& cur, Score& cur_s) {

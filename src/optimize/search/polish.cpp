@@ -68,6 +68,19 @@ std::vector<ModuleSpec> best_neighbour(SearchContext& ctx, const std::vector<Mod
 
 }  // namespace
 
+long long neighbourhood_size(const SearchContext& ctx, const std::vector<ModuleSpec>& cur) {
+  // The candidates best_neighbour generates, counted the same way without scoring them.
+  const std::size_t n = cur.size();
+  long long count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int a : ctx.allowed) count += a != cur[i].rotor;
+    ++count;  // spin
+    if (n > 1 && connected_without(cur, i)) count += static_cast<long long>(relocation_sites(cur, i).size());
+    if (n > 2) count += static_cast<long long>(neighbours_of(cur, i).size() * geometry::neighbour_offsets().size());
+  }
+  return count;
+}
+
 bool polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best, double deadline) {
   // Large n: one round costs n × (rotors + frontier sites + 12 × neighbours) scores.
   long long budget = ctx.options.iterations;

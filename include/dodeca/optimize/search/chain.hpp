@@ -87,6 +87,8 @@ class Chain {
   State make_state(const std::vector<ModuleSpec>& m);
   void step(State& rp, double temp);
   void anneal(const std::vector<ModuleSpec>& start, long long iterations, int restarts);
+  /// Polishes a cooling's end state (polish.hpp) and offers the result as the chain's best.
+  void polish_end(const State& rp);
   bool grow_start(std::vector<ModuleSpec>& cur, Score& cur_s);
   long long explore(std::vector<ModuleSpec>& cur, Score& cur_s, long long start_cost);
 

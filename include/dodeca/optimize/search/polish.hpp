@@ -1,5 +1,6 @@
 #pragma once
-/// @file The deterministic polish at the end of the search (search.hpp). Internal.
+/// @file The deterministic polish of the search (search.hpp): it ends every cooling of a chain and
+/// the search itself. Internal.
 
 #include <vector>
 
@@ -12,6 +13,10 @@ namespace dodeca::optimize::annealing {
 /// `options.iterations` candidates and until `deadline` seconds of the search (0: the time limit;
 /// negative: none) or cancellation. Updates `cur`, `cur_s` and, on an improvement,
 /// `time_to_best`. Returns true when it ended at a local optimum (not cut by budget or time).
+/// Candidates in one neighbourhood scan of the polish at `cur` (an upper bound: branch shifts
+/// that collide are counted too).
+[[nodiscard]] long long neighbourhood_size(const SearchContext& ctx, const std::vector<ModuleSpec>& cur);
+
 bool polish(SearchContext& ctx, std::vector<ModuleSpec>& cur, Score& cur_s, double& time_to_best,
             double deadline = 0.0);
 
