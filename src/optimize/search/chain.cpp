@@ -226,9 +226,9 @@ void Chain::anneal(const std::vector<ModuleSpec>& start, long long iterations, i
       step(rp, T0 * std::pow(o_.final_temperature_ratio, static_cast<double>(it) / per));
     }
     // Polished only when one neighbourhood scan costs no more candidates than the cooling did:
-    // at n = 12 a scan is about 800 candidates against 4000-iteration restarts; at n = 100 it is
-    // tens of thousands and would crowd out the annealing, as it would the tiny coolings of a
-    // small --iterations budget (with sigma objectives, each candidate a frame analysis).
+    // at n = 12 a scan is about 600 candidates (omni-12: 597) against 4000-iteration restarts;
+    // at n = 100 it is 10 000-20 000 and would crowd out the annealing, as it would the tiny
+    // coolings of a small --iterations budget (sigma objectives: a frame analysis per candidate).
     if (o_.polish_coolings && annealing::neighbourhood_size(ctx_, rp.cur) <= per) polish_end(rp);
   }
 }
