@@ -229,7 +229,7 @@ void Chain::anneal(const std::vector<ModuleSpec>& start, long long iterations, i
     // at n = 12 a scan is about 600 candidates (omni-12: 597) against 4000-iteration restarts;
     // at n = 100 it is 10 000-20 000 and would crowd out the annealing, as it would the tiny
     // coolings of a small --iterations budget (sigma objectives: a frame analysis per candidate).
-    if (o_.polish_coolings && annealing::neighbourhood_size(ctx_, rp.cur) <= per) polish_end(rp);
+    if (o_.polish_coolings && neighbourhood_size(ctx_, rp.cur) <= per) polish_end(rp);
   }
 }
 
