@@ -128,13 +128,17 @@ TEST(SearchPolish, AChainKeepsThePolishedOptimumOfItsCoolings) {
   // every chain's best is a local optimum of every polish move (a further polish changes
   // nothing); without it, some chain ends short of one (the polish finds a better neighbour),
   // which shows the check can tell the two apart.
-  auto chain_best = [](bool polish_coolings, unsigned long long seed, SearchOptions& o) {
+  auto options = [](bool polish_coolings, unsigned long long seed) {
+    SearchOptions o;
     o.modules = 8;
     o.iterations = 2400;
     o.restarts = 2;
     o.explore_starts = 1;
     o.seed = seed;
     o.polish_coolings = polish_coolings;
+    return o;
+  };
+  auto chain_best = [](const SearchOptions& o) {
     annealing::SearchContext ctx(o, ModuleParams{}, {});
     annealing::ChainResult res;
     annealing::Chain(ctx, 0, res, annealing::chain_seed(o.seed, 0, 0)).run();
@@ -151,9 +155,9 @@ TEST(SearchPolish, AChainKeepsThePolishedOptimumOfItsCoolings) {
   };
   int unpolished_short = 0;
   for (unsigned long long seed = 1; seed <= 12; ++seed) {
-    SearchOptions with, without;
-    const annealing::ChainResult a = chain_best(true, seed, with);
-    const annealing::ChainResult b = chain_best(false, seed, without);
+    const SearchOptions with = options(true, seed), without = options(false, seed);
+    const annealing::ChainResult a = chain_best(with);
+    const annealing::ChainResult b = chain_best(without);
     ASSERT_TRUE(a.found && b.found) << "seed " << seed;
     EXPECT_EQ(polish_gain(with, a), 0.0) << "seed " << seed;
     if (polish_gain(without, b) > 0.0) ++unpolished_short;
