@@ -101,6 +101,18 @@ ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, con
     ProgramOptions io = options;
     io.solver = Backend::kIpopt;
     ProgramResult r = solve_program_iii3(p, Q, Qp, io);
+    if (r.status != SolveStatus::kOptimal) {
+      // Ipopt failed (seen: Diverging_Iterates, radius 5e-5, on a bracket already tight to 7
+      // digits): the Lawson result is the better answer, a proper C with its certified bracket
+      // (status kLimit), never the failed hand-over.
+      l.seconds += r.seconds;
+      std::ostringstream msg;
+      msg << "Lawson iteration stopped at lawson_max_iterations = " << options.lawson_max_iterations
+          << " with the optimum radius in [" << l.radius << ", " << l.upper << "] and Ipopt, handed the program, failed ("
+          << r.solver_status << "): the certified bracket is returned (raise --lawson-max-iter or --max-iter)";
+      l.message = msg.str();
+      return l;
+    }
     r.seconds += l.seconds;
     r.message = "lawson bracket [" + std::to_string(l.radius) + ", " + std::to_string(l.upper) + "] after " +
                 std::to_string(l.iterations) + " iterations; solved by ipopt" +

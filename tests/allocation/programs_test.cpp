@@ -74,6 +74,28 @@ TEST(ProgramIII3, LawsonAgreesWithIpoptAndBracketsIt) {
   EXPECT_EQ(ProgramOptions{}.solver, Backend::kLawson);
 }
 
+// When the Lawson iteration stops short and Ipopt, handed the program, fails too, the result is
+// the Lawson bracket (status limit, a proper C, the optimum inside [radius, upper]), not the
+// failed Ipopt point (seen on a 6-module 4DOF vehicle: Diverging_Iterates, radius 5e-5, after a
+// bracket tight to 7 digits). Here both are forced: 3 Lawson iterations, 1 Ipopt iteration.
+TEST(ProgramIII3, AFailedIpoptHandOverKeepsTheLawsonBracket) {
+  const PreparedProblem p = prepare(make_problem(builtin("omni-12")));
+  const Matrix6 Q = subspace_projector(Subspace::kTorque3d);
+  const ProgramResult opt = largest_ellipse(p, Q, with(Backend::kIpopt));
+  ASSERT_EQ(opt.status, SolveStatus::kOptimal) << opt.solver_status;
+  ProgramOptions o;
+  o.lawson_max_iterations = 3;
+  o.max_iterations = 1;
+  const ProgramResult r = largest_ellipse(p, Q, o);
+  EXPECT_EQ(r.status, SolveStatus::kLimit);
+  EXPECT_EQ(r.solver, "lawson");
+  EXPECT_NE(r.message.find("Ipopt, handed the program, failed"), std::string::npos) << r.message;
+  EXPECT_GT(r.radius, 0.0);
+  EXPECT_LE(r.radius, opt.radius * (1 + 1e-8));
+  EXPECT_GE(r.upper, opt.radius * (1 - 1e-8));
+  EXPECT_TRUE(r.proper.ok(kFactTol)) << r.proper.allocation_residual << " " << r.proper.proper_residual;
+}
+
 // Perturbation check of optimality: every proper matrix is C* + E with M_tt E = 0 and E H = E;
 // random small such E never enlarge the sphere (the program is convex, so local = global).
 TEST(ProgramIII2, NoProperPerturbationImprovesTheRadius) {
