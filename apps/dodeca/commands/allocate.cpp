@@ -137,7 +137,8 @@ void setup(CLI::App& app, ExitCode* code) {
                   "iteration limit of Ipopt (default 1000; also the Ipopt stage after a Lawson iteration that stopped "
                   "short; CSDP keeps its built-in limit)");
   cmd->add_option("--lawson-max-iter", o->lawson_max_iter,
-                  "iteration limit of the Lawson iteration (default 5000); reached, Ipopt finishes the program");
+                  "iteration limit of the Lawson iteration (default 5000); reached, Ipopt finishes the program "
+                  "(should Ipopt fail, the certified Lawson bracket is reported, status limit)");
   cmd->add_flag("--failures", o->failures,
                 "analyse every single rotor failure (and every pair when n >= 8): DOF, hover feasibility, "
                 "authority after re-optimising Program III.2, exact global authority");
