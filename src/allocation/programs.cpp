@@ -72,7 +72,7 @@ ProgramResult solve_lawson(const PreparedProblem& p, const Matrix6& Q, const Pro
   if (!m.converged) {
     std::ostringstream msg;
     msg << "Lawson iteration stopped at lawson_max_iterations = " << options.lawson_max_iterations
-        << " with the optimum radius in [" << m.radius << ", " << m.upper << "]; use --solver ipopt";
+        << " with the optimum radius in [" << m.radius << ", " << m.upper << "]";
     res.message = msg.str();
   }
   res.proper = check_proper(p.M_tt, res.C);
@@ -106,11 +106,8 @@ ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, con
       // digits): the Lawson result is the better answer, a proper C with its certified bracket
       // (status kLimit), never the failed hand-over.
       l.seconds += r.seconds;
-      std::ostringstream msg;
-      msg << "Lawson iteration stopped at lawson_max_iterations = " << options.lawson_max_iterations
-          << " with the optimum radius in [" << l.radius << ", " << l.upper << "] and Ipopt, handed the program, failed ("
-          << r.solver_status << "): the certified bracket is returned (raise --lawson-max-iter or --max-iter)";
-      l.message = msg.str();
+      l.message += " and Ipopt, handed the program, failed (" + r.solver_status +
+                   "): the certified bracket is returned (raise --lawson-max-iter or --max-iter)";
       return l;
     }
     r.seconds += l.seconds;
