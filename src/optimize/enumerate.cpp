@@ -65,13 +65,7 @@ std::string EnumerationOptions::validate() const {
   return score.validate();
 }
 
-namespace {
-
-/// The 120° reduction is exact only when the constraints are invariant under the rotation too:
-/// the allowed rotor set must map to itself, and a minimum authority along x or y (which the
-/// rotation mixes) breaks it. H, the lattice, the objectives, wake, layers, hover and the hover
-/// deflection are invariant.
-bool rotation_invariant(const Constraints& c, const std::vector<int>& allowed) {
+bool rotation_reduction_exact(const Constraints& c, const std::vector<int>& allowed) {
   const std::set<int> set(allowed.begin(), allowed.end());
   for (int r : allowed)
     if (!set.count(geometry::rotate_rotor_120_about_z(r))) return false;
@@ -82,8 +76,6 @@ bool rotation_invariant(const Constraints& c, const std::vector<int>& allowed) {
   return true;
 }
 
-}  // namespace
-
 EnumerationResult enumerate(const EnumerationOptions& o, const ModuleParams& params) {
   if (std::string why = o.validate(); !why.empty()) throw InputError(why);
   const auto t0 = std::chrono::steady_clock::now();
@@ -93,7 +85,7 @@ EnumerationResult enumerate(const EnumerationOptions& o, const ModuleParams& par
   if (o.positions) {
     animals.push_back(*o.positions);
   } else {
-    res.rotation_reduced = o.reduce_rotation && rotation_invariant(o.constraints, allowed);
+    res.rotation_reduced = o.reduce_rotation && rotation_reduction_exact(o.constraints, allowed);
     animals = lattice_animals(o.modules, res.rotation_reduced);
   }
   const int n = o.modules;

@@ -30,6 +30,12 @@ namespace dodeca::optimize {
 /// @throws InputError if n < 1 or n > 8 (the count explodes).
 [[nodiscard]] std::vector<std::vector<LatticePoint>> lattice_animals(int n, bool modulo_rotation);
 
+/// True when one animal per 120°-rotation orbit represents every candidate under `constraints`:
+/// the allowed rotor set maps to itself under the rotation and no minimum authority is set along
+/// x or y (which the rotation mixes). H, the lattice, the objectives, wake, layers, hover and the
+/// hover deflection are invariant.
+[[nodiscard]] bool rotation_reduction_exact(const Constraints& constraints, const std::vector<int>& allowed);
+
 struct EnumerationOptions {
   int modules = 4;
   Objective objective = Objective::kTorque;
