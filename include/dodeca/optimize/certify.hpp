@@ -1,0 +1,104 @@
+#pragma once
+/// @file Certified optima of small vehicles by a combinatorial branch and bound over lattice
+/// animals and rotor choices, every complete candidate scored exactly by `score` (the certified
+/// Lawson solver of Program III.3) and every partial one cut off by a bound on all its completions.
+///
+/// The bound. Program III.3's ball (centre t^h, radius r in the objective's subspace S, torque or
+/// thrust coordinates) is reached by u = u^h + C w inside the input box, so every point t^h + w of
+/// it lies in the attainable set A = {M_tt u : u ∈ [u_min, u_max]ⁿ}. A is a zonotope with support
+/// function h_A(d) = Σ_i max(u_min⟨d, m_i⟩, u_max⟨d, m_i⟩) (m_i the columns of M_tt), so for every
+/// direction d ∈ R⁶
+///     r ≤ G(d) / ‖S d‖,   G(d) = h_A(d) − ⟨d, t^h⟩,
+/// and the terms of h_A are one per module. A module whose rotor and spin are still open contributes
+/// the largest of its candidate terms, which bounds every completion. With the positions of an
+/// animal fixed (the centre of mass with them) the columns of each module's choices are known, the
+/// wake exclusion (eq. 38) removes choices module by module, and the bound of a node is the minimum
+/// of these sums over a set of directions d. The directions come from small LPs (Clp): for a unit
+/// w ∈ S, min_d G(d) subject to ⟨d, w⟩ = 1 is the LP dual of "the largest r with t^h + r w attainable
+/// when each open module may split its input over all its choices". When n = rank the allocation is
+/// unique and the bound of a complete candidate equals its value (the LP minimisers are facet
+/// normals of the parallelotope A, the nearest facet among them), so the bound is tight at the
+/// leaves and loose only through the open modules. Near the root a second LP tightens it: one
+/// mixture of each open module's choices for all directions at once (`mix_depth`).
+///
+/// Animals are taken one per 120°-rotation orbit when that is exact (enumerate.hpp), ordered by
+/// their root bound, best first; the search stops when the best remaining root bound is no larger
+/// than the incumbent (relative tolerance `relative_gap`). Status optimal then means: no candidate
+/// of `modules` modules satisfying the constraints scores more than `bound`, with
+/// (bound − value) ≤ relative_gap · bound.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dodeca/cancel.hpp"
+#include "dodeca/optimize/scoring.hpp"
+#include "dodeca/optimize/search.hpp"
+#include "dodeca/status.hpp"
+
+namespace dodeca::optimize {
+
+/// Relative optimality gap at which the branch and bound declares a candidate optimal.
+inline constexpr double kCertifyRelativeGap = 1e-6;
+/// Relative inflation of every computed bound, covering floating-point rounding in its sums (about
+/// 30 terms of size ≤ 10²: rounding ≤ 1e-13 relative), so that pruning is never wrong by rounding.
+inline constexpr double kBoundRounding = 1e-9;
+/// Default number of subspace directions w whose LPs give each animal's bound directions.
+inline constexpr int kCertifyDirections = 32;
+/// Default number of directions of the first pass over all animals (ordering and first cut).
+inline constexpr int kCertifyScreenDirections = 12;
+
+struct CertifyOptions {
+  int modules = 6;
+  Objective objective = Objective::kTorque;  ///< torque or thrust (the ball of Program V.1)
+  Constraints constraints;
+  ScoreOptions score;
+  double relative_gap = kCertifyRelativeGap;
+  double time_limit = 600.0;                 ///< seconds; status limit with the proven bound when reached
+  /// A known candidate (e.g. the search's best): the first incumbent, so that pruning starts at once.
+  std::optional<std::vector<ModuleSpec>> start;
+  int directions = kCertifyDirections;       ///< w directions per animal (Fibonacci sphere of S)
+  /// Directions of the first pass that bounds every animal to order them (at most `directions`).
+  int screen_directions = kCertifyScreenDirections;
+  /// Nodes up to this depth (rotors fixed) are also bounded by the LP of one choice mixture for
+  /// all directions (one LP per node; at 6 modules depth 2 lowered the bound faster than 4).
+  int mix_depth = 2;
+  int threads = 1;  ///< animals are explored by this many threads (one incumbent, shared)
+  CancelToken cancel;
+  [[nodiscard]] std::string validate() const;
+};
+
+struct CertifyResult {
+  SolveStatus status = SolveStatus::kFailure;  ///< optimal | limit | interrupted | infeasible
+  std::string message;
+  bool found = false;
+  std::vector<ModuleSpec> best;
+  Score score;
+  double bound = 0.0;          ///< proven upper bound of the objective over every candidate
+  double gap = 0.0;            ///< (bound − value) / bound
+  bool start_used = false;     ///< the start was feasible and became the first incumbent
+  long long animals = 0;       ///< animals (one per rotation orbit when rotation_reduced)
+  bool rotation_reduced = false;
+  long long animals_pruned = 0;  ///< animals cut off by their root bound (or without any choice)
+  long long nodes = 0;         ///< partial assignments whose bound was computed
+  long long leaves = 0;        ///< complete candidates scored by `score`
+  long long quick_leaves = 0;  ///< complete 6 × 6 candidates screened by their closed-form value
+  long long lp_solves = 0;
+  double seconds = 0.0;
+  double time_to_best = 0.0;
+};
+
+/// Runs the branch and bound. @throws InputError for invalid options (an objective other than
+/// torque or thrust, modules outside 1..8). Returns status infeasible when no candidate satisfies
+/// the constraints (proven), limit / interrupted with the bound proven so far.
+[[nodiscard]] CertifyResult certify(const CertifyOptions& options, const ModuleParams& params = {},
+                                    const ProgressCallback& progress = {});
+
+/// The bound of the file comment for one complete candidate (positions and rotors as given, no
+/// constraint checked): min over the directions' LP minimisers of G(d)/‖S d‖, an upper bound of its
+/// Program III.3 value, equal to it when n = rank; −∞ when t^h is not attainable at all.
+/// @throws InputError for an objective other than torque or thrust, or a rotor index outside H.
+[[nodiscard]] double candidate_bound(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
+                                     Objective objective, int directions = kCertifyDirections);
+
+}  // namespace dodeca::optimize

@@ -1,0 +1,719 @@
+#include "dodeca/optimize/certify.hpp"
+
+#include <ClpSimplex.hpp>
+#include <CoinPackedMatrix.hpp>
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <atomic>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/enumerate.hpp"
+#include "dodeca/tolerances.hpp"
+
+namespace dodeca::optimize {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kMaxModules = 8;  // lattice_animals' limit
+constexpr int kMaxThreads = 256;
+/// Nodes between two looks at the clock and the cancel flag.
+constexpr long long kCheckEvery = 256;
+constexpr double kProgressInterval = 1.0;  // seconds between progress reports
+/// A complete 6 × 6 candidate is screened by its closed-form value only when M_tt is this well
+/// conditioned (reciprocal condition number of its LU); otherwise `score` decides (by SVD).
+constexpr double kQuickLeafRcond = 1e-8;
+/// The screened value must fall this far (relative) below the incumbent to be dropped unscored.
+constexpr double kQuickLeafMargin = 1e-6;
+
+/// One rotor-and-spin choice of a module at its fixed position: its column of M_tt.
+struct Choice {
+  int rotor = 0;
+  Spin spin = Spin::kCW;
+  Vector6 column;
+};
+
+/// An animal with the choices left to each module after the wake exclusion.
+struct Animal {
+  std::vector<LatticePoint> points;
+  std::vector<std::vector<Choice>> choices;  // per module
+  std::vector<Vector6> root_dirs;            // the root's LP directions
+  double root_bound = -kInf;
+  bool infeasible = false;                   // some module has no choice, or too many layers
+};
+
+/// Coordinates of the objective's subspace S in the wrench (force 0..2, torque 3..5).
+int subspace_offset(Objective o) { return o == Objective::kThrust ? 0 : 3; }
+
+/// ‖S d‖: the norm of d's subspace part.
+double subspace_norm(const Vector6& d, int off) { return d.segment<3>(off).norm(); }
+
+/// k points spread evenly over the unit sphere (Fibonacci lattice).
+std::vector<Vector3> sphere_points(int k) {
+  std::vector<Vector3> pts;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < k; ++i) {
+    const double z = 1.0 - 2.0 * (i + 0.5) / k, rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+    pts.emplace_back(rho * std::cos(golden * i), rho * std::sin(golden * i), z);
+  }
+  return pts;
+}
+
+/// A module's state in a node: every choice open (kOpen), its rotor fixed with the spin open
+/// (group(g): choices 2g and 2g+1, the two spins of rotor g, as make_animal lists them), or one
+/// choice c ≥ 0 fixed. Rotors are fixed before spins: the drag torque k_to is small next to the
+/// thrust's moment, so a node with open spins bounds almost as tightly as a complete candidate.
+constexpr int kOpen = -1;
+constexpr int group(int g) { return -2 - g; }
+constexpr bool is_group(int state) { return state <= -2; }
+constexpr int group_of(int state) { return -2 - state; }
+
+/// Whether choice c of a module is allowed by its state.
+bool active(int state, int c) {
+  if (state == kOpen) return true;
+  if (is_group(state)) return c / 2 == group_of(state);
+  return c == state;
+}
+
+/// The bound problem of one node: each module's state.
+struct NodeView {
+  const Animal* animal = nullptr;
+  std::vector<int> fixed;  // per module: kOpen, group(g) or a choice index
+};
+
+/// One module's term of h_A(d): max over its input range of u⟨d, m⟩.
+double term(const Vector6& d, const Vector6& m, double umin, double umax) {
+  const double a = d.dot(m);
+  return std::max(umin * a, umax * a);
+}
+
+/// The LP of the file comment for direction w: min Σ s_i − ⟨d, t^h⟩ subject to
+/// s_i ≥ u⟨d, m_ic⟩ (u = u_min, u_max; c over module i's active choices) and ⟨d_S, w⟩ = 1.
+/// Returns the minimiser d scaled to ‖S d‖ = 1, or nothing when Clp does not end optimal: an
+/// unbounded LP (t^h + r w attainable for no r) is reported through `unattainable`.
+std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off, const Wrench& t_h,
+                                    const ModuleParams& params, bool& unattainable) {
+  const int n = static_cast<int>(v.animal->choices.size());
+  const int cols = 6 + n;
+  CoinPackedMatrix rows(false, 0, 0);
+  rows.setDimensions(0, cols);
+  std::vector<double> rlo, rhi;
+  std::array<int, 7> idx{};
+  std::array<double, 7> val{};
+  for (int i = 0; i < n; ++i) {
+    const auto& ch = v.animal->choices[static_cast<std::size_t>(i)];
+    const int f = v.fixed[static_cast<std::size_t>(i)];
+    for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
+      if (!active(f, c)) continue;
+      for (double u : {params.u_min, params.u_max}) {
+        for (int k = 0; k < 6; ++k) {
+          idx[static_cast<std::size_t>(k)] = k;
+          val[static_cast<std::size_t>(k)] = -u * ch[static_cast<std::size_t>(c)].column(k);
+        }
+        idx[6] = 6 + i;
+        val[6] = 1.0;
+        rows.appendRow(7, idx.data(), val.data());
+        rlo.push_back(0.0);
+        rhi.push_back(COIN_DBL_MAX);
+      }
+    }
+  }
+  {
+    std::array<int, 3> wi{off, off + 1, off + 2};
+    std::array<double, 3> wv{w.x(), w.y(), w.z()};
+    rows.appendRow(3, wi.data(), wv.data());
+    rlo.push_back(1.0);
+    rhi.push_back(1.0);
+  }
+  std::vector<double> clo(static_cast<std::size_t>(cols), -COIN_DBL_MAX), chi(static_cast<std::size_t>(cols), COIN_DBL_MAX),
+      cost(static_cast<std::size_t>(cols), 1.0);
+  for (int k = 0; k < 6; ++k) cost[static_cast<std::size_t>(k)] = -t_h(k);
+  ClpSimplex lp;
+  lp.setLogLevel(0);
+  lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
+  lp.setPrimalTolerance(tol::kLpFeasibility);
+  lp.dual();
+  if (lp.status() == 2) unattainable = true;  // dual infeasible: the LP is unbounded below
+  if (lp.status() != 0) return std::nullopt;
+  Vector6 d = Eigen::Map<const Vector6>(lp.primalColumnSolution());
+  const double s = subspace_norm(d, off);
+  if (!(s > 0.0) || !d.allFinite()) return std::nullopt;
+  return d / s;
+}
+
+/// The direction tables of one animal (or subtree): per direction d (‖S d‖ = 1) the constant
+/// −⟨d, t^h⟩, every choice's term and every module's largest term.
+struct Table {
+  std::vector<Vector6> dirs;
+  std::vector<double> constant;                        // [d]
+  std::vector<std::vector<std::vector<double>>> term;  // [i][c][d]
+  std::vector<std::vector<std::vector<double>>> pair;  // [i][g][d]: the larger of rotor g's two spins
+  std::vector<std::vector<double>> most;               // [i][d]
+
+  void build(const Animal& a, const Wrench& t_h, const ModuleParams& params) {
+    const std::size_t nd = dirs.size(), n = a.choices.size();
+    constant.assign(nd, 0.0);
+    for (std::size_t k = 0; k < nd; ++k) constant[k] = -dirs[k].dot(t_h);
+    term.assign(n, {});
+    pair.assign(n, {});
+    most.assign(n, std::vector<double>(nd, -kInf));
+    for (std::size_t i = 0; i < n; ++i) {
+      term[i].assign(a.choices[i].size(), std::vector<double>(nd));
+      for (std::size_t c = 0; c < a.choices[i].size(); ++c)
+        for (std::size_t k = 0; k < nd; ++k) {
+          const double t = optimize::term(dirs[k], a.choices[i][c].column, params.u_min, params.u_max);
+          term[i][c][k] = t;
+          most[i][k] = std::max(most[i][k], t);
+        }
+      pair[i].assign(a.choices[i].size() / 2, std::vector<double>(nd));
+      for (std::size_t g = 0; g < pair[i].size(); ++g)
+        for (std::size_t k = 0; k < nd; ++k) pair[i][g][k] = std::max(term[i][2 * g][k], term[i][2 * g + 1][k]);
+    }
+  }
+  /// The terms of module i in `state`.
+  [[nodiscard]] const std::vector<double>& terms(std::size_t i, int state) const {
+    if (state == kOpen) return most[i];
+    if (is_group(state)) return pair[i][static_cast<std::size_t>(group_of(state))];
+    return term[i][static_cast<std::size_t>(state)];
+  }
+  /// Sums of the node whose modules are in the states `fixed`.
+  [[nodiscard]] std::vector<double> sums(const std::vector<int>& fixed) const {
+    std::vector<double> s = constant;
+    for (std::size_t i = 0; i < fixed.size(); ++i) {
+      const auto& t = terms(i, fixed[i]);
+      for (std::size_t k = 0; k < s.size(); ++k) s[k] += t[k];
+    }
+    return s;
+  }
+};
+
+/// The bound from a node's sums, inflated against rounding; +∞ without directions.
+double bound_of(const std::vector<double>& s) {
+  if (s.empty()) return kInf;
+  const double b = *std::min_element(s.begin(), s.end());
+  return b + kBoundRounding * std::max(std::abs(b), 1.0);
+}
+
+/// The bound of a node with the modules' choices mixed, one mixture for all directions. For
+/// weights λ ≥ 0 with Σ λ_k = 1 over the table's directions, every completion y (one choice per
+/// module) has min_k sum_k(y) ≤ Σ_k λ_k sum_k(y) ≤ Σ_k λ_k constant_k + Σ_i max_c Σ_k λ_k term_ikc,
+/// a sum of one maximum per module again, and no larger than the plain bound min_k max_y sum_k(y)
+/// for the best λ. The best λ are the duals of the LP "max r subject to r ≤ constant_k +
+/// Σ_i Σ_c y_ic term_ikc for every k, Σ_c y_ic = 1, y ≥ 0" (Clp); the bound is then evaluated
+/// from those λ directly, so that it holds whatever Clp's accuracy. +∞ if Clp fails.
+double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixed) {
+  const std::size_t n = a.choices.size(), nd = t.dirs.size();
+  if (nd == 0) return kInf;
+  std::vector<std::pair<std::size_t, std::size_t>> var;  // (module, choice)
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < a.choices[i].size(); ++c)
+      if (active(fixed[i], static_cast<int>(c))) var.emplace_back(i, c);
+  const int cols = 1 + static_cast<int>(var.size());
+  CoinPackedMatrix rows(false, 0, 0);
+  rows.setDimensions(0, cols);
+  std::vector<double> rlo, rhi;
+  std::vector<int> idx;
+  std::vector<double> val;
+  for (std::size_t k = 0; k < nd; ++k) {
+    idx.assign(1, 0);
+    val.assign(1, 1.0);
+    for (std::size_t v = 0; v < var.size(); ++v) {
+      idx.push_back(1 + static_cast<int>(v));
+      val.push_back(-t.term[var[v].first][var[v].second][k]);
+    }
+    rows.appendRow(static_cast<int>(idx.size()), idx.data(), val.data());
+    rlo.push_back(-COIN_DBL_MAX);
+    rhi.push_back(t.constant[k]);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    idx.clear();
+    val.clear();
+    for (std::size_t v = 0; v < var.size(); ++v)
+      if (var[v].first == i) {
+        idx.push_back(1 + static_cast<int>(v));
+        val.push_back(1.0);
+      }
+    rows.appendRow(static_cast<int>(idx.size()), idx.data(), val.data());
+    rlo.push_back(1.0);
+    rhi.push_back(1.0);
+  }
+  std::vector<double> clo(static_cast<std::size_t>(cols), 0.0), chi(static_cast<std::size_t>(cols), 1.0),
+      cost(static_cast<std::size_t>(cols), 0.0);
+  clo[0] = -COIN_DBL_MAX;
+  chi[0] = COIN_DBL_MAX;
+  cost[0] = -1.0;  // Clp minimises
+  ClpSimplex lp;
+  lp.setLogLevel(0);
+  lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
+  lp.setPrimalTolerance(tol::kLpFeasibility);
+  lp.dual();
+  if (lp.status() != 0) return kInf;
+  // λ from the direction rows' duals (their sign is Clp's convention; only |·| matters).
+  std::vector<double> lambda(nd);
+  double total = 0.0;
+  for (std::size_t k = 0; k < nd; ++k) total += lambda[k] = std::abs(lp.dualRowSolution()[k]);
+  if (!(total > 0.0) || !std::isfinite(total)) return kInf;
+  double b = 0.0;
+  for (std::size_t k = 0; k < nd; ++k) b += lambda[k] / total * t.constant[k];
+  for (std::size_t i = 0; i < n; ++i) {
+    double best = -kInf;
+    for (std::size_t c = 0; c < a.choices[i].size(); ++c) {
+      if (!active(fixed[i], static_cast<int>(c))) continue;
+      double m = 0.0;
+      for (std::size_t k = 0; k < nd; ++k) m += lambda[k] / total * t.term[i][c][k];
+      best = std::max(best, m);
+    }
+    b += best;
+  }
+  return b + kBoundRounding * std::max(std::abs(b), 1.0);
+}
+
+/// Adds the LP directions of a node to `table` (not rebuilt). Returns false if the node is proven
+/// unattainable (no hover even with every open module's input split over its choices).
+bool add_lp_directions(const NodeView& v, const std::vector<Vector3>& ws, int off, const Wrench& t_h,
+                       const ModuleParams& params, Table& table, long long& solves) {
+  for (const auto& w : ws) {
+    bool unattainable = false;
+    ++solves;
+    if (auto d = direction_lp(v, w, off, t_h, params, unattainable)) table.dirs.push_back(*d);
+    if (unattainable) return false;
+  }
+  return true;
+}
+
+Vector3 centred_position(const std::vector<LatticePoint>& pts, std::size_t i, const ModuleParams& params) {
+  Vector3 c = Vector3::Zero();
+  for (const auto& p : pts) c += geometry::lattice_to_body(p);
+  c /= static_cast<double>(pts.size());
+  return (geometry::lattice_to_body(pts[i]) - c) * params.inradius_m;
+}
+
+/// Rotor r with spin s at the centred position `pos` (m): its column of M_tt (Fact II.6).
+Choice make_choice(int r, Spin s, const Vector3& pos, const ModuleParams& params) {
+  const Vector3& eta = geometry::rotor_directions()[static_cast<std::size_t>(r)].eta;
+  Choice c;
+  c.rotor = r;
+  c.spin = s;
+  c.column.head<3>() = params.thrust_coefficient_n * eta;
+  c.column.tail<3>() = params.torque_coefficient_nm * spin_sign(s) * eta + params.thrust_coefficient_n * pos.cross(eta);
+  return c;
+}
+
+/// The animal with each module's choices that keep every other module out of its wake.
+Animal make_animal(std::vector<LatticePoint> pts, const std::vector<int>& allowed, const Constraints& k,
+                   const ModuleParams& params) {
+  Animal a;
+  a.points = std::move(pts);
+  const std::size_t n = a.points.size();
+  if (k.max_layers > 0) {
+    std::set<int> layers;
+    for (const auto& p : a.points) layers.insert(geometry::layer_of(p));
+    if (static_cast<int>(layers.size()) > k.max_layers) a.infeasible = true;
+  }
+  const auto& H = geometry::rotor_directions();
+  std::vector<Vector3> pos(n), raw(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pos[i] = centred_position(a.points, i, params);
+    raw[i] = geometry::lattice_to_body(a.points[i]) * params.inradius_m;
+  }
+  a.choices.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (int r : allowed) {
+      const Vector3& eta = H[static_cast<std::size_t>(r)].eta;
+      bool blows_on_neighbour = false;
+      for (std::size_t j = 0; j < n && k.wake && !blows_on_neighbour; ++j)
+        blows_on_neighbour = j != i && in_wake(raw[j], raw[i], eta, k.wake_disc_radius_m);
+      if (blows_on_neighbour) continue;
+      for (Spin s : {Spin::kCW, Spin::kCCW}) a.choices[i].push_back(make_choice(r, s, pos[i], params));
+    }
+    if (a.choices[i].empty()) a.infeasible = true;
+  }
+  return a;
+}
+
+/// Counters and bounds of one worker thread, summed after the run.
+struct WorkerState {
+  long long nodes = 0, leaves = 0, quick_leaves = 0, lp_solves = 0, animals_pruned = 0;
+  double pruned_bound = -kInf;  // largest bound of a node cut off
+  double leaf_upper = -kInf;    // largest certified upper value of a scored feasible candidate
+  // Per-depth scratch of `descend` (child sums and their order), reused across nodes.
+  std::vector<std::vector<std::vector<double>>> child;
+  std::vector<std::vector<std::pair<double, std::size_t>>> kids;
+  std::vector<std::vector<int>> states;
+};
+
+class BranchAndBound {
+ public:
+  BranchAndBound(const CertifyOptions& o, const ModuleParams& p, const ProgressCallback& cb)
+      : o_(o), params_(p), progress_(cb), off_(subspace_offset(o.objective)), ws_(sphere_points(o.directions)),
+        screen_ws_(sphere_points(std::min(o.screen_directions, o.directions))) {
+    t_h_ = Wrench::Zero();
+    t_h_(kFz) = o.modules * p.mass_kg * kGravity;
+    start_ = Clock::now();
+    last_report_ = start_;
+  }
+
+  CertifyResult run() {
+    const std::vector<int> allowed = o_.constraints.allowed_rotors.empty() ? upward_rotors() : o_.constraints.allowed_rotors;
+    res_.rotation_reduced = rotation_reduction_exact(o_.constraints, allowed);
+    const int threads = std::max(1, o_.threads);
+    std::vector<WorkerState> w(static_cast<std::size_t>(threads));
+    if (o_.start) offer(*o_.start, true, w[0]);
+    auto pts = lattice_animals(o_.modules, res_.rotation_reduced);
+    animals_.resize(pts.size());
+    // Pass 1: every animal's choices and root bound (few directions), to order them.
+    parallel(threads, [&](std::size_t t) {
+      for (std::size_t k = t; k < pts.size() && !stop_now(); k += static_cast<std::size_t>(threads))
+        screen(std::move(pts[k]), allowed, animals_[k], w[t]);
+    });
+    res_.animals = static_cast<long long>(animals_.size());
+    screened_ = !stopped_.load();
+    std::sort(animals_.begin(), animals_.end(), [](const Animal& x, const Animal& y) { return x.root_bound > y.root_bound; });
+    done_ = std::vector<std::atomic<bool>>(animals_.size());
+    // Pass 2: best root bound first; an animal whose root bound is cut off ends the pass (sorted).
+    parallel(threads, [&](std::size_t t) {
+      while (!stopped_.load()) {
+        const std::size_t k = next_.fetch_add(1);
+        if (k >= animals_.size()) break;
+        const Animal& a = animals_[k];
+        if (!a.infeasible && a.root_bound > threshold()) explore(a, w[t]);
+        if (!stopped_.load()) done_[k].store(true);
+      }
+    });
+    return finish(w);
+  }
+
+ private:
+  template <class F>
+  static void parallel(int threads, F&& f) {
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back([&f, t] { f(static_cast<std::size_t>(t)); });
+    f(0);
+    for (auto& th : pool) th.join();
+  }
+
+  void screen(std::vector<LatticePoint> pts, const std::vector<int>& allowed, Animal& a, WorkerState& w) {
+    a = make_animal(std::move(pts), allowed, o_.constraints, params_);
+    if (a.infeasible) return;
+    Table t;
+    const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
+    if (!add_lp_directions(root, screen_ws_, off_, t_h_, params_, t, w.lp_solves)) {
+      a.infeasible = true;
+      return;
+    }
+    t.build(a, t_h_, params_);
+    a.root_dirs = t.dirs;
+    a.root_bound = bound_of(t.sums(root.fixed));
+  }
+
+  /// Prune a node whose bound does not exceed this.
+  [[nodiscard]] double threshold() const {
+    const double v = incumbent_.load();
+    return v == -kInf ? 0.0 : v * (1.0 + o_.relative_gap);
+  }
+
+  bool stop_now() {
+    if (stopped_.load()) return true;
+    if (o_.cancel.requested()) {
+      interrupted_ = true;
+      stopped_ = true;
+    } else if (std::chrono::duration<double>(Clock::now() - start_).count() >= o_.time_limit) {
+      stopped_ = true;
+    }
+    report(false, -kInf);
+    return stopped_.load();
+  }
+
+  void report(bool force, double final_bound) {
+    if (!progress_) return;
+    const std::unique_lock<std::mutex> lock(report_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;
+    const auto now = Clock::now();
+    if (!force && std::chrono::duration<double>(now - last_report_).count() < kProgressInterval) return;
+    last_report_ = now;
+    Progress p;
+    p.phase = "certify";
+    p.seconds = std::chrono::duration<double>(now - start_).count();
+    {
+      const std::lock_guard<std::mutex> best(best_mutex_);
+      p.has_incumbent = res_.found;
+      p.incumbent = res_.score.value;
+    }
+    // Sorted by root bound: the first animal not finished bounds every one not finished.
+    double open = final_bound;
+    if (!force) {
+      const std::size_t k = std::min(next_.load(), animals_.size());
+      for (std::size_t j = 0; j < k && j < done_.size(); ++j)
+        if (!done_[j].load()) {
+          open = animals_[j].root_bound;
+          break;
+        }
+      if (open == -kInf && k < animals_.size() && !done_.empty()) open = animals_[k].root_bound;
+    }
+    p.has_bound = std::isfinite(open);
+    p.bound = std::max(open, p.has_incumbent ? p.incumbent : 0.0);
+    p.gap = p.has_incumbent && p.has_bound && p.bound > 0.0 ? (p.bound - p.incumbent) / p.bound : 0.0;
+    p.nodes = nodes_.load();
+    progress_(p);
+  }
+
+  /// Scores a complete candidate and keeps it if it is the best.
+  void offer(const std::vector<ModuleSpec>& m, bool is_start, WorkerState& w) {
+    ++w.leaves;
+    const Score s = score(m, params_, o_.objective, o_.constraints, o_.score);
+    if (!s.feasible) return;
+    w.leaf_upper = std::max(w.leaf_upper, std::max(s.upper, s.value));
+    const std::lock_guard<std::mutex> lock(best_mutex_);
+    if (!res_.found || s.value > res_.score.value) {
+      res_.found = true;
+      res_.best = m;
+      res_.score = s;
+      res_.time_to_best = std::chrono::duration<double>(Clock::now() - start_).count();
+      res_.start_used = is_start;
+      incumbent_.store(s.value);
+    }
+  }
+
+  void explore(const Animal& a, WorkerState& w) {
+    Table t;
+    t.dirs = a.root_dirs;
+    const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
+    if (screen_ws_.size() < ws_.size() && !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves)) return;
+    t.build(a, t_h_, params_);
+    const std::vector<double> sums = t.sums(root.fixed);
+    double b = bound_of(sums);
+    if (b > threshold() && o_.mix_depth > 0) {
+      ++w.lp_solves;
+      b = std::min(b, mixed_bound(a, t, root.fixed));
+    }
+    if (b <= threshold()) {  // the animal's full direction set cuts it off at once
+      w.pruned_bound = std::max(w.pruned_bound, b);
+      ++w.animals_pruned;
+      return;
+    }
+    // Branch on the modules farthest from the centre first: their choices move the torque most.
+    const std::size_t n = a.points.size();
+    std::vector<int> order(n);
+    std::iota(order.begin(), order.end(), 0);
+    std::vector<double> arm(n);
+    for (std::size_t i = 0; i < n; ++i) arm[i] = centred_position(a.points, i, params_).norm();
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int x, int y) { return arm[static_cast<std::size_t>(x)] > arm[static_cast<std::size_t>(y)]; });
+    w.child.resize(2 * n);
+    w.kids.resize(2 * n);
+    w.states.resize(2 * n);
+    std::vector<int> fixed = root.fixed;
+    descend(a, t, fixed, sums, order, 0, w);
+  }
+
+  /// Depth k < n fixes the rotor of module order[k]; depth n + k its spin; depth 2n is a leaf.
+  void descend(const Animal& a, const Table& t, std::vector<int>& fixed, const std::vector<double>& sums,
+               const std::vector<int>& order, std::size_t depth, WorkerState& w) {
+    const std::size_t n = order.size();
+    if (depth == 2 * n) {
+      leaf(a, fixed, w);
+      return;
+    }
+    const bool rotor_level = depth < n;
+    const auto i = static_cast<std::size_t>(order[rotor_level ? depth : depth - n]);
+    const int before = fixed[i];
+    std::vector<int>& states = w.states[depth];
+    states.clear();
+    if (rotor_level) {
+      for (int g = 0; g < static_cast<int>(a.choices[i].size() / 2); ++g) states.push_back(group(g));
+    } else {
+      states = {2 * group_of(before), 2 * group_of(before) + 1};
+    }
+    const std::vector<double>& out = t.terms(i, before);
+    const std::size_t nd = sums.size();
+    auto& child = w.child[depth];
+    auto& kids = w.kids[depth];
+    child.resize(states.size());
+    kids.resize(states.size());
+    for (std::size_t c = 0; c < states.size(); ++c) {
+      const std::vector<double>& in = t.terms(i, states[c]);
+      child[c].resize(nd);
+      for (std::size_t k = 0; k < nd; ++k) child[c][k] = sums[k] - out[k] + in[k];
+      kids[c] = {bound_of(child[c]), c};
+    }
+    w.nodes += static_cast<long long>(states.size());
+    if ((nodes_.fetch_add(static_cast<long long>(states.size())) & (kCheckEvery - 1)) < static_cast<long long>(states.size()) &&
+        stop_now())
+      return;
+    std::sort(kids.begin(), kids.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for (std::size_t k = 0; k < kids.size() && !stopped_.load(); ++k) {
+      const auto [b, c] = kids[k];
+      double cut = b;
+      if (cut > threshold() && rotor_level && static_cast<int>(depth) + 1 <= o_.mix_depth) {
+        fixed[i] = states[c];
+        ++w.lp_solves;
+        cut = std::min(cut, mixed_bound(a, t, fixed));
+      }
+      if (cut <= threshold()) {
+        if (std::isfinite(cut)) w.pruned_bound = std::max(w.pruned_bound, cut);
+        continue;
+      }
+      fixed[i] = states[c];
+      descend(a, t, fixed, child[c], order, depth + 1, w);
+    }
+    fixed[i] = before;
+  }
+
+  /// A complete candidate: when n = rank = 6 its value is closed form (C = M_tt⁻¹), and one that
+  /// clearly cannot beat the incumbent is dropped without the full `score`.
+  void leaf(const Animal& a, const std::vector<int>& fixed, WorkerState& w) {
+    const std::size_t n = a.points.size();
+    const double cut = threshold();
+    if (n == 6 && o_.constraints.dof == 6 && cut > 0.0 && o_.constraints.min_authority.empty()) {
+      Eigen::Matrix<double, 6, 6> M;
+      for (std::size_t i = 0; i < n; ++i)
+        M.col(static_cast<Eigen::Index>(i)) = a.choices[i][static_cast<std::size_t>(fixed[i])].column;
+      const Eigen::PartialPivLU<Eigen::Matrix<double, 6, 6>> lu(M);
+      if (lu.rcond() > kQuickLeafRcond) {
+        const Eigen::Matrix<double, 6, 6> C = lu.inverse();
+        const Vector6 uh = C * t_h_;
+        double r = kInf;
+        for (Eigen::Index i = 0; i < 6; ++i) {
+          const double margin = std::min(uh(i) - params_.u_min, params_.u_max - uh(i));
+          r = std::min(r, margin / C.row(i).segment<3>(off_).norm());
+        }
+        ++w.quick_leaves;
+        if (r < cut * (1.0 - kQuickLeafMargin)) {  // hover outside the box gives r < 0
+          w.pruned_bound = std::max(w.pruned_bound, r * (1.0 + kQuickLeafMargin));
+          return;
+        }
+      }
+    }
+    std::vector<ModuleSpec> m(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Choice& c = a.choices[i][static_cast<std::size_t>(fixed[i])];
+      m[i].lattice = a.points[i];
+      m[i].rotor = c.rotor;
+      m[i].spin = c.spin;
+    }
+    offer(m, false, w);
+  }
+
+  CertifyResult finish(const std::vector<WorkerState>& ws) {
+    res_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    double bound = -kInf;
+    for (const auto& w : ws) {
+      res_.nodes += w.nodes;
+      res_.leaves += w.leaves;
+      res_.quick_leaves += w.quick_leaves;
+      res_.lp_solves += w.lp_solves;
+      res_.animals_pruned += w.animals_pruned;
+      bound = std::max({bound, w.pruned_bound, w.leaf_upper});
+    }
+    const bool stopped = stopped_.load();
+    for (std::size_t k = 0; k < animals_.size(); ++k) {
+      const Animal& a = animals_[k];
+      if (a.infeasible) continue;
+      const bool finished = k < done_.size() && done_[k].load();
+      if (!finished && stopped) bound = std::max(bound, a.root_bound);  // open: its root bound holds
+      if (!finished && !stopped) {
+        // Never explored: the pass ended at a root bound below the threshold.
+        ++res_.animals_pruned;
+        bound = std::max(bound, a.root_bound);
+      }
+    }
+    if (!screened_) bound = kInf;  // stopped in the first pass: nothing proven
+    if (res_.found) bound = std::max(bound, res_.score.value);
+    res_.bound = bound;
+    if (res_.found) res_.gap = bound > 0.0 ? (bound - res_.score.value) / bound : 0.0;
+    if (interrupted_.load()) {
+      res_.status = SolveStatus::kInterrupted;
+      res_.message = "interrupted";
+    } else if (stopped) {
+      res_.status = SolveStatus::kLimit;
+      res_.message = "time limit reached";
+    } else if (!res_.found) {
+      res_.status = SolveStatus::kInfeasible;
+      res_.message = "no candidate of " + std::to_string(o_.modules) + " modules satisfies the constraints";
+    } else {
+      res_.status = SolveStatus::kOptimal;
+      res_.message = "optimal: no candidate exceeds the bound";
+    }
+    report(true, bound);
+    return res_;
+  }
+
+  const CertifyOptions& o_;
+  const ModuleParams& params_;
+  const ProgressCallback& progress_;
+  int off_;
+  std::vector<Vector3> ws_, screen_ws_;
+  Wrench t_h_;
+  Clock::time_point start_, last_report_;
+  CertifyResult res_;
+  std::vector<Animal> animals_;
+  std::vector<std::atomic<bool>> done_;
+  std::atomic<std::size_t> next_{0};
+  std::atomic<long long> nodes_{0};
+  std::atomic<double> incumbent_{-kInf};
+  std::atomic<bool> stopped_{false}, interrupted_{false};
+  bool screened_ = false;  // the first pass bounded every animal
+  std::mutex best_mutex_, report_mutex_;
+};
+
+}  // namespace
+
+std::string CertifyOptions::validate() const {
+  if (modules < 1 || modules > kMaxModules)
+    return "modules: the branch and bound enumerates lattice animals, expected 1.." + std::to_string(kMaxModules) +
+           ", got " + std::to_string(modules);
+  if (objective != Objective::kTorque && objective != Objective::kThrust)
+    return std::string("objective: the certified branch and bound bounds the torque or thrust ball, got ") +
+           to_string(objective);
+  if (!(relative_gap >= 0.0) || !std::isfinite(relative_gap)) return "relative_gap: must be finite and >= 0";
+  if (!(time_limit > 0.0)) return "time_limit: must be > 0 seconds";
+  if (directions < 4) return "directions: expected >= 4, got " + std::to_string(directions);
+  if (screen_directions < 4) return "screen_directions: expected >= 4, got " + std::to_string(screen_directions);
+  if (mix_depth < 0) return "mix_depth: must be >= 0";
+  if (threads < 1 || threads > kMaxThreads) return "threads: expected 1.." + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
+  if (start && static_cast<int>(start->size()) != modules) return "start: must have `modules` modules";
+  if (std::string w = constraints.validate(); !w.empty()) return w;
+  return score.validate();
+}
+
+CertifyResult certify(const CertifyOptions& options, const ModuleParams& params, const ProgressCallback& progress) {
+  if (std::string why = options.validate(); !why.empty()) throw InputError(why);
+  if (std::string why = params.validate(); !why.empty()) throw InputError(why);
+  BranchAndBound bb(options, params, progress);
+  return bb.run();
+}
+
+double candidate_bound(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                       int directions) {
+  if (objective != Objective::kTorque && objective != Objective::kThrust)
+    throw InputError(std::string("candidate_bound: objective must be torque or thrust, got ") + to_string(objective));
+  if (directions < 1) throw InputError("candidate_bound: directions must be >= 1");
+  Animal a;
+  for (const auto& m : modules) {
+    if (m.rotor < 0 || m.rotor >= geometry::kNumDirections)
+      throw InputError("candidate_bound: rotor index " + std::to_string(m.rotor) + " is not in 0..19");
+    a.points.push_back(m.lattice);
+  }
+  for (std::size_t i = 0; i < modules.size(); ++i)
+    a.choices.push_back({make_choice(modules[i].rotor, modules[i].spin, centred_position(a.points, i, params), params)});
+  Wrench t_h = Wrench::Zero();
+  t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
+  Table t;
+  long long solves = 0;
+  const NodeView v{&a, std::vector<int>(modules.size(), 0)};
+  if (!add_lp_directions(v, sphere_points(directions), subspace_offset(objective), t_h, params, t, solves)) return -kInf;
+  t.build(a, t_h, params);
+  return bound_of(t.sums(v.fixed));
+}
+
+}  // namespace dodeca::optimize

@@ -1,0 +1,192 @@
+// The certified branch and bound: against exhaustive enumeration (a different method), the search
+// (never above a certified optimum), its bound (never below a scored value), proven infeasibility,
+// time limits, threads and bad options.
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/certify.hpp"
+#include "dodeca/optimize/enumerate.hpp"
+#include "dodeca/optimize/search.hpp"
+
+namespace dodeca::optimize {
+namespace {
+
+// Both routes score the optimum with the same certified Lawson bracket (1e-10).
+constexpr double kSameOptimum = 1e-8;
+/// How far above the value the bound of a complete 6-module candidate may lie. Each direction's
+/// LP ends at a facet normal of the attainable parallelotope, and the facet nearest to t^h is
+/// among them, so the bound is the value up to the rounding margin and the LP tolerance
+/// (measured: 1e-9 to 1.8e-8 above).
+constexpr double kCloseBound = 1.0 + 1e-6;
+
+/// Up and the first 41.8°-tilted direction: keeps the 4-module runs at 161 × 4⁴ × 2⁴ candidates.
+std::vector<int> two_rotors() {
+  int tilted = -1;
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_group == 1 && tilted < 0) tilted = d.index;
+  return {geometry::up_direction(), tilted};
+}
+
+CertifyOptions four_modules_4dof() {
+  CertifyOptions o;
+  o.modules = 4;
+  o.constraints.dof = 4;
+  return o;
+}
+
+TEST(Certify, FourModuleOptimumEqualsEnumeration) {
+  // Every 4-module animal with the 10 upward rotors and both spins: the branch and bound proves
+  // the optimum that exhaustive enumeration finds by scoring all 161 × 20⁴ candidates.
+  const CertifyResult r = certify(four_modules_4dof());
+  ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
+  EXPECT_TRUE(r.rotation_reduced);
+  EXPECT_LE(r.gap, kCertifyRelativeGap);
+  EXPECT_GE(r.bound, r.score.value);
+  EnumerationOptions e;
+  e.modules = 4;
+  e.constraints.dof = 4;
+  e.max_candidates = 100'000'000;
+  const EnumerationResult en = enumerate(e);
+  ASSERT_TRUE(en.found);
+  EXPECT_NEAR(r.score.value, en.score.value, kSameOptimum * en.score.value);
+  // It explored far fewer candidates than the enumeration scored.
+  EXPECT_LT(r.leaves, en.candidates / 10);
+}
+
+TEST(Certify, RestrictedRotorsNotRotationInvariantStillExact) {
+  // Two allowed directions do not map to themselves under the 120° turn: no orbit reduction,
+  // and the optimum still equals the enumeration's.
+  CertifyOptions o = four_modules_4dof();
+  o.constraints.allowed_rotors = two_rotors();
+  const CertifyResult r = certify(o);
+  ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.message;
+  EnumerationOptions e;
+  e.modules = 4;
+  e.constraints = o.constraints;
+  const EnumerationResult en = enumerate(e);
+  EXPECT_EQ(r.rotation_reduced, en.rotation_reduced);
+  ASSERT_TRUE(en.found);
+  EXPECT_NEAR(r.score.value, en.score.value, kSameOptimum * en.score.value);
+}
+
+TEST(Certify, SearchNeverExceedsTheCertifiedOptimum) {
+  const CertifyResult c = certify(four_modules_4dof());
+  ASSERT_EQ(c.status, SolveStatus::kOptimal);
+  for (unsigned long long seed : {1ULL, 2ULL, 3ULL}) {
+    SearchOptions s;
+    s.modules = 4;
+    s.constraints.dof = 4;
+    s.iterations = 3000;
+    s.threads = 1;
+    s.seed = seed;
+    const SearchResult r = search(s);
+    ASSERT_TRUE(r.score.feasible) << seed;
+    EXPECT_LE(r.score.value, c.bound * (1.0 + kSameOptimum)) << seed;
+  }
+}
+
+TEST(Certify, TwoThreadsProveTheSameOptimum) {
+  CertifyOptions o = four_modules_4dof();
+  const CertifyResult one = certify(o);
+  o.threads = 2;
+  const CertifyResult two = certify(o);
+  ASSERT_EQ(one.status, SolveStatus::kOptimal);
+  ASSERT_EQ(two.status, SolveStatus::kOptimal);
+  EXPECT_NEAR(one.score.value, two.score.value, kSameOptimum * one.score.value);
+}
+
+TEST(Certify, StartIsTheFirstIncumbent) {
+  CertifyOptions o = four_modules_4dof();
+  const CertifyResult first = certify(o);
+  ASSERT_TRUE(first.found);
+  o.start = first.best;
+  const CertifyResult again = certify(o);
+  EXPECT_TRUE(again.start_used);
+  EXPECT_EQ(again.status, SolveStatus::kOptimal);
+  EXPECT_NEAR(again.score.value, first.score.value, kSameOptimum * first.score.value);
+  // A known optimum from the start cuts more of the tree.
+  EXPECT_LE(again.nodes, first.nodes);
+}
+
+TEST(Certify, ProvesInfeasibility) {
+  // 4 modules have rank ≤ 4: no 5DOF candidate exists, and the bound proves it over every animal.
+  CertifyOptions o = four_modules_4dof();
+  o.constraints.dof = 5;
+  o.constraints.allowed_rotors = two_rotors();
+  const CertifyResult r = certify(o);
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.message;
+  EXPECT_FALSE(r.found);
+  EXPECT_NE(r.message.find("no candidate of 4 modules"), std::string::npos) << r.message;
+}
+
+TEST(Certify, TimeLimitReportsAProvenBoundAboveTheIncumbent) {
+  // 6 modules cannot be certified in half a second: status limit, and whatever bound is reported
+  // is no smaller than the incumbent (the start, a feasible search result).
+  SearchOptions s;
+  s.modules = 6;
+  s.iterations = 2000;
+  s.threads = 1;
+  const SearchResult sr = search(s);
+  ASSERT_TRUE(sr.score.feasible);
+  CertifyOptions o;
+  o.modules = 6;
+  o.time_limit = 0.5;
+  o.start = sr.best;
+  const CertifyResult r = certify(o);
+  EXPECT_EQ(r.status, SolveStatus::kLimit);
+  ASSERT_TRUE(r.found);
+  EXPECT_GE(r.score.value, sr.score.value * (1.0 - kSameOptimum));
+  EXPECT_GE(r.bound, r.score.value);
+  EXPECT_LT(r.seconds, 0.5 + 30.0);  // one LP or one candidate past the limit, under load
+}
+
+TEST(Certify, BoundOfACandidateIsNeverBelowItsValue) {
+  // Random rotor choices on fixed 6-module animals: wherever the candidate is scored feasible,
+  // the attainable-set bound (the quantity that prunes) is at least its Program III.3 value;
+  // at n = rank = 6 the allocation is unique and the bound equals the value.
+  const auto animals = lattice_animals(6, true);
+  std::mt19937 rng(7);
+  const auto& up = upward_rotors();
+  int feasible = 0;
+  for (int trial = 0; trial < 4000 && feasible < 40; ++trial) {
+    const auto& pts = animals[rng() % animals.size()];
+    std::vector<ModuleSpec> m(6);
+    for (std::size_t i = 0; i < 6; ++i) {
+      m[i].lattice = pts[i];
+      m[i].rotor = up[rng() % up.size()];
+      m[i].spin = rng() % 2 ? Spin::kCW : Spin::kCCW;
+    }
+    Constraints k;
+    k.wake = false;
+    const Score sc = score(m, {}, Objective::kTorque, k);
+    if (!sc.feasible) continue;
+    ++feasible;
+    const double b = candidate_bound(m, {}, Objective::kTorque);
+    EXPECT_GE(b, sc.value * (1.0 - kSameOptimum)) << trial;
+    EXPECT_LE(b, sc.value * kCloseBound) << trial;
+  }
+  EXPECT_GE(feasible, 20);
+}
+
+TEST(Certify, BadOptionsAreNamed) {
+  CertifyOptions o;
+  o.objective = Objective::kPower;
+  try {
+    (void)certify(o);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("objective"), std::string::npos) << e.what();
+  }
+  o = CertifyOptions{};
+  o.modules = 9;
+  EXPECT_THROW((void)certify(o), InputError);
+  o = CertifyOptions{};
+  o.threads = 0;
+  EXPECT_THROW((void)certify(o), InputError);
+}
+
+}  // namespace
+}  // namespace dodeca::optimize
