@@ -104,7 +104,7 @@ void expose_optimize(py::module_& m) {
   json_attribute(cls, "value", {"value"}, "The objective's value of the configuration (None if nothing was found).");
   json_attribute(cls, "status", {"status"}, doc::optimize__OptimizeReport__status);
   json_attribute(cls, "gap", {"gap"}, "Relative gap to the bound (None when no bound is known: the search).");
-  json_attribute(cls, "bound", {"bound"}, "The proven bound of the MIP (None for the search).");
+  json_attribute(cls, "bound", {"bound"}, "The proven bound of the MIP or of certify (None for the search).");
   json_attribute(cls, "recheck", {"recheck"},
                  paragraphs({"The independent re-check: {valid, dof, wake_violations, value, agrees, program_status}.",
                              doc::optimize__Recheck__agrees})

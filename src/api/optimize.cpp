@@ -7,6 +7,7 @@
 #include "dodeca/api/json.hpp"
 #include "dodeca/api/limits.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/optimize/certify.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::api {
@@ -39,8 +40,8 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   }
   if (std::string w = k.validate(); !w.empty()) throw InputError(w);
   (void)optimize::objective_from_string(q.objective);
-  if (q.method != "search" && q.method != "mip")
-    throw InputError("--method: expected mip or search, got '" + q.method + "'");
+  if (q.method != "search" && q.method != "mip" && q.method != "certify")
+    throw InputError("--method: expected search, mip or certify, got '" + q.method + "'");
   if (q.exchange && q.method != "search")
     throw InputError("--method " + q.method + ": runs in one process; the multi-process (island) search is --method search");
   check(limits::kRounds, q.rounds);
@@ -194,6 +195,73 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   if (r.status == SolveStatus::kInfeasible) throw InfeasibleError("optimize --method mip: " + r.message);
 }
 
+/// The certified branch and bound (certify.hpp), its first incumbent from the search under the
+/// same constraints and hover convention (or the given start).
+void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const optimize::ProgressCallback& progress,
+                 OptimizeReport& out) {
+  optimize::CertifyOptions co;
+  co.modules = q.modules;
+  co.objective = optimize::objective_from_string(q.objective);
+  co.constraints = k;
+  co.constraints.max_hover_deflection_m = q.max_hover_deflection;
+  co.score = score_options(q);
+  co.threads = q.threads;
+  co.cancel = q.cancel;
+  if (std::string w = co.validate(); !w.empty()) throw InputError("--method certify: " + w);
+  if (!std::isfinite(q.warm_start) || (q.warm_start < 0.0 && q.warm_start != -1.0))
+    throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(q.warm_start));
+  const double warm = q.warm_start < 0.0 ? kWarmStartShare * q.time_limit : q.warm_start;
+  if (warm >= q.time_limit)
+    throw InputError("--warm-start: " + plain(warm) + " s leaves no time for the branch and bound within --time-limit " +
+                     plain(q.time_limit) + " s");
+  nlohmann::json ws = {{"seconds", warm}};
+  double spent = 0.0, start_found_at = 0.0;
+  if (q.start) {
+    co.start = q.start;
+    ws["given"] = true;
+  } else if (warm > 0.0) {
+    const optimize::SearchResult sr = optimize::search(search_options(q, k, warm), q.params, progress);
+    spent = sr.seconds;
+    start_found_at = sr.time_to_best;
+    ws["search_status"] = to_string(sr.status);
+    ws["search_value"] = num(sr.best.empty() ? kNaN : sr.score.value);
+    if (!sr.best.empty()) co.start = sr.best;
+  }
+  co.time_limit = std::max(q.time_limit - spent, 0.0);
+  if (!(co.time_limit > 0.0)) co.time_limit = q.time_limit * (1.0 - kWarmStartShare);
+  const optimize::CertifyResult r = optimize::certify(co, q.params, progress);
+  ws["used"] = r.start_used;
+  ws["message"] = r.start_used ? std::string("the start was the first incumbent")
+                               : std::string(co.start ? "the start is infeasible" : (warm > 0.0 ? "search found nothing" : "off"));
+  out.extra["warm_start"] = ws;
+  out.status = r.status;
+  out.message = r.message;
+  out.best = r.best;
+  out.score = r.score;
+  out.seconds = r.seconds + spent;
+  if (r.found) {
+    out.bound = r.bound;
+    out.gap = r.gap;
+  }
+  out.extra["nodes"] = r.nodes;
+  out.extra["leaves"] = r.leaves;
+  out.extra["quick_leaves"] = r.quick_leaves;
+  out.extra["animals"] = r.animals;
+  out.extra["animals_pruned"] = r.animals_pruned;
+  out.extra["rotation_reduced"] = r.rotation_reduced;
+  out.extra["lp_solves"] = r.lp_solves;
+  // The best is the start when no candidate of the branch and bound beat it.
+  const bool best_is_start = r.start_used && r.found && r.best == *co.start;
+  out.extra["time_to_best_s"] = best_is_start ? start_found_at : r.time_to_best + spent;
+  out.extra["hover_input"] = q.hover;
+  if (q.max_hover_deflection > 0.0 && !out.best.empty()) {
+    out.hover_deflection = optimize::hover_deflection(out.best, q.params, k.hover);
+    out.extra["hover_deflection_m"] = num(out.hover_deflection);
+    out.extra["max_hover_deflection_m"] = q.max_hover_deflection;
+  }
+  if (r.status == SolveStatus::kInfeasible) throw InfeasibleError("optimize --method certify: " + r.message + " (proven)");
+}
+
 }  // namespace
 
 optimize::MinAuthority parse_min_authority(const std::string& kv) {
@@ -228,6 +296,8 @@ OptimizeReport optimize(const OptimizeRequest& q, const optimize::ProgressCallba
   out.bound = out.gap = out.hover_deflection = kNaN;
   if (q.method == "search")
     run_search(q, k, progress, out);
+  else if (q.method == "certify")
+    run_certify(q, k, progress, out);
   else
     run_mip(q, k, progress, out);
   if (out.best.empty()) {
@@ -253,7 +323,7 @@ nlohmann::json progress_json(const optimize::Progress& p) {
                       {"incumbent", p.has_incumbent ? num(p.incumbent) : nlohmann::json(nullptr)},
                       {"bound", p.has_bound ? num(p.bound) : nlohmann::json(nullptr)},
                       {"gap", p.has_incumbent && p.has_bound ? num(p.gap) : nlohmann::json(nullptr)}};
-  j[p.phase == "mip" ? "nodes" : "evaluations"] = p.nodes;
+  j[p.phase == "mip" || p.phase == "certify" ? "nodes" : "evaluations"] = p.nodes;
   return j;
 }
 

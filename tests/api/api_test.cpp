@@ -230,7 +230,7 @@ TEST(ApiOptimize, CancelReturnsTheBestSoFarAsInterrupted) {
 TEST(ApiOptimize, BadRequestsNameTheOption) {
   OptimizeRequest q = small_search();
   q.method = "annealing";
-  EXPECT_NE(input_error_of([&] { (void)optimize(q); }).find("--method: expected mip or search"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { (void)optimize(q); }).find("--method: expected search, mip or certify"), std::string::npos);
   q = small_search();
   q.start = builtin("tetra-deca").modules();
   EXPECT_EQ(input_error_of([&] { (void)optimize(q); }), "start: has 10 modules, --modules is 4");

@@ -124,6 +124,48 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
   EXPECT_NEAR(j["value"].get<double>(), en.score.value, 1e-8 * en.score.value);
 }
 
+TEST(OptimizeCli, CertifyProvesFourModules4DofEqualToEnumeration) {
+  // The branch and bound over every 4-module animal, rotor and spin (min-norm hover input, wake
+  // exclusion): status optimal with gap <= 1e-6, the exhaustive enumeration's optimum, re-checked.
+  const auto r = run_cli("optimize --modules 4 --dof 4 --method certify --warm-start 0 --threads 2 "
+                         "--time-limit 100000 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["method"], "certify");
+  EXPECT_EQ(j["status"], "optimal");
+  EXPECT_LE(j["gap"].get<double>(), 1e-6);
+  EXPECT_GE(j["bound"].get<double>(), j["value"].get<double>());
+  EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  EXPECT_TRUE(j["rotation_reduced"].get<bool>());
+  EXPECT_EQ(j["animals"].get<long long>(), 161);
+  EXPECT_NE(r.err.find("[optimize certify]"), std::string::npos);  // progress lines
+  dodeca::optimize::EnumerationOptions e;
+  e.modules = 4;
+  e.constraints.dof = 4;
+  e.max_candidates = 100'000'000;
+  const dodeca::optimize::EnumerationResult en = dodeca::optimize::enumerate(e);
+  ASSERT_TRUE(en.found);
+  EXPECT_NEAR(j["value"].get<double>(), en.score.value, 1e-8 * en.score.value);
+}
+
+TEST(OptimizeCli, CertifyBadInput) {
+  auto r = run_cli("optimize --modules 6 --method certify --objective power");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--method certify: objective: the certified branch and bound bounds the torque or thrust ball"),
+            std::string::npos)
+      << r.err;
+  r = run_cli("optimize --modules 9 --method certify");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--method certify: modules: the branch and bound enumerates lattice animals, expected 1..8, got 9"),
+            std::string::npos)
+      << r.err;
+  r = run_cli("optimize --modules 6 --method certify --time-limit 10 --warm-start 10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--warm-start: 10 s leaves no time for the branch and bound within --time-limit 10 s"),
+            std::string::npos)
+      << r.err;
+}
+
 TEST(OptimizeCli, MipWarmStartBadInput) {
   auto r = run_cli("optimize --modules 6 --method mip --warm-start -3");
   EXPECT_EQ(r.exit_code, 2);

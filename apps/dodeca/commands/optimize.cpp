@@ -58,7 +58,7 @@ void print_progress(const optimize::Progress& p) {
   o << "  incumbent " << (p.has_incumbent ? fmt(p.incumbent, 4) : std::string("-"));
   if (p.has_bound) o << "  bound " << fmt(p.bound, 4);
   if (p.has_incumbent && p.has_bound) o << "  gap " << fmt(100.0 * p.gap, 2) << "%";
-  o << "  " << (p.phase == "mip" ? "nodes " : "evaluations ") << p.nodes << "\n";
+  o << "  " << (p.phase == "mip" || p.phase == "certify" ? "nodes " : "evaluations ") << p.nodes << "\n";
   std::cerr << o.str();
 }
 
@@ -135,9 +135,9 @@ void run(const OptimizeCli& o, ExitCode* code) {
   if (!o.quiet) {
     if (r.extra.contains("warm_start")) {
       const auto& ws = r.extra["warm_start"];
-      if (ws.contains("fallback")) std::cerr << "[optimize mip] " << ws["fallback"].get<std::string>() << "\n";
-      if (ws["seconds"].get<double>() > 0.0)
-        std::cerr << "[optimize mip] warm start: " << ws["message"].get<std::string>() << "\n";
+      const std::string tag = "[optimize " + q.method + "] ";
+      if (ws.contains("fallback")) std::cerr << tag << ws["fallback"].get<std::string>() << "\n";
+      if (ws["seconds"].get<double>() > 0.0) std::cerr << tag << "warm start: " << ws["message"].get<std::string>() << "\n";
     }
     std::cerr << "[optimize] done: " << to_string(r.status) << ", value " << (r.best.empty() ? "-" : fmt(r.score.value, 6));
     if (std::isfinite(r.bound)) std::cerr << ", bound " << fmt(r.bound, 6) << ", gap " << fmt(100.0 * r.gap, 3) << "%";
@@ -169,14 +169,17 @@ void setup(CLI::App& app, ExitCode* code) {
       "Optimise a configuration of N modules (Section V). --method search: multi-threaded simulated annealing over "
       "valid configurations (seeded, reproducible), every candidate scored exactly; --method mip: the mixed-integer "
       "model of Program V.1 solved with Cbc (tangent cuts for the cones, one branch and bound; torque objective, "
-      "uniform hover input, sites within --graph-radius hops of a root module). Objectives: torque (Program V.1: "
+      "uniform hover input, sites within --graph-radius hops of a root module); --method certify: a branch and "
+      "bound over every lattice animal and rotor/spin choice of up to 8 modules that proves the optimum (status "
+      "optimal, gap <= 1e-6) or reports the proven bound at --time-limit (torque or thrust, the search's hover "
+      "input). Objectives: torque (Program V.1: "
       "largest torque ball around hover, Program III.3, N m), thrust (N), ellipse (Q_s, --s), sigma1 and sigma2 "
       "(structure, minimised), power (hover power sum (u^h)^1.5, minimised). The result is re-checked outside the "
       "model. Exit 3 if infeasible, 4 if the time limit ends with nothing found.");
   cmd->add_option("--modules", o->modules, "number of modules N (1..100, default 12)");
   cmd->add_option("--dof", o->dof, "required DOF = rank M_tt: 4, 5 or 6 (default 6)");
   cmd->add_option("--objective", o->objective, "torque | thrust | ellipse | sigma1 | sigma2 | power (default torque)");
-  cmd->add_option("--method", o->method, "search (default) | mip");
+  cmd->add_option("--method", o->method, "search (default) | mip | certify");
   cmd->add_option("--time-limit", o->time_limit, "wall-clock limit in seconds (default 60)");
   cmd->add_option("--threads", o->threads, "worker threads of the search, also the MIP's warm start (default 2; the result depends on seed, threads and iterations, not on the machine); Cbc itself runs on one thread");
   cmd->add_option("--seed", o->seed, "random seed of the search (default 1)")->check(non_negative_integer());
@@ -205,7 +208,8 @@ void setup(CLI::App& app, ExitCode* code) {
                   "only its share of the warm-start time)");
   cmd->add_option("--warm-start", o->warm_start,
                   "MIP: seconds of the search (uniform hover input, same constraints) run first; its best is "
-                  "Cbc's first incumbent; counted in --time-limit (default 25% of it, 0: off)");
+                  "Cbc's first incumbent; certify: the same with the request's own hover input, its best the branch "
+                  "and bound's first incumbent; counted in --time-limit (default 25% of it, 0: off)");
   cmd->add_option("--max-hover-deflection", o->max_hover_deflection,
                   "structural constraint of eqs. (40)-(44), ||K+ c||_2 <= M metres (all 6 DOF of every joint) with K the "
                   "frame stiffness and c the hover load (module thrust, drag torque and weight on the 20 vertex joints) "

@@ -1,8 +1,8 @@
 #pragma once
 /// @file Capability "optimize": the best configuration of N modules for a job (Section V) by the
-/// heuristic search or by the mixed-integer model of Program V.1 (warm-started by the search, with
-/// the C3v-symmetric sampler as a fallback), every result re-checked outside the model by the
-/// allocation / structure libraries.
+/// heuristic search, by the mixed-integer model of Program V.1 (warm-started by the search, with
+/// the C3v-symmetric sampler as a fallback) or by the certified branch and bound of small vehicles
+/// (certify.hpp), every result re-checked outside the model by the allocation / structure libraries.
 
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -28,7 +28,7 @@ struct OptimizeRequest {
   int modules = 12;
   int dof = 6;                          ///< required rank of M_tt: 4, 5 or 6
   std::string objective = "torque";     ///< torque | thrust | ellipse | sigma1 | sigma2 | power
-  std::string method = "search";        ///< search | mip
+  std::string method = "search";        ///< search | mip | certify
   double time_limit = 60.0;             ///< seconds, the whole run (warm start included)
   int threads = 2;
   unsigned long long seed = 1;
@@ -42,7 +42,7 @@ struct OptimizeRequest {
   int graph_radius = 1;                 ///< MIP sites G_k
   long long node_limit = 0;             ///< MIP: Cbc stops after this many nodes (0: none)
   long long start_samples = 0;          ///< MIP: the C3v start sampler stops after this many samples (0: time only)
-  double warm_start = -1.0;             ///< MIP: seconds of search first (−1: kWarmStartShare of the limit, 0: off)
+  double warm_start = -1.0;             ///< MIP, certify: seconds of search first (−1: kWarmStartShare of the limit, 0: off)
   double max_hover_deflection = 0.0;    ///< λ of eqs. (40)–(44), metres (0: off)
   std::optional<std::vector<ModuleSpec>> start;  ///< a starting configuration (search and MIP)
   ModuleParams params;                  ///< module parameters of the candidates
