@@ -479,7 +479,7 @@ class BranchAndBound {
       res_.best = m;
       res_.score = s;
       res_.time_to_best = std::chrono::duration<double>(Clock::now() - start_).count();
-      res_.start_used = is_start;
+      if (is_start) res_.start_used = true;
       incumbent_.store(s.value);
     }
   }
