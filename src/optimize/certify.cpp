@@ -100,7 +100,8 @@ double term(const Vector6& d, const Vector6& m, double umin, double umax) {
 /// The LP of the file comment for direction w: min Σ s_i − ⟨d, t^h⟩ subject to
 /// s_i ≥ u⟨d, m_ic⟩ (u = u_min, u_max; c over module i's active choices) and ⟨d_S, w⟩ = 1.
 /// Returns the minimiser d scaled to ‖S d‖ = 1, or nothing when Clp does not end optimal: an
-/// unbounded LP (t^h + r w attainable for no r) is reported through `unattainable`.
+/// unbounded LP whose ray shows t^h unattainable (no hover, whatever the open choices) sets
+/// `unattainable`.
 std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off, const Wrench& t_h,
                                     const ModuleParams& params, bool& unattainable) {
   const int n = static_cast<int>(v.animal->choices.size());
@@ -143,7 +144,26 @@ std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off
   lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
   lp.setPrimalTolerance(tol::kLpFeasibility);
   lp.dual();
-  if (lp.status() == 2) unattainable = true;  // dual infeasible: the LP is unbounded below
+  if (lp.status() == 2) {
+    // Unbounded below: a ray d with h_A(d) < ⟨d, t^h⟩ proves t^h unattainable, so no completion
+    // hovers. Clp's verdict is only taken once the ray, evaluated here, shows it.
+    if (double* ray = lp.unboundedRay()) {
+      const Vector6 d = Eigen::Map<const Vector6>(ray);
+      delete[] ray;
+      double g = -d.dot(t_h), scale = std::abs(d.dot(t_h));
+      for (int i = 0; i < n; ++i) {
+        const auto& ch = v.animal->choices[static_cast<std::size_t>(i)];
+        double most = -kInf;
+        for (int c = 0; c < static_cast<int>(ch.size()); ++c)
+          if (active(v.fixed[static_cast<std::size_t>(i)], c))
+            most = std::max(most, term(d, ch[static_cast<std::size_t>(c)].column, params.u_min, params.u_max));
+        g += most;
+        scale += std::abs(most);
+      }
+      unattainable = d.allFinite() && g < -kBoundRounding * std::max(scale, 1.0);
+    }
+    return std::nullopt;
+  }
   if (lp.status() != 0) return std::nullopt;
   Vector6 d = Eigen::Map<const Vector6>(lp.primalColumnSolution());
   const double s = subspace_norm(d, off);
@@ -380,13 +400,21 @@ class BranchAndBound {
     screened_ = !stopped_.load();
     std::sort(animals_.begin(), animals_.end(), [](const Animal& x, const Animal& y) { return x.root_bound > y.root_bound; });
     done_ = std::vector<std::atomic<bool>>(animals_.size());
-    // Pass 2: best root bound first; an animal whose root bound is cut off ends the pass (sorted).
+    // Pass 2: best root bound first, so the incumbent rises early and the last animals are cut off
+    // by their first-pass bound alone.
     parallel(threads, [&](std::size_t t) {
       while (!stopped_.load()) {
         const std::size_t k = next_.fetch_add(1);
         if (k >= animals_.size()) break;
         const Animal& a = animals_[k];
-        if (!a.infeasible && a.root_bound > threshold()) explore(a, w[t]);
+        if (a.infeasible) {
+          ++w[t].animals_pruned;
+        } else if (a.root_bound <= threshold()) {  // cut off by the first pass's bound
+          ++w[t].animals_pruned;
+          w[t].pruned_bound = std::max(w[t].pruned_bound, a.root_bound);
+        } else {
+          explore(a, w[t]);
+        }
         if (!stopped_.load()) done_[k].store(true);
       }
     });
@@ -620,12 +648,7 @@ class BranchAndBound {
       const Animal& a = animals_[k];
       if (a.infeasible) continue;
       const bool finished = k < done_.size() && done_[k].load();
-      if (!finished && stopped) bound = std::max(bound, a.root_bound);  // open: its root bound holds
-      if (!finished && !stopped) {
-        // Never explored: the pass ended at a root bound below the threshold.
-        ++res_.animals_pruned;
-        bound = std::max(bound, a.root_bound);
-      }
+      if (!finished) bound = std::max(bound, a.root_bound);  // stopped while open: its root bound holds
     }
     if (!screened_) bound = kInf;  // stopped in the first pass: nothing proven
     if (res_.found) bound = std::max(bound, res_.score.value);

@@ -122,6 +122,18 @@ TEST(Certify, ProvesInfeasibility) {
   EXPECT_NE(r.message.find("no candidate of 4 modules"), std::string::npos) << r.message;
 }
 
+TEST(Certify, UnattainableHoverIsProvenBeforeBranching) {
+  // Only the downward rotor allowed: no input can lift the vehicle, which the root LPs prove for
+  // every animal (their unbounded rays, checked outside Clp), so nothing is branched on.
+  CertifyOptions o = four_modules_4dof();
+  o.constraints.allowed_rotors = {geometry::down_direction()};
+  const CertifyResult r = certify(o);
+  EXPECT_EQ(r.status, SolveStatus::kInfeasible) << r.message;
+  EXPECT_EQ(r.nodes, 0);
+  EXPECT_EQ(r.leaves, 0);
+  EXPECT_EQ(r.animals_pruned, r.animals);
+}
+
 TEST(Certify, TimeLimitReportsAProvenBoundAboveTheIncumbent) {
   // 6 modules cannot be certified in half a second: status limit, and whatever bound is reported
   // is no smaller than the incumbent (the start, a feasible search result).

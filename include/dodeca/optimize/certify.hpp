@@ -79,7 +79,7 @@ struct CertifyResult {
   bool start_used = false;     ///< the start was feasible and became the first incumbent
   long long animals = 0;       ///< animals (one per rotation orbit when rotation_reduced)
   bool rotation_reduced = false;
-  long long animals_pruned = 0;  ///< animals cut off by their root bound (or without any choice)
+  long long animals_pruned = 0;  ///< animals cut off by a root bound, unable to hover, or without a choice
   long long nodes = 0;         ///< partial assignments whose bound was computed
   long long leaves = 0;        ///< complete candidates scored by `score`
   long long quick_leaves = 0;  ///< complete 6 × 6 candidates screened by their closed-form value
