@@ -1,11 +1,14 @@
 // Configuration optimisation benchmarks: exact scoring throughput (Lawson bracket vs the
 // allocation library's Ipopt Program III.3, the baseline), the search's warm-started neighbour
-// scores, and what the search reaches on n = 12 in 10 s against the best known value.
+// scores, what the search reaches on n = 12 in 10 s against the best known value, and the certified
+// branch and bound against exhaustive enumeration on 4 modules.
 
 #include <benchmark/benchmark.h>
 
 #include "dodeca/allocation/programs.hpp"
 #include "dodeca/config/builtins.hpp"
+#include "dodeca/optimize/certify.hpp"
+#include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/search.hpp"
 
 namespace {
@@ -86,6 +89,37 @@ void BM_SearchTenSeconds12(benchmark::State& st) {
   st.counters["ratio_to_best"] = reached / best_known;
 }
 BENCHMARK(BM_SearchTenSeconds12)->DenseRange(1, 8)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// Certified optimum of 4 modules, 4DOF, torque (every animal, the 10 upward rotors, both spins):
+/// the branch and bound (arg 0, from no incumbent) against the exhaustive enumeration that scores
+/// every one of the 161 × 20⁴ candidates (arg 1), the only other exact route over the same
+/// candidates (the MIP restricts the hover input). Counters: the optimum and the candidates scored.
+void BM_CertifyFourModules(benchmark::State& st) {
+  double value = 0.0, scored = 0.0;
+  for (auto _ : st) {
+    if (st.range(0) == 0) {
+      optimize::CertifyOptions o;
+      o.modules = 4;
+      o.constraints.dof = 4;
+      o.threads = 1;
+      const auto r = optimize::certify(o);
+      value = r.score.value;
+      scored = static_cast<double>(r.leaves);
+      st.counters["nodes"] = static_cast<double>(r.nodes);
+    } else {
+      optimize::EnumerationOptions e;
+      e.modules = 4;
+      e.constraints.dof = 4;
+      e.max_candidates = 100'000'000;
+      const auto r = optimize::enumerate(e);
+      value = r.score.value;
+      scored = static_cast<double>(r.candidates);
+    }
+  }
+  st.counters["value_Nm"] = value;
+  st.counters["scored"] = scored;
+}
+BENCHMARK(BM_CertifyFourModules)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
