@@ -33,6 +33,9 @@ constexpr double kProgressInterval = 1.0;  // seconds between progress reports
 /// A complete 6 × 6 candidate is screened by its closed-form value only when M_tt is this well
 /// conditioned (reciprocal condition number of its LU); otherwise `score` decides (by SVD).
 constexpr double kQuickLeafRcond = 1e-8;
+/// A candidate replaces the incumbent only when it is better by more than this (relative): scores
+/// are certified to 1e-10, and a rotated copy of the incumbent differs from it by rounding only.
+constexpr double kImprovement = 1e-9;
 /// The screened value must fall this far (relative) below the incumbent to be dropped unscored.
 constexpr double kQuickLeafMargin = 1e-6;
 
@@ -502,7 +505,7 @@ class BranchAndBound {
     if (!s.feasible) return;
     w.leaf_upper = std::max(w.leaf_upper, std::max(s.upper, s.value));
     const std::lock_guard<std::mutex> lock(best_mutex_);
-    if (!res_.found || s.value > res_.score.value) {
+    if (!res_.found || s.value > res_.score.value * (1.0 + kImprovement)) {
       res_.found = true;
       res_.best = m;
       res_.score = s;

@@ -181,7 +181,7 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--objective", o->objective, "torque | thrust | ellipse | sigma1 | sigma2 | power (default torque)");
   cmd->add_option("--method", o->method, "search (default) | mip | certify");
   cmd->add_option("--time-limit", o->time_limit, "wall-clock limit in seconds (default 60)");
-  cmd->add_option("--threads", o->threads, "worker threads of the search, also the MIP's warm start (default 2; the result depends on seed, threads and iterations, not on the machine); Cbc itself runs on one thread");
+  cmd->add_option("--threads", o->threads, "worker threads of the search, also the MIP's warm start (default 2; the result depends on seed, threads and iterations, not on the machine); Cbc itself runs on one thread; certify: threads exploring the animals (one shared incumbent)");
   cmd->add_option("--seed", o->seed, "random seed of the search (default 1)")->check(non_negative_integer());
   cmd->add_option("--iterations", o->iterations,
                   "annealing iterations per thread and round (default 200000: about 5-10 s for n = 12 on one core); "
