@@ -4,12 +4,13 @@
 #include <CoinPackedMatrix.hpp>
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <limits>
-#include <numeric>
-#include <atomic>
 #include <mutex>
+#include <numeric>
 #include <set>
 #include <thread>
 
@@ -174,7 +175,7 @@ std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off
   return d / s;
 }
 
-/// The direction tables of one animal (or subtree): per direction d (‖S d‖ = 1) the constant
+/// The direction table of one animal: per direction d (‖S d‖ = 1) the constant
 /// −⟨d, t^h⟩, every choice's term and every module's largest term.
 struct Table {
   std::vector<Vector6> dirs;
@@ -425,12 +426,26 @@ class BranchAndBound {
   }
 
  private:
+  /// Runs f(0..threads−1) on as many threads; the first exception of any stops the others and is
+  /// rethrown here (an exception leaving a std::thread would end the process).
   template <class F>
-  static void parallel(int threads, F&& f) {
+  void parallel(int threads, F&& f) {
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto guarded = [&](std::size_t t) {
+      try {
+        f(t);
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        stopped_ = true;
+      }
+    };
     std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back([&f, t] { f(static_cast<std::size_t>(t)); });
-    f(0);
+    for (int t = 1; t < threads; ++t) pool.emplace_back(guarded, static_cast<std::size_t>(t));
+    guarded(0);
     for (auto& th : pool) th.join();
+    if (failure) std::rethrow_exception(failure);
   }
 
   void screen(std::vector<LatticePoint> pts, const std::vector<int>& allowed, Animal& a, WorkerState& w) {
