@@ -26,7 +26,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kMaxModules = 8;  // lattice_animals' limit
+/// The first pass keeps every animal with its choices (≈ 2 KB each): 198 000 rotation orbits of
+/// 7-module animals take ≈ 0.4 GB; the 6.8 million fixed animals of 8 modules would not fit.
+constexpr int kMaxModules = 7;
 constexpr int kMaxThreads = 256;
 /// Nodes between two looks at the clock and the cancel flag.
 constexpr long long kCheckEvery = 256;

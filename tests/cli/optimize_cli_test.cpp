@@ -154,9 +154,9 @@ TEST(OptimizeCli, CertifyBadInput) {
   EXPECT_NE(r.err.find("--method certify: objective: the certified branch and bound bounds the torque or thrust ball"),
             std::string::npos)
       << r.err;
-  r = run_cli("optimize --modules 9 --method certify");
+  r = run_cli("optimize --modules 8 --method certify");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--method certify: modules: the branch and bound enumerates lattice animals, expected 1..8, got 9"),
+  EXPECT_NE(r.err.find("--method certify: modules: the branch and bound enumerates lattice animals, expected 1..7, got 8"),
             std::string::npos)
       << r.err;
   r = run_cli("optimize --modules 6 --method certify --time-limit 10 --warm-start 10");

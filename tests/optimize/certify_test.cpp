@@ -193,7 +193,7 @@ TEST(Certify, BadOptionsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("objective"), std::string::npos) << e.what();
   }
   o = CertifyOptions{};
-  o.modules = 9;
+  o.modules = 8;
   EXPECT_THROW((void)certify(o), InputError);
   o = CertifyOptions{};
   o.threads = 0;

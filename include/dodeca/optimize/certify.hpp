@@ -89,7 +89,7 @@ struct CertifyResult {
 };
 
 /// Runs the branch and bound. @throws InputError for invalid options (an objective other than
-/// torque or thrust, modules outside 1..8). Returns status infeasible when no candidate satisfies
+/// torque or thrust, modules outside 1..7). Returns status infeasible when no candidate satisfies
 /// the constraints (proven), limit / interrupted with the bound proven so far.
 [[nodiscard]] CertifyResult certify(const CertifyOptions& options, const ModuleParams& params = {},
                                     const ProgressCallback& progress = {});
