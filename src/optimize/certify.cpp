@@ -26,8 +26,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// The first pass keeps every animal with its choices (≈ 2 KB each): 198 000 rotation orbits of
-/// 7-module animals take ≈ 0.4 GB; the 6.8 million fixed animals of 8 modules would not fit.
+/// The first pass keeps every animal's points, root directions and bound (≈ 0.7 KB; the choices
+/// are rebuilt when it is explored): 198 000 rotation orbits at 7 modules take ≈ 0.15 GB, but
+/// generating the 6.8 million fixed animals of 8 modules alone needs ≈ 1.5 GB.
 constexpr int kMaxModules = 7;
 constexpr int kMaxThreads = 256;
 /// Nodes between two looks at the clock and the cancel flag.
@@ -52,7 +53,7 @@ struct Choice {
 /// An animal with the choices left to each module after the wake exclusion.
 struct Animal {
   std::vector<LatticePoint> points;
-  std::vector<std::vector<Choice>> choices;  // per module
+  std::vector<std::vector<Choice>> choices;  // per module (emptied after the first pass)
   std::vector<Vector6> root_dirs;            // the root's LP directions
   double root_bound = -kInf;
   bool infeasible = false;                   // some module has no choice, or too many layers
@@ -390,8 +391,8 @@ class BranchAndBound {
   }
 
   CertifyResult run() {
-    const std::vector<int> allowed = o_.constraints.allowed_rotors.empty() ? upward_rotors() : o_.constraints.allowed_rotors;
-    res_.rotation_reduced = rotation_reduction_exact(o_.constraints, allowed);
+    allowed_ = o_.constraints.allowed_rotors.empty() ? upward_rotors() : o_.constraints.allowed_rotors;
+    res_.rotation_reduced = rotation_reduction_exact(o_.constraints, allowed_);
     const int threads = std::max(1, o_.threads);
     std::vector<WorkerState> w(static_cast<std::size_t>(threads));
     if (o_.start) offer(*o_.start, true, w[0]);
@@ -400,7 +401,7 @@ class BranchAndBound {
     // Pass 1: every animal's choices and root bound (few directions), to order them.
     parallel(threads, [&](std::size_t t) {
       for (std::size_t k = t; k < pts.size() && !stop_now(); k += static_cast<std::size_t>(threads))
-        screen(std::move(pts[k]), allowed, animals_[k], w[t]);
+        screen(std::move(pts[k]), animals_[k], w[t]);
     });
     res_.animals = static_cast<long long>(animals_.size());
     screened_ = !stopped_.load();
@@ -450,8 +451,9 @@ class BranchAndBound {
     if (failure) std::rethrow_exception(failure);
   }
 
-  void screen(std::vector<LatticePoint> pts, const std::vector<int>& allowed, Animal& a, WorkerState& w) {
-    a = make_animal(std::move(pts), allowed, o_.constraints, params_);
+  /// Bounds an animal with the screen directions and keeps only what ordering and exploring need.
+  void screen(std::vector<LatticePoint> pts, Animal& a, WorkerState& w) {
+    a = make_animal(std::move(pts), allowed_, o_.constraints, params_);
     if (a.infeasible) return;
     Table t;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
@@ -462,6 +464,7 @@ class BranchAndBound {
     t.build(a, t_h_, params_);
     a.root_dirs = t.dirs;
     a.root_bound = bound_of(t.sums(root.fixed));
+    a.choices = {};  // rebuilt by explore: kept for every animal they would dominate the memory
   }
 
   /// Prune a node whose bound does not exceed this.
@@ -532,7 +535,12 @@ class BranchAndBound {
     }
   }
 
-  void explore(const Animal& a, WorkerState& w) {
+  void explore(const Animal& screened, WorkerState& w) {
+    const Animal a = [&] {
+      Animal full = make_animal(screened.points, allowed_, o_.constraints, params_);
+      full.root_dirs = screened.root_dirs;
+      return full;
+    }();
     Table t;
     t.dirs = a.root_dirs;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
@@ -679,7 +687,9 @@ class BranchAndBound {
       res_.message = "interrupted";
     } else if (stopped) {
       res_.status = SolveStatus::kLimit;
-      res_.message = "time limit reached";
+      res_.message = screened_ ? "time limit reached"
+                               : "time limit reached while the first pass bounded the " + std::to_string(animals_.size()) +
+                                     " animals: no bound is proven yet";
     } else if (!res_.found) {
       res_.status = SolveStatus::kInfeasible;
       res_.message = "no candidate of " + std::to_string(o_.modules) + " modules satisfies the constraints";
@@ -699,6 +709,7 @@ class BranchAndBound {
   Wrench t_h_;
   Clock::time_point start_, last_report_;
   CertifyResult res_;
+  std::vector<int> allowed_;  // the rotor directions allowed
   std::vector<Animal> animals_;
   std::vector<std::atomic<bool>> done_;
   std::atomic<std::size_t> next_{0};
