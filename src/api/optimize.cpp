@@ -81,6 +81,27 @@ optimize::SearchOptions search_options(const OptimizeRequest& q, const optimize:
   return s;
 }
 
+/// The warm start's seconds (--warm-start, or kWarmStartShare of the limit), leaving time for
+/// `what` (the MIP, the branch and bound). @throws InputError naming --warm-start.
+double warm_start_budget(const OptimizeRequest& q, const std::string& what) {
+  if (!std::isfinite(q.warm_start) || (q.warm_start < 0.0 && q.warm_start != -1.0))
+    throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(q.warm_start));
+  const double warm = q.warm_start < 0.0 ? kWarmStartShare * q.time_limit : q.warm_start;
+  if (warm >= q.time_limit)
+    throw InputError("--warm-start: " + plain(warm) + " s leaves no time for " + what + " within --time-limit " +
+                     plain(q.time_limit) + " s");
+  return warm;
+}
+
+/// With --max-hover-deflection: the best configuration's hover deflection recomputed by the
+/// structure library at the hover input the method scored with (min-norm, or uniform).
+void report_hover_deflection(const OptimizeRequest& q, const optimize::Constraints& k, OptimizeReport& out) {
+  if (!(q.max_hover_deflection > 0.0) || out.best.empty()) return;
+  out.hover_deflection = optimize::hover_deflection(out.best, q.params, k.hover);
+  out.extra["hover_deflection_m"] = num(out.hover_deflection);
+  out.extra["max_hover_deflection_m"] = q.max_hover_deflection;
+}
+
 void run_search(const OptimizeRequest& q, const optimize::Constraints& k, const optimize::ProgressCallback& progress,
                 OptimizeReport& out) {
   const optimize::SearchResult r = optimize::search(search_options(q, k, q.time_limit), q.params, progress);
@@ -95,12 +116,7 @@ void run_search(const OptimizeRequest& q, const optimize::Constraints& k, const 
   out.extra["evaluations"] = r.evaluations;
   out.extra["time_to_best_s"] = r.time_to_best;
   out.extra["rounds"] = r.rounds;
-  if (q.max_hover_deflection > 0.0 && !out.best.empty()) {
-    // Recomputed at the hover input the search scored with (min-norm, or uniform).
-    out.hover_deflection = optimize::hover_deflection(out.best, q.params, k.hover);
-    out.extra["hover_deflection_m"] = num(out.hover_deflection);
-    out.extra["max_hover_deflection_m"] = q.max_hover_deflection;
-  }
+  report_hover_deflection(q, k, out);
   if (r.status == SolveStatus::kInfeasible)
     throw InfeasibleError("optimize: " + r.message + " (the heuristic search cannot prove infeasibility; try --method mip)");
 }
@@ -151,12 +167,7 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   mo.max_hover_deflection = q.max_hover_deflection;
   mo.cancel = q.cancel;
   if (std::string w = mo.validate(); !w.empty()) throw InputError(w);
-  if (!std::isfinite(q.warm_start) || (q.warm_start < 0.0 && q.warm_start != -1.0))
-    throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(q.warm_start));
-  const double warm = q.warm_start < 0.0 ? kWarmStartShare * q.time_limit : q.warm_start;
-  if (warm >= q.time_limit)
-    throw InputError("--warm-start: " + plain(warm) + " s leaves no time for the MIP within --time-limit " +
-                     plain(q.time_limit) + " s");
+  const double warm = warm_start_budget(q, "the MIP");
   nlohmann::json ws = {{"seconds", warm}};
   const double spent = warm > 0.0 || q.start ? warm_start(q, k, warm, progress, mo, ws) : 0.0;
   mo.time_limit = q.time_limit - std::max(spent, 0.0);
@@ -208,12 +219,7 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   co.threads = q.threads;
   co.cancel = q.cancel;
   if (std::string w = co.validate(); !w.empty()) throw InputError("--method certify: " + w);
-  if (!std::isfinite(q.warm_start) || (q.warm_start < 0.0 && q.warm_start != -1.0))
-    throw InputError("--warm-start: must be >= 0 seconds (0: off), got " + plain(q.warm_start));
-  const double warm = q.warm_start < 0.0 ? kWarmStartShare * q.time_limit : q.warm_start;
-  if (warm >= q.time_limit)
-    throw InputError("--warm-start: " + plain(warm) + " s leaves no time for the branch and bound within --time-limit " +
-                     plain(q.time_limit) + " s");
+  const double warm = warm_start_budget(q, "the branch and bound");
   nlohmann::json ws = {{"seconds", warm}};
   double spent = 0.0, start_found_at = 0.0;
   if (q.start) {
@@ -254,11 +260,7 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   const bool best_is_start = r.start_used && r.found && r.best == *co.start;
   out.extra["time_to_best_s"] = best_is_start ? start_found_at : r.time_to_best + spent;
   out.extra["hover_input"] = q.hover;
-  if (q.max_hover_deflection > 0.0 && !out.best.empty()) {
-    out.hover_deflection = optimize::hover_deflection(out.best, q.params, k.hover);
-    out.extra["hover_deflection_m"] = num(out.hover_deflection);
-    out.extra["max_hover_deflection_m"] = q.max_hover_deflection;
-  }
+  report_hover_deflection(q, k, out);
   if (r.status == SolveStatus::kInfeasible) throw InfeasibleError("optimize --method certify: " + r.message + " (proven)");
 }
 
