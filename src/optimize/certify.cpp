@@ -318,22 +318,19 @@ bool add_lp_directions(const NodeView& v, const std::vector<Vector3>& ws, int of
   return true;
 }
 
-Vector3 centred_position(const std::vector<LatticePoint>& pts, std::size_t i, const ModuleParams& params) {
+/// The points' positions about their centre of mass (metres): the torque arms of M_tt.
+std::vector<Vector3> centred_positions(const std::vector<LatticePoint>& pts, const ModuleParams& params) {
   Vector3 c = Vector3::Zero();
   for (const auto& p : pts) c += geometry::lattice_to_body(p);
   c /= static_cast<double>(pts.size());
-  return (geometry::lattice_to_body(pts[i]) - c) * params.inradius_m;
+  std::vector<Vector3> pos;
+  for (const auto& p : pts) pos.push_back((geometry::lattice_to_body(p) - c) * params.inradius_m);
+  return pos;
 }
 
-/// Rotor r with spin s at the centred position `pos` (m): its column of M_tt (Fact II.6).
+/// Rotor r with spin s at the centred position `pos` (m), with its column of M_tt.
 Choice make_choice(int r, Spin s, const Vector3& pos, const ModuleParams& params) {
-  const Vector3& eta = geometry::rotor_directions()[static_cast<std::size_t>(r)].eta;
-  Choice c;
-  c.rotor = r;
-  c.spin = s;
-  c.column.head<3>() = params.thrust_coefficient_n * eta;
-  c.column.tail<3>() = params.torque_coefficient_nm * spin_sign(s) * eta + params.thrust_coefficient_n * pos.cross(eta);
-  return c;
+  return Choice{r, s, actuation_column(r, s, pos, params)};
 }
 
 /// The animal with each module's choices that keep every other module out of its wake.
@@ -348,11 +345,9 @@ Animal make_animal(std::vector<LatticePoint> pts, const std::vector<int>& allowe
     if (static_cast<int>(layers.size()) > k.max_layers) a.infeasible = true;
   }
   const auto& H = geometry::rotor_directions();
-  std::vector<Vector3> pos(n), raw(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    pos[i] = centred_position(a.points, i, params);
-    raw[i] = geometry::lattice_to_body(a.points[i]) * params.inradius_m;
-  }
+  const std::vector<Vector3> pos = centred_positions(a.points, params);
+  std::vector<Vector3> raw(n);
+  for (std::size_t i = 0; i < n; ++i) raw[i] = geometry::lattice_to_body(a.points[i]) * params.inradius_m;
   a.choices.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (int r : allowed) {
@@ -561,10 +556,9 @@ class BranchAndBound {
     const std::size_t n = a.points.size();
     std::vector<int> order(n);
     std::iota(order.begin(), order.end(), 0);
-    std::vector<double> arm(n);
-    for (std::size_t i = 0; i < n; ++i) arm[i] = centred_position(a.points, i, params_).norm();
+    const std::vector<Vector3> pos = centred_positions(a.points, params_);
     std::stable_sort(order.begin(), order.end(),
-                     [&](int x, int y) { return arm[static_cast<std::size_t>(x)] > arm[static_cast<std::size_t>(y)]; });
+                     [&](int x, int y) { return pos[static_cast<std::size_t>(x)].norm() > pos[static_cast<std::size_t>(y)].norm(); });
     w.child.resize(2 * n);
     w.kids.resize(2 * n);
     w.states.resize(2 * n);
@@ -758,8 +752,9 @@ double candidate_bound(const std::vector<ModuleSpec>& modules, const ModuleParam
       throw InputError("candidate_bound: rotor index " + std::to_string(m.rotor) + " is not in 0..19");
     a.points.push_back(m.lattice);
   }
+  const std::vector<Vector3> pos = centred_positions(a.points, params);
   for (std::size_t i = 0; i < modules.size(); ++i)
-    a.choices.push_back({make_choice(modules[i].rotor, modules[i].spin, centred_position(a.points, i, params), params)});
+    a.choices.push_back({make_choice(modules[i].rotor, modules[i].spin, pos[i], params)});
   Wrench t_h = Wrench::Zero();
   t_h(kFz) = static_cast<double>(modules.size()) * params.mass_kg * kGravity;
   Table t;

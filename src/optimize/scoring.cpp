@@ -362,7 +362,6 @@ std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& m
 
 ActuationMatrix candidate_actuation(const std::vector<ModuleSpec>& modules, const ModuleParams& params) {
   const int n = static_cast<int>(modules.size());
-  const auto& H = geometry::rotor_directions();
   Vector3 c = Vector3::Zero();
   std::vector<Vector3> p(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
@@ -373,12 +372,18 @@ ActuationMatrix candidate_actuation(const std::vector<ModuleSpec>& modules, cons
   ActuationMatrix M(6, n);
   for (int i = 0; i < n; ++i) {
     const auto& m = modules[static_cast<std::size_t>(i)];
-    const Vector3& eta = H[static_cast<std::size_t>(m.rotor)].eta;
-    const Vector3 pm = (p[static_cast<std::size_t>(i)] - c) * params.inradius_m;
-    M.col(i).head<3>() = params.thrust_coefficient_n * eta;
-    M.col(i).tail<3>() = params.torque_coefficient_nm * spin_sign(m.spin) * eta + params.thrust_coefficient_n * pm.cross(eta);
+    M.col(i) = actuation_column(m.rotor, m.spin, (p[static_cast<std::size_t>(i)] - c) * params.inradius_m, params);
   }
   return M;
+}
+
+Wrench actuation_column(int rotor, Spin spin, const Vector3& centred_position_m, const ModuleParams& params) {
+  const Vector3& eta = geometry::rotor_directions()[static_cast<std::size_t>(rotor)].eta;
+  Wrench col;
+  col.head<3>() = params.thrust_coefficient_n * eta;
+  col.tail<3>() = params.torque_coefficient_nm * spin_sign(spin) * eta +
+                  params.thrust_coefficient_n * centred_position_m.cross(eta);
+  return col;
 }
 
 Verification verify(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,

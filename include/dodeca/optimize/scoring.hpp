@@ -113,6 +113,10 @@ using allocation::MinimaxResult;
 [[nodiscard]] std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& modules,
                                                               const ModuleParams& params, double disc_radius_m);
 
+/// One column of M_tt (Fact II.6): thrust k_th η and torque k_to ε η + k_th p × η of a module with
+/// rotor index `rotor` of H and spin ε at `centred_position_m` (metres, about the centre of mass).
+[[nodiscard]] Wrench actuation_column(int rotor, Spin spin, const Vector3& centred_position_m, const ModuleParams& params);
+
 /// Actuation matrix of a candidate (Fact II.6, positions centred, metres): the same as
 /// dodeca::actuation_matrix of the Configuration, without building one.
 [[nodiscard]] ActuationMatrix candidate_actuation(const std::vector<ModuleSpec>& modules, const ModuleParams& params);
