@@ -1,7 +1,8 @@
 // Report section "Configuration optimisation" (order 50): Program V.1 (12 modules, 6DOF, largest
 // torque ball) by the annealing search, beside the built-in omni-12 (the best configuration found
 // for Program V.1, examples/omni-12-optimized.json), each re-checked by the allocation library
-// (Ipopt, Program III.3), with pictures of both.
+// (Ipopt, Program III.3), with pictures of both; the MIP and the certified branch and bound
+// against exhaustive enumeration on small cases.
 
 #include <cmath>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/certify.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip.hpp"
 #include "dodeca/api/optimize.hpp"
@@ -31,6 +33,7 @@ constexpr double kQuickTimeLimit = 20.0;
 constexpr double kFullTimeLimit = 10.0;  // the documented 10 s budget for n = 12
 constexpr int kPictureWidthPx = 640;
 constexpr double kMipTimeLimit = 20.0;
+constexpr long long kCertifyEnumerationCandidates = 100'000'000;  // 161 × 20⁴ × 2⁴ = 25.8 M fit
 
 /// The mixed-integer model against exhaustive enumeration on a restricted case (the
 /// validation case of docs/optimize.md): the hexarotor ring with rotors among the three 41.8° directions, 6DOF, uniform
@@ -62,6 +65,28 @@ std::string mip_row() {
   r += "</td><td>" + std::string(to_string(mr.status)) + "</td><td>" + (mr.found ? fmt(mr.score.value, 4) : "-") +
        "</td><td>" + fmt(mr.bound, 4) + "</td><td>" + fmt(100.0 * mr.gap, 2) + " %</td><td>" +
        std::to_string(mr.nodes) + "</td><td>" + fmt(mr.seconds, 2) + "</td></tr>\n";
+  return r;
+}
+
+/// The certified branch and bound against exhaustive enumeration over every 4-module animal,
+/// rotor and spin (4DOF, min-norm hover input, wake exclusion). One table row.
+std::string certify_row() {
+  optimize::EnumerationOptions e;
+  e.modules = 4;
+  e.constraints.dof = 4;
+  e.max_candidates = kCertifyEnumerationCandidates;
+  const optimize::EnumerationResult en = optimize::enumerate(e);
+  optimize::CertifyOptions c;
+  c.modules = 4;
+  c.constraints = e.constraints;
+  c.threads = kThreads;
+  const optimize::CertifyResult cr = optimize::certify(c);
+  std::string r = "<tr><td>every 4-module vehicle, 4DOF, min-norm u<sup>h</sup></td><td>";
+  r += en.found ? fmt(en.score.value, 4) + " (" + std::to_string(en.candidates) + " candidates, " + fmt(en.seconds, 2) + " s)"
+                : std::string("none feasible");
+  r += "</td><td>" + std::string(to_string(cr.status)) + "</td><td>" + (cr.found ? fmt(cr.score.value, 4) : "-") +
+       "</td><td>" + fmt(cr.bound, 4) + "</td><td>" + fmt(100.0 * cr.gap, 4) + " %</td><td>" + std::to_string(cr.nodes) +
+       "</td><td>" + fmt(cr.seconds, 2) + "</td></tr>\n";
   return r;
 }
 
@@ -128,6 +153,12 @@ void write(const ReportContext& ctx, std::ostream& html) {
           "loose (docs/optimize.md).</p>\n<table><tr><th>case</th><th>enumeration</th><th>MIP status</th>"
           "<th>MIP value</th><th>bound</th><th>gap</th><th>nodes</th><th>seconds</th></tr>\n"
        << mip_row() << "</table>\n";
+  html << "<p>The certified branch and bound (<code>dodeca optimize --method certify</code>: every lattice animal, "
+          "rotor and spin, partial candidates cut off by a bound on the attainable set, complete ones scored "
+          "exactly) against exhaustive enumeration; it proves the 6-module 6DOF optimum in minutes "
+          "(docs/optimize.md).</p>\n<table><tr><th>case</th><th>enumeration</th><th>status</th><th>value</th>"
+          "<th>bound</th><th>gap</th><th>nodes</th><th>seconds</th></tr>\n"
+       << certify_row() << "</table>\n";
   render::RenderOptions ro;
   ro.width_px = kPictureWidthPx;
   ro.title = "built-in omni-12: best Program V.1 configuration found";
