@@ -103,6 +103,19 @@ std::vector<ModuleSpec> omni_12() {
   };
 }
 
+std::vector<ModuleSpec> omni_6() {
+  // Program V.1 at six modules: the proven optimum of the largest torque ball around hover
+  // (Program III.3 with Q = S_torque; at n = rank = 6 the hover input is unique) under the wake
+  // exclusion of eq. (38), over every 6-module lattice animal and every upward rotor and spin:
+  // 15.240149 N m, proven by `dodeca optimize --modules 6 --dof 6 --method certify` (status
+  // optimal, gap 5.4e-7; bench/README.md). A vertical rotor at the tip of the bottom layer, two
+  // 41.8° and three 70.5° rotors, five of six CW: yaw from tangential thrust, not drag.
+  return {
+      {{0, 0, 0}, 0, CW},  {{-1, 3, -2}, 10, CW}, {{-2, 2, 2}, 9, CW},
+      {{-1, 1, 0}, 1, CW}, {{-1, 2, 1}, 2, CW},   {{-1, 2, -1}, 4, CCW},
+  };
+}
+
 struct Builtin {
   BuiltinInfo info;
   std::function<std::vector<ModuleSpec>()> make;
@@ -119,6 +132,7 @@ const std::vector<Builtin>& table() {
       {{"array-4x4", "4x4 rhombus in one layer"}, array_4x4},
       {{"omni-12", "6DOF 12-module, 2 layers: the best Program V.1 configuration found (largest torque ball, wake-free)"},
        omni_12},
+      {{"omni-6", "6DOF 6-module, 2 layers: the proven Program V.1 optimum (largest torque ball, wake-free)"}, omni_6},
   };
   return t;
 }

@@ -19,7 +19,8 @@ TEST(CliInfo, DoneWhenTableOfIssue) {
   };
   for (const Row& r : {Row{"quadrotor", 4, 1}, Row{"hexarotor", 4, 1}, Row{"hexarotor-6dof", 6, 1},
                        Row{"tetra-quad", 4, 2}, Row{"tetra-deca", 4, 3}, Row{"tetra-hexadeca", 4, 4},
-                       Row{"array-4x4", 4, 1}, Row{"omni-12", 6, 2}}) {
+                       Row{"array-4x4", 4, 1}, Row{"omni-12", 6, 2},
+                       Row{"omni-6", 6, 2}}) {
     const auto res = run_cli(std::string("info ") + r.name + " --json");
     ASSERT_EQ(res.exit_code, 0) << r.name << ": " << res.err;
     const auto j = nlohmann::json::parse(res.out);
@@ -62,7 +63,7 @@ TEST(CliList, ListsEveryBuiltin) {
   const auto res = run_cli("list --json");
   ASSERT_EQ(res.exit_code, 0);
   const auto j = nlohmann::json::parse(res.out);
-  EXPECT_EQ(j["configurations"].size(), 8u);
+  EXPECT_EQ(j["configurations"].size(), 9u);
 }
 
 TEST(CliErrors, BadInputCatalogueExitsTwoWithTheMessage) {

@@ -138,10 +138,10 @@ TEST(ConfigIo, BadInputCatalogue) {
 TEST(ConfigIo, LoadConfigNamesTheProblem) {
   EXPECT_EQ(error_of([] { (void)load_config("no-such-thing"); }),
             "CONFIG 'no-such-thing': neither a built-in configuration nor an existing file (built-ins: quadrotor, "
-            "hexarotor, hexarotor-6dof, tetra-quad, tetra-deca, tetra-hexadeca, array-4x4, omni-12)");
+            "hexarotor, hexarotor-6dof, tetra-quad, tetra-deca, tetra-hexadeca, array-4x4, omni-12, omni-6)");
   EXPECT_EQ(error_of([] { (void)builtin("octo"); }),
             "configuration: unknown built-in 'octo' (built-ins: quadrotor, hexarotor, hexarotor-6dof, tetra-quad, "
-            "tetra-deca, tetra-hexadeca, array-4x4, omni-12)");
+            "tetra-deca, tetra-hexadeca, array-4x4, omni-12, omni-6)");
 }
 
 }  // namespace

@@ -50,7 +50,8 @@ INSTANTIATE_TEST_SUITE_P(DesignTable, Builtins,
                                            BuiltinExpectation{"tetra-deca", 10, 3, 4},
                                            BuiltinExpectation{"tetra-hexadeca", 16, 4, 4},
                                            BuiltinExpectation{"array-4x4", 16, 1, 4},
-                                           BuiltinExpectation{"omni-12", 12, 2, 6}),
+                                           BuiltinExpectation{"omni-12", 12, 2, 6},
+                                           BuiltinExpectation{"omni-6", 6, 2, 6}),
                          [](const auto& info) {
                            std::string s = info.param.name;
                            for (auto& ch : s)

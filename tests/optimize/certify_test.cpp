@@ -6,6 +6,8 @@
 
 #include <random>
 
+#include "dodeca/config/builtins.hpp"
+#include "dodeca/config/configuration.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/certify.hpp"
 #include "dodeca/optimize/enumerate.hpp"
@@ -85,6 +87,26 @@ TEST(Certify, SearchNeverExceedsTheCertifiedOptimum) {
     const SearchResult r = search(s);
     ASSERT_TRUE(r.score.feasible) << seed;
     EXPECT_LE(r.score.value, c.bound * (1.0 + kSameOptimum)) << seed;
+  }
+}
+
+// The built-in omni-6 is the proven 6-module 6DOF optimum (a 6-minute certificate, too long to
+// repeat here; its first pass alone takes a minute): no search, from it or from random starts,
+// may score above it.
+TEST(Certify, NothingBeatsTheBuiltInSixModuleOptimum) {
+  const std::vector<ModuleSpec> omni6 = builtin("omni-6").modules();
+  const Score best = score(omni6, {}, Objective::kTorque, {}, {});
+  ASSERT_TRUE(best.feasible) << best.reason;
+  for (unsigned long long seed : {0ULL, 1ULL, 2ULL, 3ULL}) {
+    SearchOptions s;
+    s.modules = 6;
+    s.iterations = 20000;
+    s.threads = 1;
+    s.seed = seed;
+    if (seed == 0) s.start = omni6;  // seed 0: annealing from the optimum itself
+    const SearchResult r = search(s);
+    ASSERT_TRUE(r.score.feasible) << seed;
+    EXPECT_LE(r.score.value, best.value * (1.0 + kSameOptimum)) << seed;
   }
 }
 
