@@ -539,7 +539,10 @@ class BranchAndBound {
     Table t;
     t.dirs = a.root_dirs;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
-    if (screen_ws_.size() < ws_.size() && !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves)) return;
+    if (screen_ws_.size() < ws_.size() && !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves)) {
+      ++w.animals_pruned;  // the full direction set proves that no completion hovers
+      return;
+    }
     t.build(a, t_h_, params_);
     const std::vector<double> sums = t.sums(root.fixed);
     double b = bound_of(sums);
