@@ -174,6 +174,7 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   if (!(mo.time_limit > 0.0)) mo.time_limit = q.time_limit * (1.0 - kWarmStartShare);
   optimize::MipResult r = optimize::solve_mip(mo, q.params, progress);
   r.seconds += spent;
+  ws["seconds_spent"] = spent;  // "seconds" is the budget: a search may end its iterations sooner
   ws["used"] = r.start_used;
   ws["message"] = r.start_message.empty() ? std::string(warm > 0.0 ? "search found nothing" : "off") : r.start_message;
   if (r.start_used) ws["model_value"] = num(r.start_model_value);
@@ -236,6 +237,7 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   co.time_limit = std::max(q.time_limit - spent, 0.0);
   if (!(co.time_limit > 0.0)) co.time_limit = q.time_limit * (1.0 - kWarmStartShare);
   const optimize::CertifyResult r = optimize::certify(co, q.params, progress);
+  ws["seconds_spent"] = spent;
   ws["used"] = r.start_used;
   ws["message"] = r.start_used ? std::string("the start was the first incumbent")
                                : std::string(co.start ? "the start is infeasible" : (warm > 0.0 ? "search found nothing" : "off"));

@@ -92,6 +92,13 @@ TEST(OptimizeCli, MipSixModulesWarmStartBoundAndRecheck) {
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_TRUE(j["status"] == "limit" || j["status"] == "optimal") << j["status"];
   EXPECT_TRUE(j["warm_start"]["used"].get<bool>()) << j["warm_start"].dump();
+  // The budget (1000 s) is far from what 2000 iterations and 3000 samples take, and the total
+  // time includes what the warm start spent.
+  const double spent = j["warm_start"]["seconds_spent"].get<double>();
+  EXPECT_EQ(j["warm_start"]["seconds"].get<double>(), 1000.0);
+  EXPECT_GT(spent, 0.0);
+  EXPECT_LT(spent, 1000.0);
+  EXPECT_LE(spent, j["seconds"].get<double>());
   EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
   ASSERT_TRUE(j["bound"].is_number());
   EXPECT_GE(j["bound"].get<double>(), j["value"].get<double>());
@@ -139,6 +146,7 @@ TEST(OptimizeCli, CertifyProvesFourModules4DofEqualToEnumeration) {
   EXPECT_TRUE(j["rotation_reduced"].get<bool>());
   EXPECT_EQ(j["animals"].get<long long>(), 161);
   EXPECT_NE(r.err.find("[optimize certify]"), std::string::npos);  // progress lines
+  EXPECT_EQ(j["warm_start"]["seconds_spent"].get<double>(), 0.0);  // --warm-start 0: none
   dodeca::optimize::EnumerationOptions e;
   e.modules = 4;
   e.constraints.dof = 4;
