@@ -188,7 +188,7 @@ void setup(CLI::App& app, ExitCode* code) {
                   "given, the search runs --rounds rounds (default 1) and is reproducible")
       ->each([o](const std::string&) { o->iterations_given = true; });
   cmd->add_option("--rounds", o->rounds,
-                  "search rounds of --iterations per thread, each restarting the chains (fresh or from the incumbent) "
+                  "search rounds of --iterations per thread, each restarting the chains (fresh, or continuing an earlier result) "
                   "(0..1000000; 0: until --time-limit; default: 0 without --iterations, 1 with it)")
       ->each([o](const std::string&) { o->rounds_given = true; });
   cmd->add_option("--min-authority", o->min_authority,

@@ -8,6 +8,7 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/optimize/search/chain.hpp"
+#include "dodeca/optimize/search/continuation_pool.hpp"
 #include "dodeca/optimize/search/polish.hpp"
 
 namespace dodeca::optimize {
@@ -71,38 +72,70 @@ struct RoundsState {
   std::string start_failure; ///< chain 0's closest repaired start of round 0 (when nothing was found)
   int rounds = 0;
   bool polished = false;     ///< the incumbent is a local optimum of the polish moves
+  annealing::ContinuationPool pool;  ///< the chains' results, each continued at most once
+  double round_seconds = 0.0;        ///< longest round not cut by the time limit
 };
 
 /// Polishes the incumbent (polish.hpp) until `deadline` (0: the time limit).
 void polish_incumbent(annealing::SearchContext& ctx, RoundsState& st, double deadline) {
   if (!st.incumbent.found || st.polished) return;
+  const std::vector<ModuleSpec> before = st.incumbent.best;
   st.polished = annealing::polish(ctx, st.incumbent.best, st.score, st.incumbent.time_to_best, deadline);
   st.incumbent.merit = st.score.merit;
+  if (st.incumbent.best != before) st.pool.improve(before, st.incumbent.best, st.incumbent.merit);
 }
 
-/// One round: `threads` chains, chain t starting from the incumbent when r ≥ 1 and t + r is odd
-/// (perturbation from the incumbent by re-heated restarts), from a fresh start otherwise. The
-/// round's best replaces the incumbent if better (ties: the incumbent, then the lowest chain).
+/// Which result each chain of round r continues (an index into the pool), or none (a fresh
+/// start). From round 1 on, chain t continues when t + r is odd: the best result not yet
+/// continued (ContinuationPool::take), else it starts fresh. When the time left is shorter than a
+/// round, every chain continues one (if there are enough): a fresh chain cut by the limit rarely
+/// gets past its exploration, a continuation improves from its first cooling on.
+std::vector<std::optional<std::size_t>> continuation_plan(annealing::SearchContext& ctx, int r, RoundsState& st) {
+  const SearchOptions& o = ctx.options;
+  std::vector<std::optional<std::size_t>> plan(static_cast<std::size_t>(o.threads));
+  if (r == 0 || !st.incumbent.found) return plan;
+  const bool last = o.time_limit > 0.0 && st.round_seconds > 0.0 && ctx.elapsed() + st.round_seconds > o.time_limit;
+  for (int t = 0; t < o.threads; ++t)
+    if (last || (t + r) % 2 == 1) plan[static_cast<std::size_t>(t)] = st.pool.take(st.incumbent.merit);
+  return plan;
+}
+
+/// One round: `threads` chains, each from a fresh start or continuing a result of an earlier
+/// round (continuation_plan). The round's best replaces the incumbent if better (ties: the
+/// incumbent, then the lowest chain); its results join the pool.
 void run_round(annealing::SearchContext& ctx, int r, RoundsState& st) {
   const SearchOptions& o = ctx.options;
   const int T = o.threads;
   std::vector<annealing::ChainResult> results(static_cast<std::size_t>(T));
-  const std::vector<ModuleSpec> from = st.incumbent.best;  // read-only copy while the chains run
+  const std::vector<std::optional<std::size_t>> plan = continuation_plan(ctx, r, st);
+  std::vector<std::vector<ModuleSpec>> starts(static_cast<std::size_t>(T));  // read-only while the chains run
+  std::vector<double> start_merit(static_cast<std::size_t>(T), 0.0);
+  for (int t = 0; t < T; ++t)
+    if (const auto& k = plan[static_cast<std::size_t>(t)]) {
+      starts[static_cast<std::size_t>(t)] = st.pool.config(*k);
+      start_merit[static_cast<std::size_t>(t)] = st.pool.merit(*k);
+    }
   auto chain = [&](int t) {
-    const bool from_incumbent = r > 0 && st.incumbent.found && (t + r) % 2 == 1;
-    annealing::Chain(ctx, t, results[static_cast<std::size_t>(t)], annealing::chain_seed(o.seed, t, r),
-                     from_incumbent ? &from : nullptr)
-        .run();
+    const auto tt = static_cast<std::size_t>(t);
+    annealing::Chain(ctx, t, results[tt], annealing::chain_seed(o.seed, t, r), plan[tt] ? &starts[tt] : nullptr).run();
   };
+  const double began = ctx.elapsed();
   std::vector<std::thread> pool;
   for (int t = 1; t < T; ++t) pool.emplace_back(chain, t);
   chain(0);
   for (auto& th : pool) th.join();
   ++st.rounds;
+  if (!ctx.out_of_time.load()) st.round_seconds = std::max(st.round_seconds, ctx.elapsed() - began);
   if (r == 0) st.start_failure = results.front().start_failure;
-  for (const auto& res : results) {
+  for (int t = 0; t < T; ++t) {
+    const auto& res = results[static_cast<std::size_t>(t)];
     st.any_limit = st.any_limit || res.hit_limit;
-    if (res.found && (!st.incumbent.found || res.score.merit > st.incumbent.merit)) {
+    if (!res.found) continue;
+    if (plan[static_cast<std::size_t>(t)])
+      st.pool.add_continued(start_merit[static_cast<std::size_t>(t)], res.best, res.score.merit);
+    else
+      st.pool.add(res.best, res.score.merit);
+    if (!st.incumbent.found || res.score.merit > st.incumbent.merit) {
       st.incumbent = {true, res.best, res.score.merit, res.time_to_best};
       st.score = res.score;
       st.polished = false;
@@ -129,6 +162,7 @@ bool exchange(annealing::SearchContext& ctx, RoundsState& st, bool stop) {
     st.incumbent.merit = st.score.merit;
     st.polished = false;
     ctx.offer_best(st.score);
+    st.pool.add(st.incumbent.best, st.incumbent.merit);  // another island's best, to be continued here too
   }
   return any_stop;
 }
