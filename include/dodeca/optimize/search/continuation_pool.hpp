@@ -22,9 +22,9 @@ constexpr std::size_t kContinuePoolCapacity = 256;
 
 /// The distinct results of a search's chains, each continued (re-heated restarts from it) at most
 /// once. Measured at 12 modules: the first continuation of a good result reaches the best known
-/// value in about 30 % of chains, continuing a result a chain already failed to improve never
-/// did (0 of 14), a fresh start does in about 7 %; so a continuation slot takes the best result
-/// not yet continued rather than the incumbent again.
+/// value in 5 of 37 chains (14 %), a fresh start in about 7 %, and continuing a result that a chain
+/// already failed to improve in 0 of 35 (bench/README.md); so a continuation slot takes the best
+/// result not yet continued rather than the incumbent again.
 class ContinuationPool {
  public:
   /// Adds a chain's result (normalised, so a translate of a held configuration is not added; when
