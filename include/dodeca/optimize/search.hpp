@@ -17,8 +17,8 @@
 /// Lawson iteration at `search_tolerance`), the best of each chain is re-scored at the tight
 /// tolerance. The search runs `rounds` rounds (0: until the time limit) of `threads` chains on
 /// std::threads, each chain with its own seed (chain.hpp chain_seed); later rounds restart chains
-/// from earlier results (each continued at most once) or from fresh starts; the result is the best over all (ties: the earlier
-/// round, then the lowest chain index). Same seed, threads, iterations and rounds ⇒ same result,
+/// from earlier results (each continued at most once) or from fresh starts; the result is the
+/// best over all (ties: the earlier round, then the lowest chain index). Same seed, threads, iterations and rounds ⇒ same result,
 /// provided the time limit is not hit (then `status` is kLimit, the anytime search's normal end).
 
 #include <functional>
@@ -71,9 +71,8 @@ struct SearchOptions {
   /// on, chain t of round r continues an earlier result when t + r is odd (re-heated restarts from
   /// the best result within 8 % of the incumbent not yet continued; search/continuation_pool.hpp)
   /// and starts fresh otherwise; in the last round of a time limit every chain continues one.
-  /// Every chain has its own seed. 0: rounds until
-  /// `time_limit` (> 0 then), which is the normal end (status kLimit). Same seed, threads,
-  /// iterations and rounds ⇒ same result.
+  /// Every chain has its own seed. 0: rounds until `time_limit` (> 0 then), which is the normal
+  /// end (status kLimit). Same seed, threads, iterations and rounds ⇒ same result.
   int rounds = 1;
   /// Island exchange after every round (multi-process search, dodeca-mpi); empty: none.
   IslandExchange exchange;

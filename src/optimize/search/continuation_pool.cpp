@@ -8,10 +8,15 @@
 
 namespace dodeca::optimize::annealing {
 
+ContinuationPool::Entry* ContinuationPool::find(const std::vector<ModuleSpec>& key) {
+  for (auto& e : entries_)
+    if (e.modules == key) return &e;
+  return nullptr;
+}
+
 void ContinuationPool::add(const std::vector<ModuleSpec>& m, double merit) {
   std::vector<ModuleSpec> key = normalised(m);
-  for (const auto& e : entries_)
-    if (e.modules == key) return;
+  if (find(key)) return;
   if (entries_.size() < kContinuePoolCapacity) {
     entries_.push_back({std::move(key), merit, false});
     return;
@@ -28,13 +33,11 @@ void ContinuationPool::add_continued(double from_merit, const std::vector<Module
 
 void ContinuationPool::improve(const std::vector<ModuleSpec>& before, const std::vector<ModuleSpec>& after,
                                double merit) {
-  const std::vector<ModuleSpec> key = normalised(before);
-  for (auto& e : entries_)
-    if (e.modules == key) {
-      e.modules = normalised(after);
-      e.merit = merit;
-      return;
-    }
+  if (Entry* e = find(normalised(before))) {
+    e->modules = normalised(after);
+    e->merit = merit;
+    return;
+  }
   add(after, merit);
 }
 

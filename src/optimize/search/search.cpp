@@ -90,7 +90,7 @@ void polish_incumbent(annealing::SearchContext& ctx, RoundsState& st, double dea
 /// continued (ContinuationPool::take), else it starts fresh. When the time left is shorter than a
 /// round, every chain continues one (if there are enough): a fresh chain cut by the limit rarely
 /// gets past its exploration, a continuation improves from its first cooling on.
-std::vector<std::optional<std::size_t>> continuation_plan(annealing::SearchContext& ctx, int r, RoundsState& st) {
+std::vector<std::optional<std::size_t>> continuation_plan(const annealing::SearchContext& ctx, int r, RoundsState& st) {
   const SearchOptions& o = ctx.options;
   std::vector<std::optional<std::size_t>> plan(static_cast<std::size_t>(o.threads));
   if (r == 0 || !st.incumbent.found) return plan;
@@ -108,16 +108,16 @@ void run_round(annealing::SearchContext& ctx, int r, RoundsState& st) {
   const int T = o.threads;
   std::vector<annealing::ChainResult> results(static_cast<std::size_t>(T));
   const std::vector<std::optional<std::size_t>> plan = continuation_plan(ctx, r, st);
-  std::vector<std::vector<ModuleSpec>> starts(static_cast<std::size_t>(T));  // read-only while the chains run
+  // The pool is not touched while the chains run, so they start from its entries in place; the
+  // merits are kept because adding the round's results may evict entries (and shift indices).
   std::vector<double> start_merit(static_cast<std::size_t>(T), 0.0);
   for (int t = 0; t < T; ++t)
-    if (const auto& k = plan[static_cast<std::size_t>(t)]) {
-      starts[static_cast<std::size_t>(t)] = st.pool.config(*k);
-      start_merit[static_cast<std::size_t>(t)] = st.pool.merit(*k);
-    }
+    if (const auto& k = plan[static_cast<std::size_t>(t)]) start_merit[static_cast<std::size_t>(t)] = st.pool.merit(*k);
   auto chain = [&](int t) {
-    const auto tt = static_cast<std::size_t>(t);
-    annealing::Chain(ctx, t, results[tt], annealing::chain_seed(o.seed, t, r), plan[tt] ? &starts[tt] : nullptr).run();
+    const auto& k = plan[static_cast<std::size_t>(t)];
+    annealing::Chain(ctx, t, results[static_cast<std::size_t>(t)], annealing::chain_seed(o.seed, t, r),
+                     k ? &st.pool.config(*k) : nullptr)
+        .run();
   };
   const double began = ctx.elapsed();
   std::vector<std::thread> pool;

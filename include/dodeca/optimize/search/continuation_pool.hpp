@@ -9,8 +9,7 @@
 
 namespace dodeca::optimize::annealing {
 
-/// A continued result must be at least this share of |best merit| below the best to be
-/// continued: the first continuations that reached the best known 12-module value started at
+/// A result is continued only if it lies at most this share of |best merit| below the best: the first continuations that reached the best known 12-module value started at
 /// 0.92–0.955 of it (bench/README.md), results further down are other basins' leftovers.
 constexpr double kContinueWithin = 0.08;
 /// A continuation's result is a new result (continued in turn) only if it improves on the one it
@@ -50,6 +49,8 @@ class ContinuationPool {
     double merit = 0.0;
     bool continued = false;
   };
+  /// The entry holding the normalised configuration `key`, or null.
+  Entry* find(const std::vector<ModuleSpec>& key);
   std::vector<Entry> entries_;
 };
 
