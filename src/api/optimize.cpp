@@ -195,6 +195,7 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   out.extra["rows"] = r.rows;
   out.extra["columns"] = r.columns;
   out.extra["cone_cuts"] = r.cuts_added;
+  out.extra["root_cut_passes"] = r.root_cut_passes;
   out.extra["model_value"] = num(r.model_value);
   out.extra["hover_input"] = "uniform";
   if (r.has_hover_deflection) {

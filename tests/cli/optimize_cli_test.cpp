@@ -121,6 +121,9 @@ TEST(OptimizeCli, MipProvesFourModules4DofWithTwoThreads) {
   EXPECT_EQ(j["status"], "optimal");
   EXPECT_LE(j["gap"].get<double>(), 1e-6);
   EXPECT_TRUE(j["recheck"]["agrees"].get<bool>());
+  // The root cut loop ran before Cbc, and its cuts are among the cone cuts.
+  EXPECT_GT(j["root_cut_passes"].get<int>(), 0);
+  EXPECT_GT(j["cone_cuts"].get<int>(), 0);
   dodeca::optimize::EnumerationOptions e;
   e.modules = 4;
   e.constraints.dof = 4;

@@ -80,6 +80,11 @@ struct MipOptions {
   /// only tighten the bound; exactness is needed at integral points, where `cone_violation`
   /// applies). Avoids thousands of shallow cut passes at the root.
   double fractional_cone_violation = 1e-3;
+  /// Cut passes of the root loop run before Cbc (0: off): tangent cuts at the root LP's point,
+  /// added as rows and re-solved by Clp's primal values pass, until no cone is violated by more
+  /// than `fractional_cone_violation` (src/optimize/mip/root_cuts.cpp). Every pass's LP value is
+  /// a bound; Cbc then starts from the refined LP.
+  int root_cut_passes = 400;
   /// An incumbent (optional) to warm-start Cbc, e.g. the best of a search.
   std::optional<std::vector<ModuleSpec>> start;
   /// symmetric_start: keep only samples inside the site set (otherwise the model's sites are
@@ -119,6 +124,8 @@ struct MipResult {
   int rows = 0;
   int columns = 0;
   int cuts_added = 0;
+  int root_cut_passes = 0;   ///< passes of the root loop before Cbc (their cuts are in cuts_added)
+  double root_lp_bound = 0.0;  ///< the root LP's value before those passes (has_bound permitting)
   /// Largest cone violation of Cbc's final solution, relative to u_max − u_min (outer approximation).
   double cone_violation = 0.0;
   bool start_used = false;          ///< the warm start was placed and passed to Cbc

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 
+#include "dodeca/optimize/mip/root_cuts.hpp"
 #include "dodeca/optimize/mip/structural.hpp"
 
 namespace dodeca::optimize::mip {
@@ -24,6 +25,10 @@ constexpr double kProgressPeriod = 1.0;
 /// Cut passes at the root and at other nodes (tangent cuts converge geometrically).
 constexpr int kRootCutPasses = 50;
 constexpr int kNodeCutPasses = 5;
+/// After the root cut loop Cbc keeps this many of its slowest passes in reserve for the LPs it
+/// solves after its deadline (a node LP cut by Clp's limit, then its final LP): with one pass,
+/// 19.7 s past a 600 s limit at n = 12.
+constexpr double kPassReserve = 4.0;
 /// Least time (seconds) left for Cbc's branch and bound to be started at all.
 constexpr double kMinBranchAndBoundSeconds = 0.5;
 /// Cbc is started only if its budget exceeds this many root-LP times (it cannot stop inside an LP).
@@ -198,14 +203,47 @@ CbcOutcome run_cbc(const Model& m, OsiClpSolverInterface& solver, bool start_bas
                    const MipOptions& o, const ModuleParams& params, const ProgressCallback& progress,
                    Clock::time_point t0, MipResult& out) {
   const Layout& L = m.L;
-  const RootLp root = solve_root_lp(solver, start_basis, o.time_limit - seconds_since(t0));
-  // Cbc's budget: the time left minus one root-LP time, which Cbc spends after it stops (its
-  // final LP); measured 13 s over a 45 s budget at n = 12 without this reserve.
-  const double stop_at = std::max(seconds_since(t0), o.time_limit - root.seconds);
+  RootLp root = solve_root_lp(solver, start_basis, o.time_limit - seconds_since(t0));
+  // Cbc's budget: the time left minus one LP time, which Cbc spends after it stops (its final
+  // LP); measured 13 s over a 45 s budget at n = 12 without this reserve.
+  double stop_at = std::max(seconds_since(t0), o.time_limit - root.seconds);
+  auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop_at));
+  ConeCuts cuts(L, params.u_min, params.u_max, o.cone_violation, o.fractional_cone_violation, deadline);
+  if (!start_x.empty())
+    offer_incumbent(decode(L, m.d, start_x.data()), start_x[static_cast<std::size_t>(L.r)], o, params, out);
+  if (root.solved) {
+    out.root_lp_bound = root.bound;
+    // The outer approximation refined at the root before Cbc (root_cuts.hpp): Cbc's own cut
+    // loop re-solves with a simplex that did not finish one pass at n = 12 in 600 s.
+    auto report_pass = [&](double bound) {
+      if (!progress) return;
+      Progress p;
+      p.seconds = seconds_since(t0);
+      p.phase = "mip";
+      p.has_incumbent = out.found;
+      p.incumbent = out.score.value;
+      p.bound = bound;
+      p.has_bound = true;
+      if (p.has_incumbent && p.incumbent > 0.0) p.gap = std::max(0.0, (bound - p.incumbent) / p.incumbent);
+      progress(p);
+    };
+    const RootCutLoop loop = refine_root(solver, cuts, o.root_cut_passes, deadline,
+                                         [&] { return o.cancel.requested(); }, report_pass);
+    root.bound = std::min(root.bound, loop.bound);
+    out.root_cut_passes = loop.passes;
+    if (loop.passes > 0) {
+      // Cbc's LPs re-solve the refined LP: primal simplex, as the loop's passes. With Osi's
+      // default (dual, then a primal clean-up) Cbc's first LP at n = 12 ran past the time
+      // limit (75 s over a 200 s limit); with primal it branched (3 nodes in 20 s).
+      solver.setHintParam(OsiDoDualInResolve, false, OsiHintDo);
+      const double reserve = std::max(root.seconds, kPassReserve * loop.longest_pass_seconds);
+      stop_at = std::max(seconds_since(t0), o.time_limit - reserve);
+      deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop_at));
+      cuts.set_deadline(deadline);
+    }
+  }
   CbcModel model(solver);
   OsiBabSolver characteristics;
-  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(stop_at));
-  ConeCuts cuts(L, params.u_min, params.u_max, o.cone_violation, o.fractional_cone_violation, deadline);
   configure(model, characteristics, cuts, stop_at - seconds_since(t0), static_cast<bool>(L.st), o.node_limit);
   // Deviation: Cbc runs its tree search on one thread whatever `threads` says. Cbc 2.10's threaded
   // mode aborts with the lazy cone cuts of this model (assertion in CbcRowCuts::eraseRowCut,
@@ -216,10 +254,8 @@ CbcOutcome run_cbc(const Model& m, OsiClpSolverInterface& solver, bool start_bas
   handler.root_bound = root.bound;
   handler.stop_at = stop_at;
   model.passInEventHandler(&handler);
-  if (!start_x.empty()) {
+  if (!start_x.empty())
     model.setBestSolution(start_x.data(), static_cast<int>(start_x.size()), -start_x[static_cast<std::size_t>(L.r)]);
-    offer_incumbent(decode(L, m.d, start_x.data()), start_x[static_cast<std::size_t>(L.r)], o, params, out);
-  }
   // Cbc runs its root processing even with no time left; skip it then (the start and the root
   // LP bound are reported). Each LP of the root cut loop costs about as much as the root LP;
   // Cbc cannot stop inside one.

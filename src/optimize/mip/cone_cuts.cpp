@@ -38,7 +38,10 @@ void ConeCuts::generateCuts(const OsiSolverInterface& si, OsiCuts& cs, const Cgl
   // again (the node is then abandoned at the limit and the handler stops Cbc).
   if (const auto* clp = dynamic_cast<const OsiClpSolverInterface*>(&si); clp && wall_deadline > 0.0)
     const_cast<OsiClpSolverInterface*>(clp)->getModelPtr()->setMaximumWallSeconds(wall_deadline);
-  const double* x = si.getColSolution();
+  cuts_at(si.getColSolution(), cs);
+}
+
+void ConeCuts::cuts_at(const double* x, OsiCuts& cs) {
   bool integral = true;
   for (int s = 0; s < L_.N && integral; ++s)
     for (int k = 0; k < L_.K && integral; ++k) {

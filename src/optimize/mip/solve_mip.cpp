@@ -26,6 +26,7 @@ std::string MipOptions::validate() const {
   if (!(force_big_m > 0.0)) return "force_big_m: must be > 0";
   if (!(cone_violation > 0.0)) return "cone_violation: must be > 0";
   if (!(fractional_cone_violation >= cone_violation)) return "fractional_cone_violation: must be >= cone_violation";
+  if (root_cut_passes < 0) return "root_cut_passes: must be >= 0 (0 = no root loop)";
   if (initial_cone_directions < 6 || initial_cone_directions > 26) return "initial_cone_directions: must be in 6..26";
   if (initial_option_directions < 6 || initial_option_directions > 26) return "initial_option_directions: must be in 6..26";
   if (sites) {

@@ -31,8 +31,13 @@ class ConeCuts : public CglCutGenerator {
   /// the site cones ‖d_s‖ ≤ ū − u_min, ‖d_s‖ ≤ u_max − ū and, with `perspective`, the option cones
   /// ‖q_{s,k}‖ ≤ w_{s,k} − u_min b_{s,k}, ‖q_{s,k}‖ ≤ u_max b_{s,k} − w_{s,k}.
   void generate_at(const double* x, OsiCuts& cs, bool integral = true);
+  /// The cuts generateCuts adds at the LP point x: with the integral tolerance `tol` when every
+  /// binary is integral (to kIntegralityTolerance), otherwise with `fractional_tol`.
+  void cuts_at(const double* x, OsiCuts& cs);
   CglCutGenerator* clone() const override { return new ConeCuts(*this); }
   [[nodiscard]] int added() const { return added_; }
+  /// After this time generateCuts adds nothing (which ends Cbc's cut loop).
+  void set_deadline(Clock::time_point deadline) { deadline_ = deadline; }
   /// CoinWallclockTime() at the deadline (0: none), given to Clp before every LP after a cut pass.
   double wall_deadline = 0.0;
 
