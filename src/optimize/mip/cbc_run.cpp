@@ -197,6 +197,20 @@ void configure(CbcModel& model, OsiBabSolver& characteristics, ConeCuts& cuts, d
   model.setAllowableGap(kCbcAbsoluteGap);
 }
 
+/// A progress line of the root cut loop (before Cbc: no nodes yet).
+void report_root_pass(const ProgressCallback& progress, double seconds, const MipResult& out, double bound) {
+  if (!progress) return;
+  Progress p;
+  p.seconds = seconds;
+  p.phase = "mip";
+  p.has_incumbent = out.found;
+  p.incumbent = out.score.value;
+  p.bound = bound;
+  p.has_bound = true;
+  if (p.has_incumbent && p.incumbent > 0.0) p.gap = std::max(0.0, (bound - p.incumbent) / p.incumbent);
+  progress(p);
+}
+
 }  // namespace
 
 CbcOutcome run_cbc(const Model& m, OsiClpSolverInterface& solver, bool start_basis, const std::vector<double>& start_x,
@@ -215,20 +229,9 @@ CbcOutcome run_cbc(const Model& m, OsiClpSolverInterface& solver, bool start_bas
     out.root_lp_bound = root.bound;
     // The outer approximation refined at the root before Cbc (root_cuts.hpp): Cbc's own cut
     // loop re-solves with a simplex that did not finish one pass at n = 12 in 600 s.
-    auto report_pass = [&](double bound) {
-      if (!progress) return;
-      Progress p;
-      p.seconds = seconds_since(t0);
-      p.phase = "mip";
-      p.has_incumbent = out.found;
-      p.incumbent = out.score.value;
-      p.bound = bound;
-      p.has_bound = true;
-      if (p.has_incumbent && p.incumbent > 0.0) p.gap = std::max(0.0, (bound - p.incumbent) / p.incumbent);
-      progress(p);
-    };
-    const RootCutLoop loop = refine_root(solver, cuts, o.root_cut_passes, deadline,
-                                         [&] { return o.cancel.requested(); }, report_pass);
+    const RootCutLoop loop = refine_root(
+        solver, cuts, o.root_cut_passes, deadline, [&] { return o.cancel.requested(); },
+        [&](double bound) { report_root_pass(progress, seconds_since(t0), out, bound); });
     root.bound = std::min(root.bound, loop.bound);
     out.root_cut_passes = loop.passes;
     if (loop.passes > 0) {
