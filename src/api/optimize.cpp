@@ -47,6 +47,7 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   check(limits::kRounds, q.rounds);
   check(limits::kNodeLimit, q.node_limit);
   check(limits::kStartSamples, q.start_samples);
+  check(limits::kRootCutPasses, q.root_cut_passes);
   if (q.start && static_cast<int>(q.start->size()) != q.modules)
     throw InputError("start: has " + std::to_string(q.start->size()) + " modules, --modules is " +
                      std::to_string(q.modules));
@@ -164,6 +165,7 @@ void run_mip(const OptimizeRequest& q, const optimize::Constraints& k, const opt
   mo.graph_radius = q.graph_radius;
   mo.node_limit = q.node_limit;
   mo.symmetric_samples = q.start_samples;
+  mo.root_cut_passes = q.root_cut_passes;
   mo.max_hover_deflection = q.max_hover_deflection;
   mo.cancel = q.cancel;
   if (std::string w = mo.validate(); !w.empty()) throw InputError(w);

@@ -187,6 +187,25 @@ TEST(OptimizeCli, MipWarmStartBadInput) {
       << r.err;
 }
 
+TEST(OptimizeCli, MipRootCutPassesOffGivesTheSameOptimum) {
+  // --root-cut-passes 0 switches the root cut loop off: Cbc alone proves the same optimum.
+  const std::string run = "optimize --modules 4 --dof 4 --method mip --iterations 2000 --node-limit 5000 "
+                          "--time-limit 100000 --json --quiet";
+  const auto with = run_cli(run);
+  const auto without = run_cli(run + " --root-cut-passes 0");
+  ASSERT_EQ(with.exit_code, 0) << with.err;
+  ASSERT_EQ(without.exit_code, 0) << without.err;
+  const auto a = nlohmann::json::parse(with.out), b = nlohmann::json::parse(without.out);
+  EXPECT_EQ(a["status"], "optimal");
+  EXPECT_EQ(b["status"], "optimal");
+  EXPECT_GT(a["root_cut_passes"].get<int>(), 0);
+  EXPECT_EQ(b["root_cut_passes"].get<int>(), 0);
+  EXPECT_NEAR(a["value"].get<double>(), b["value"].get<double>(), 1e-8 * b["value"].get<double>());
+  const auto bad = run_cli("optimize --modules 4 --dof 4 --method mip --root-cut-passes -1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--root-cut-passes: -1 is out of range (allowed 0 to 1000000)"), std::string::npos) << bad.err;
+}
+
 TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   // 12 modules in the 13 sites of G_1 with wake exclusion: Cbc proves the model infeasible.
   auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --node-limit 5000 "

@@ -41,6 +41,7 @@ struct OptimizeCli {
   double s = 1.0;
   int graph_radius = 1;
   long long node_limit = 0;
+  int root_cut_passes = api::OptimizeRequest{}.root_cut_passes;
   long long start_samples = 0;
   double warm_start = -1.0;  ///< seconds of search before the MIP (−1: kWarmStartShare of the limit)
   double max_hover_deflection = 0.0;  ///< λ of eqs. (40)–(44), metres (0: off)
@@ -80,6 +81,7 @@ api::OptimizeRequest request_of(const OptimizeCli& o) {
   q.s = o.s;
   q.graph_radius = o.graph_radius;
   q.node_limit = o.node_limit;
+  q.root_cut_passes = o.root_cut_passes;
   q.start_samples = o.start_samples;
   q.warm_start = o.warm_start;
   q.max_hover_deflection = o.max_hover_deflection;
@@ -203,6 +205,9 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--node-limit", o->node_limit,
                   "MIP: stop Cbc after this many branch-and-bound nodes (0..2000000000, default 0: none); with a "
                   "large --time-limit the run no longer depends on the machine's speed");
+  cmd->add_option("--root-cut-passes", o->root_cut_passes,
+                  "MIP: before Cbc, refine the root LP by at most this many passes of cone tangent cuts (each pass's "
+                  "LP value is a bound; 0..1000000, default 400, 0: off)");
   cmd->add_option("--start-samples", o->start_samples,
                   "MIP: the C3v-symmetric fallback start samples at most this many configurations (default 0: "
                   "only its share of the warm-start time)");

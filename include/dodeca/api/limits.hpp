@@ -49,6 +49,7 @@ inline constexpr Limit kIterations{"--iterations", 1.0, 1e12, ""};
 inline constexpr Limit kRounds{"--rounds", 0.0, 1e6, ""};            // 0: until --time-limit
 inline constexpr Limit kNodeLimit{"--node-limit", 0.0, 2e9, ""};     // 0: none; Cbc counts nodes in an int
 inline constexpr Limit kStartSamples{"--start-samples", 0.0, 1e9, ""};  // 0: only the time share
+inline constexpr Limit kRootCutPasses{"--root-cut-passes", 0.0, 1e6, ""};  // 0: no root cut loop
 inline constexpr Limit kLayers{"--layers", 0.0, 100.0, ""};
 inline constexpr Limit kOptimizeS{"--s", 1e-6, 1e6, ""};
 inline constexpr Limit kGraphRadius{"--graph-radius", -1.0, 10.0, ""};

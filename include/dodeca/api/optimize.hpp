@@ -42,6 +42,7 @@ struct OptimizeRequest {
   int graph_radius = 1;                 ///< MIP sites G_k
   long long node_limit = 0;             ///< MIP: Cbc stops after this many nodes (0: none)
   long long start_samples = 0;          ///< MIP: the C3v start sampler stops after this many samples (0: time only)
+  int root_cut_passes = 400;            ///< MIP: passes of the root cut loop before Cbc (0: off)
   double warm_start = -1.0;             ///< MIP, certify: seconds of search first (−1: kWarmStartShare of the limit, 0: off)
   double max_hover_deflection = 0.0;    ///< λ of eqs. (40)–(44), metres (0: off)
   std::optional<std::vector<ModuleSpec>> start;  ///< a starting configuration (search and MIP)
