@@ -88,10 +88,7 @@ TEST(MipConeCuts, CuttingConvergesToTheExactValue) {
   const mip::Model m = model_of(o, params);
   const auto quad = mip_test::quadrotor_modules();
   OsiClpSolverInterface lp;
-  m.lp.load_into(lp);
-  lp.messageHandler()->setLogLevel(0);
-  mip_test::fix_placement(m, quad, lp);
-  lp.initialSolve();
+  mip_test::solve_relaxation(m, lp, &quad);
   mip::ConeCuts gen(m.L, params.u_min, params.u_max, o.cone_violation);
   int rounds = 0;
   for (; rounds < 500 && lp.isProvenOptimal(); ++rounds) {

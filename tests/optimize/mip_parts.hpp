@@ -4,12 +4,14 @@
 
 #include <OsiClpSolverInterface.hpp>
 
+#include <algorithm>
 #include <utility>
 #include <vector>
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
+#include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip/build.hpp"
 #include "dodeca/optimize/mip/model.hpp"
 
@@ -86,6 +88,36 @@ inline void fix_placement(const mip::Model& m, const std::vector<ModuleSpec>& mo
     for (int k = 0; k < m.L.K; ++k)
       solver.setColBounds(m.L.b(s, k), x[static_cast<std::size_t>(m.L.b(s, k))], x[static_cast<std::size_t>(m.L.b(s, k))]);
   }
+}
+
+/// Loads m's LP relaxation into `solver` (quiet), fixes the binaries of `fixed` if given, and
+/// solves it.
+inline void solve_relaxation(const mip::Model& m, OsiClpSolverInterface& solver,
+                             const std::vector<ModuleSpec>* fixed = nullptr) {
+  m.lp.load_into(solver);
+  solver.messageHandler()->setLogLevel(0);
+  if (fixed) fix_placement(m, *fixed, solver);
+  solver.initialSolve();
+}
+
+/// The best 4-module vehicle on the hexagon of sites (root included) under `k`, by enumeration of
+/// every 4-subset containing the root (all connected through it) and every spin assignment;
+/// `feasible` (if given) counts the feasible vehicles seen.
+inline double hexagon_optimum(const Constraints& k, long long* feasible = nullptr) {
+  const std::vector<LatticePoint> sites = hexagon();
+  double best = 0.0;
+  for (std::size_t i = 1; i < sites.size(); ++i)
+    for (std::size_t j = i + 1; j < sites.size(); ++j)
+      for (std::size_t l = j + 1; l < sites.size(); ++l) {
+        EnumerationOptions e;
+        e.modules = 4;
+        e.positions = std::vector<LatticePoint>{sites[0], sites[i], sites[j], sites[l]};
+        e.constraints = k;
+        const EnumerationResult en = enumerate(e);
+        if (feasible) *feasible += en.feasible;
+        if (en.found) best = std::max(best, en.score.value);
+      }
+  return best;
 }
 
 /// Solves the LP relaxation of `lp` with the binaries of `modules` fixed; returns whether it is

@@ -6,7 +6,6 @@
 
 #include <vector>
 
-#include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/mip.hpp"
 #include "dodeca/optimize/mip/root_cuts.hpp"
 #include "mip_parts.hpp"
@@ -25,39 +24,19 @@ constexpr double kNoWallClock = 1e6;
 constexpr long long kProofNodes = 5000;
 constexpr int kManyPasses = 400;
 
-/// The best 4-module vehicle on the hexagon of sites (root included), by enumeration of every
-/// 4-subset containing the root and every spin assignment.
-double enumerated_optimum(const Constraints& k) {
-  const std::vector<LatticePoint> sites = hexagon();
-  double best = 0.0;
-  for (std::size_t i = 1; i < sites.size(); ++i)
-    for (std::size_t j = i + 1; j < sites.size(); ++j)
-      for (std::size_t l = j + 1; l < sites.size(); ++l) {
-        EnumerationOptions e;
-        e.modules = 4;
-        e.positions = std::vector<LatticePoint>{sites[0], sites[i], sites[j], sites[l]};
-        e.constraints = k;
-        const EnumerationResult en = enumerate(e);
-        if (en.found) best = std::max(best, en.score.value);
-      }
-  return best;
-}
-
 TEST(MipRootCuts, EveryPassBoundsTheEnumeratedOptimumAndTheBoundsFall) {
   const MipOptions o = four_dof(hexagon(), 4);
   const ModuleParams params;
   const mip::Model m = model_of(o, params);
   OsiClpSolverInterface lp;
-  m.lp.load_into(lp);
-  lp.messageHandler()->setLogLevel(0);
-  lp.initialSolve();
+  mip_test::solve_relaxation(m, lp);
   ASSERT_TRUE(lp.isProvenOptimal());
   const double root = -lp.getObjValue();
   mip::ConeCuts gen(m.L, params.u_min, params.u_max, o.cone_violation, o.fractional_cone_violation);
   std::vector<double> bounds;
   const mip::RootCutLoop loop = mip::refine_root(lp, gen, kManyPasses, mip::Clock::time_point::max(), nullptr,
                                                  [&](double b) { bounds.push_back(b); });
-  const double best = enumerated_optimum(o.constraints);
+  const double best = mip_test::hexagon_optimum(o.constraints);
   std::printf("root LP %.6f, %d passes, %d cuts: bound %.6f, enumerated optimum %.6f\n", root, loop.passes, loop.cuts,
               loop.bound, best);
   ASSERT_GT(best, 0.0);
@@ -87,10 +66,7 @@ TEST(MipRootCuts, AtAFixedPlacementTheLoopReachesTheExactValue) {
   const mip::Model m = model_of(o, params);
   const auto quad = mip_test::quadrotor_modules();
   OsiClpSolverInterface lp;
-  m.lp.load_into(lp);
-  lp.messageHandler()->setLogLevel(0);
-  mip_test::fix_placement(m, quad, lp);
-  lp.initialSolve();
+  mip_test::solve_relaxation(m, lp, &quad);
   mip::ConeCuts gen(m.L, params.u_min, params.u_max, o.cone_violation, o.fractional_cone_violation);
   const mip::RootCutLoop loop = mip::refine_root(lp, gen, kManyPasses, mip::Clock::time_point::max(), nullptr, nullptr);
   const Score exact = score(quad, params, Objective::kTorque, o.constraints);
@@ -106,9 +82,7 @@ TEST(MipRootCuts, StopsAtItsPassLimitAndOnRequest) {
   const mip::Model m = model_of(o, params);
   for (int variant = 0; variant < 2; ++variant) {
     OsiClpSolverInterface lp;
-    m.lp.load_into(lp);
-    lp.messageHandler()->setLogLevel(0);
-    lp.initialSolve();
+    mip_test::solve_relaxation(m, lp);
     mip::ConeCuts gen(m.L, params.u_min, params.u_max, o.cone_violation, o.fractional_cone_violation);
     int calls = 0;
     const auto stop = [&] { return variant == 1 && calls >= 1; };

@@ -124,14 +124,7 @@ TEST(MipRows, LayerRowsCountTheLayersUsed) {
     if (geometry::layer_of(p) == -1) down = p;
   }
   const int r = geometry::up_direction();
-  auto with_layers = [&](const std::vector<ModuleSpec>& mods) {
-    OsiClpSolverInterface solver;
-    lp.load_into(solver);
-    solver.messageHandler()->setLogLevel(0);
-    mip_test::fix_placement(m, mods, solver);
-    solver.initialSolve();
-    return solver.isProvenOptimal();
-  };
+  auto with_layers = [&](const std::vector<ModuleSpec>& mods) { return mip_test::feasible_with(m, lp, mods); };
   EXPECT_TRUE(with_layers({{{0, 0, 0}, r, Spin::kCW}, {up, r, Spin::kCW}}));
   EXPECT_FALSE(with_layers({{{0, 0, 0}, r, Spin::kCW}, {up, r, Spin::kCW}, {down, r, Spin::kCW}}));
 }

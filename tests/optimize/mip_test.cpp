@@ -22,6 +22,7 @@
 #include "dodeca/structure/indicators.hpp"
 #include "dodeca/structure/load_cases.hpp"
 #include "dodeca/tolerances.hpp"
+#include "mip_parts.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -140,27 +141,14 @@ TEST(Mip, FourModulesChosenAmongSevenSites4Dof) {
   // hexagon). The MIP chooses 3 of the 6 neighbours, vertical rotors (4DOF) and spins with the
   // flow, wake and symmetry rows active; the enumeration runs over every 4-subset containing the
   // root (all connected through it) and every spin assignment.
-  std::vector<LatticePoint> sites{{0, 0, 0}};
-  for (const auto& d : geometry::neighbour_offsets())
-    if (geometry::layer_of(d) == 0) sites.push_back(d);
+  const std::vector<LatticePoint> sites = mip_test::hexagon();
   ASSERT_EQ(sites.size(), 7u);
   Constraints k;
   k.dof = 4;
   k.hover = HoverMode::kUniform;
   k.allowed_rotors = {geometry::up_direction()};
-  double best = 0.0;
   long long feasible = 0;
-  for (std::size_t i = 1; i < sites.size(); ++i)
-    for (std::size_t j = i + 1; j < sites.size(); ++j)
-      for (std::size_t l = j + 1; l < sites.size(); ++l) {
-        EnumerationOptions e;
-        e.modules = 4;
-        e.positions = std::vector<LatticePoint>{sites[0], sites[i], sites[j], sites[l]};
-        e.constraints = k;
-        const EnumerationResult en = enumerate(e);
-        feasible += en.feasible;
-        if (en.found) best = std::max(best, en.score.value);
-      }
+  const double best = mip_test::hexagon_optimum(k, &feasible);
   ASSERT_GT(best, 0.0);
   MipOptions m;
   m.modules = 4;
