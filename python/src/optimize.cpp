@@ -33,6 +33,7 @@ struct OptimizeArgs {
   std::string method;
   py::object progress;
   std::optional<long long> iterations;
+  std::optional<int> rounds;
   py::object min_authority;
   int layers;
   bool wake;
@@ -44,6 +45,8 @@ struct OptimizeArgs {
   std::optional<Configuration> start;
   py::object module;
   std::optional<CancelToken> cancel;
+  std::optional<long long> node_limit, start_samples;
+  std::optional<int> root_cut_passes;
 };
 
 api::OptimizeRequest request_of(const OptimizeArgs& a) {
@@ -56,6 +59,7 @@ api::OptimizeRequest request_of(const OptimizeArgs& a) {
   if (a.seed) q.seed = *a.seed;
   if (a.threads) q.threads = *a.threads;
   if (a.iterations) q.iterations = *a.iterations;
+  q.rounds = api::rounds_or_default(a.rounds, a.iterations.has_value());
   q.min_authority = min_authority_of(a.min_authority);
   q.layers = a.layers;
   q.wake = a.wake;
@@ -70,6 +74,9 @@ api::OptimizeRequest request_of(const OptimizeArgs& a) {
     q.params = a.start->params();
   }
   if (a.cancel) q.cancel = *a.cancel;
+  if (a.node_limit) q.node_limit = *a.node_limit;
+  if (a.start_samples) q.start_samples = *a.start_samples;
+  if (a.root_cut_passes) q.root_cut_passes = *a.root_cut_passes;
   return q;
 }
 
@@ -120,21 +127,24 @@ void expose_optimize(py::module_& m) {
       "optimize",
       [](int modules, int dof, const std::string& objective, std::optional<double> time_limit,
          std::optional<unsigned long long> seed, std::optional<int> threads, const std::string& method,
-         py::object progress, std::optional<long long> iterations, py::object min_authority, int layers, bool wake,
-         const std::string& hover, double s, int graph_radius, std::optional<double> warm_start,
+         py::object progress, std::optional<long long> iterations, std::optional<int> rounds, py::object min_authority,
+         int layers, bool wake, const std::string& hover, double s, int graph_radius, std::optional<double> warm_start,
          double max_hover_deflection, std::optional<Configuration> start, py::object module,
-         std::optional<CancelToken> cancel) {
-        return run({modules, dof, objective, time_limit, seed, threads, method, std::move(progress), iterations,
+         std::optional<CancelToken> cancel, std::optional<long long> node_limit, std::optional<long long> start_samples,
+         std::optional<int> root_cut_passes) {
+        return run({modules, dof, objective, time_limit, seed, threads, method, std::move(progress), iterations, rounds,
                     std::move(min_authority), layers, wake, hover, s, graph_radius, warm_start, max_hover_deflection,
-                    std::move(start), std::move(module), std::move(cancel)});
+                    std::move(start), std::move(module), std::move(cancel), node_limit, start_samples,
+                    root_cut_passes});
       },
       py::arg("modules"), py::arg("dof"), py::arg("objective") = "torque", py::arg("time_limit") = py::none(),
       py::arg("seed") = py::none(), py::arg("threads") = py::none(), py::arg("method") = "search",
       py::arg("progress") = py::none(), py::kw_only(), py::arg("iterations") = py::none(),
-      py::arg("min_authority") = py::none(), py::arg("layers") = 0, py::arg("wake") = true,
+      py::arg("rounds") = py::none(), py::arg("min_authority") = py::none(), py::arg("layers") = 0, py::arg("wake") = true,
       py::arg("hover") = "min-norm", py::arg("s") = 1.0, py::arg("graph_radius") = 1,
       py::arg("warm_start") = py::none(), py::arg("max_hover_deflection") = 0.0, py::arg("start") = py::none(),
-      py::arg("module") = py::none(), py::arg("cancel") = py::none(),
+      py::arg("module") = py::none(), py::arg("cancel") = py::none(), py::arg("node_limit") = py::none(),
+      py::arg("start_samples") = py::none(), py::arg("root_cut_passes") = py::none(),
       paragraphs(
           {"The best configuration of `modules` modules with `dof` DOF, as `dodeca optimize`.", doc::optimize,
            "Runs with the GIL released. Ctrl-C (KeyboardInterrupt) or cancel.request() stops it and returns the "
@@ -147,6 +157,8 @@ void expose_optimize(py::module_& m) {
                        {"threads", "worker threads; None: 2"},
                        {"method", doc::optimize__OptimizeRequest__method},
                        {"iterations", std::string(doc::optimize__OptimizeRequest__iterations) + "; None: 200000"},
+                       {"rounds", "search rounds (0: until time_limit); None: 0 (the anytime search) unless "
+                                  "iterations is given, then 1 (a reproducible run), as the CLI's --rounds"},
                        {"min_authority", "lower bounds on the Moore-Penrose authority: {axis: value} or "
                                       "[\"AXIS=VALUE\", ...] (" +
                                           std::string(doc::optimize__parse_min_authority) + ")"},
@@ -159,7 +171,10 @@ void expose_optimize(py::module_& m) {
                        {"max_hover_deflection", doc::optimize__OptimizeRequest__max_hover_deflection},
                        {"start", std::string(doc::optimize__OptimizeRequest__start) + " (its module parameters are used)"},
                        {"module", "module parameters of the candidates: a file's `module` object"},
-                       {"cancel", doc::optimize__OptimizeRequest__cancel}}),
+                       {"cancel", doc::optimize__OptimizeRequest__cancel},
+                       {"node_limit", std::string(doc::optimize__OptimizeRequest__node_limit) + "; None: 0"},
+                       {"start_samples", std::string(doc::optimize__OptimizeRequest__start_samples) + "; None: 0"},
+                       {"root_cut_passes", std::string(doc::optimize__OptimizeRequest__root_cut_passes) + "; None: 400"}}),
            doc::optimize__optimize})
           .c_str());
 }

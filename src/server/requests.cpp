@@ -201,8 +201,8 @@ api::ExportRequest export_request(const json& body, const std::string& format) {
 
 api::OptimizeRequest optimize_request(const json& body, const ServerOptions& o) {
   const Fields f(body, {"config", "start", "modules", "dof", "objective", "method", "time_limit", "threads", "seed",
-                        "iterations", "min_authority", "layers", "wake", "hover", "s", "graph_radius", "warm_start",
-                        "max_hover_deflection"});
+                        "iterations", "rounds", "min_authority", "layers", "wake", "hover", "s", "graph_radius",
+                        "warm_start", "max_hover_deflection", "node_limit", "start_samples", "root_cut_passes"});
   api::OptimizeRequest q;
   bool start = false;
   f.get("start", start);
@@ -222,6 +222,13 @@ api::OptimizeRequest optimize_request(const json& body, const ServerOptions& o) 
   f.get("threads", q.threads);
   f.get("seed", q.seed);
   f.get("iterations", q.iterations);
+  std::optional<int> rounds;
+  if (f.has("rounds")) {
+    int r = 0;
+    f.get("rounds", r);
+    rounds = r;
+  }
+  q.rounds = api::rounds_or_default(rounds, f.has("iterations"));
   if (f.has("min_authority"))
     for (const auto& kv : f.strings("min_authority")) q.min_authority.push_back(api::parse_min_authority(kv));
   f.get("layers", q.layers);
@@ -231,6 +238,9 @@ api::OptimizeRequest optimize_request(const json& body, const ServerOptions& o) 
   f.get("graph_radius", q.graph_radius);
   f.get("warm_start", q.warm_start);
   f.get("max_hover_deflection", q.max_hover_deflection);
+  f.get("node_limit", q.node_limit);
+  f.get("start_samples", q.start_samples);
+  f.get("root_cut_passes", q.root_cut_passes);
   if (q.modules > o.max_modules)
     throw InputError("modules: at most " + std::to_string(o.max_modules) + " on this server, got " + std::to_string(q.modules));
   if (q.time_limit > o.max_job_seconds)

@@ -65,6 +65,30 @@ def test_mip_is_the_clis():
     assert r.bound == ref["bound"] and r.gap == ref["gap"] and r.json["nodes"] == ref["nodes"]
 
 
+def test_rounds_follow_the_clis_rule():
+    # rounds=R runs R rounds as --rounds R does; iterations alone is one round (reproducible);
+    # neither is the anytime search, which runs until the time limit and ends with status "limit"
+    # on any machine.
+    ref = cli_optimize("--modules", 4, "--dof", 4, "--iterations", 300, "--threads", 1, "--rounds", 3)
+    r = dodeca.optimize(4, 4, iterations=300, threads=1, rounds=3)
+    assert_same(r.json, ref)
+    assert r.json["rounds"] == 3
+    assert dodeca.optimize(4, 4, iterations=300, threads=1).json["rounds"] == 1
+    anytime = dodeca.optimize(4, 4, threads=1, time_limit=1.0)
+    assert anytime.status == "limit" and anytime.seconds >= 1.0
+    assert anytime.recheck["agrees"]
+
+
+def test_mip_budgets_reach_the_library():
+    # node_limit, start_samples and root_cut_passes as the CLI's flags: the same proven optimum
+    # with the root cut loop off.
+    ref = cli_optimize("--modules", 4, "--dof", 4, "--method", "mip", "--iterations", 300, "--time-limit", 120,
+                       "--root-cut-passes", 0, "--start-samples", 1000)
+    r = dodeca.optimize(4, 4, method="mip", iterations=300, time_limit=120, root_cut_passes=0, start_samples=1000)
+    assert ref["status"] == "optimal" and ref["root_cut_passes"] == 0
+    assert_same(r.json, ref, skip={"seconds", "seconds_spent", "time_to_best_s", "warm_start"})
+
+
 def test_progress_has_the_cli_fields():
     reports = []
     r = dodeca.optimize(8, 6, iterations=3000, threads=2, progress=reports.append)
@@ -85,7 +109,10 @@ def test_errors_are_the_clis():
                          (["--objective", "speed"], {"objective": "speed"}),
                          (["--min-authority", "tq=1"], {"min_authority": {"tq": 1}}),
                          (["--threads", "0"], {"threads": 0}),
-                         (["--time-limit", "-1"], {"time_limit": -1.0})]:
+                         (["--time-limit", "-1"], {"time_limit": -1.0}),
+                         (["--method", "mip", "--root-cut-passes", "-1"], {"method": "mip", "root_cut_passes": -1}),
+                         (["--method", "mip", "--node-limit", "-1"], {"method": "mip", "node_limit": -1}),
+                         (["--rounds", "-1"], {"rounds": -1})]:
         code, message = cli_error("optimize", "--modules", 6, "--dof", 6, *args)
         assert code == 2, args
         with pytest.raises(dodeca.InputError) as e:

@@ -63,6 +63,15 @@ TEST(Requests, KeysReachTheirFields) {
   EXPECT_EQ(*q.start, builtin("quadrotor").modules());
   EXPECT_EQ(q.min_authority.size(), 1u);
   EXPECT_EQ(q.time_limit, 5.0);
+  // The CLI's rounds rule: none given is the anytime search, iterations alone one round.
+  EXPECT_EQ(q.rounds, 0);
+  EXPECT_EQ(optimize_request(json{{"iterations", 1000}}, {}).rounds, 1);
+  EXPECT_EQ(optimize_request(json{{"iterations", 1000}, {"rounds", 3}}, {}).rounds, 3);
+  const auto mip = optimize_request(
+      json{{"method", "mip"}, {"node_limit", 7}, {"start_samples", 1000}, {"root_cut_passes", 0}}, {});
+  EXPECT_EQ(mip.node_limit, 7);
+  EXPECT_EQ(mip.start_samples, 1000);
+  EXPECT_EQ(mip.root_cut_passes, 0);
 }
 
 TEST(Requests, BadKeysAreNamed) {

@@ -73,7 +73,7 @@ api::OptimizeRequest request_of(const OptimizeCli& o) {
   q.threads = o.threads;
   q.seed = o.seed;
   q.iterations = o.iterations;
-  q.rounds = o.rounds_given ? o.rounds : (o.iterations_given ? 1 : 0);
+  q.rounds = api::rounds_or_default(o.rounds_given ? std::optional<int>(o.rounds) : std::nullopt, o.iterations_given);
   for (const auto& kv : o.min_authority) q.min_authority.push_back(api::parse_min_authority(kv));
   q.layers = o.layers;
   q.wake = !o.no_wake;

@@ -78,6 +78,14 @@ struct OptimizeReport {
 /// @throws InputError naming `--min-authority`.
 [[nodiscard]] optimize::MinAuthority parse_min_authority(const std::string& kv);
 
+/// The search rounds of a run whose caller may leave `rounds` and `iterations` unset — the rule of
+/// `dodeca optimize`, the Python package and the designer's server: `rounds` if given, else 1 when
+/// `iterations` was given (a reproducible run), else 0 (the anytime search: rounds until the time
+/// limit).
+[[nodiscard]] inline int rounds_or_default(std::optional<int> rounds, bool iterations_given) {
+  return rounds ? *rounds : (iterations_given ? 1 : 0);
+}
+
 /// Runs the request. `progress` is called from the running thread(s) with incumbents and bounds.
 /// @throws InputError for bad options (naming the option); InfeasibleError when the request is
 /// proven infeasible (or the search finds nothing feasible); SolverError when the run ends with
