@@ -3,6 +3,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <limits>
+#include <optional>
 
 #include "dodeca/api/evaluate.hpp"
 #include "dodeca/api/json.hpp"
@@ -39,11 +40,13 @@ class Fields {
     out = v.get<double>();
     if (!std::isfinite(out)) throw InputError(std::string(key) + ": must be finite");
   }
-  void get(const char* key, std::optional<double>& out) const {
+  /// An optional field: left empty when the key is absent or null, else read as a T.
+  template <class T>
+  void get(const char* key, std::optional<T>& out) const {
     if (!has(key)) return;
-    double d = 0.0;
-    get(key, d);
-    out = d;
+    T value{};
+    get(key, value);
+    out = value;
   }
   template <class Int>
     requires std::is_integral_v<Int>
@@ -223,11 +226,7 @@ api::OptimizeRequest optimize_request(const json& body, const ServerOptions& o) 
   f.get("seed", q.seed);
   f.get("iterations", q.iterations);
   std::optional<int> rounds;
-  if (f.has("rounds")) {
-    int r = 0;
-    f.get("rounds", r);
-    rounds = r;
-  }
+  f.get("rounds", rounds);
   q.rounds = api::rounds_or_default(rounds, f.has("iterations"));
   if (f.has("min_authority"))
     for (const auto& kv : f.strings("min_authority")) q.min_authority.push_back(api::parse_min_authority(kv));
