@@ -39,29 +39,39 @@ Score infeasible(std::string why, int dof = 0) {
   return s;
 }
 
-/// Structural validity of a candidate: reason or empty.
-std::string check_candidate(const std::vector<ModuleSpec>& m, const Constraints& c) {
+}  // namespace
+
+std::string shape_error(const std::vector<ModuleSpec>& m, const Constraints& c) {
   if (m.empty()) return "no modules";
+  // Duplicates by pairwise comparison up to kPairwiseDuplicates modules (no allocation: the
+  // search checks every candidate), by an ordered set above; either way the first module whose
+  // point an earlier one has is named.
+  constexpr std::size_t kPairwiseDuplicates = 64;
   std::set<LatticePoint> seen;
-  std::vector<LatticePoint> pts;
-  pts.reserve(m.size());
   const auto& allowed = c.allowed_rotors.empty() ? upward_rotors() : c.allowed_rotors;
   for (std::size_t i = 0; i < m.size(); ++i) {
     if (!geometry::is_lattice_point(m[i].lattice)) return "module " + std::to_string(i) + ": odd lattice parity";
-    if (!seen.insert(m[i].lattice).second) return "module " + std::to_string(i) + ": duplicate position";
+    bool duplicate = false;
+    if (m.size() <= kPairwiseDuplicates) {
+      for (std::size_t j = 0; j < i && !duplicate; ++j) duplicate = m[j].lattice == m[i].lattice;
+    } else {
+      duplicate = !seen.insert(m[i].lattice).second;
+    }
+    if (duplicate) return "module " + std::to_string(i) + ": duplicate position";
     if (std::find(allowed.begin(), allowed.end(), m[i].rotor) == allowed.end())
       return "module " + std::to_string(i) + ": rotor " + std::to_string(m[i].rotor) + " not allowed";
-    pts.push_back(m[i].lattice);
   }
-  if (!is_connected(pts)) return "disconnected";
+  if (!is_connected(m)) return "disconnected";
   if (c.max_layers > 0) {
     std::set<int> layers;
-    for (const auto& p : pts) layers.insert(geometry::layer_of(p));
+    for (const auto& s : m) layers.insert(geometry::layer_of(s.lattice));
     if (static_cast<int>(layers.size()) > c.max_layers)
       return std::to_string(layers.size()) + " layers > --layers " + std::to_string(c.max_layers);
   }
   return {};
 }
+
+namespace {
 
 bool subspace_in_range(const allocation::PreparedProblem& p, const Matrix6& S) {
   return ((Matrix6::Identity() - p.H) * S).norm() <= allocation::kSubspaceInRange * S.norm();
@@ -104,16 +114,21 @@ UniformHover uniform_hover(const allocation::AllocationProblem& ap) {
 /// Shared part of score / surrogate_score up to the prepared problem. Returns false with `out` set
 /// when the candidate fails a constraint.
 bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& params, const Constraints& constraints,
-                   allocation::PreparedProblem& prepared, Score& out) {
-  if (std::string why = check_candidate(modules, constraints); !why.empty()) {
-    out = infeasible(why);
-    return false;
+                   const KnownChecks& known, allocation::PreparedProblem& prepared, Score& out) {
+  if (!known.shape) {
+    if (std::string why = shape_error(modules, constraints); !why.empty()) {
+      out = infeasible(why);
+      return false;
+    }
   }
   if (constraints.wake) {
-    const auto v = wake_violations(modules, params, constraints.wake_disc_radius_m);
-    if (!v.empty()) {
-      out = infeasible("module " + std::to_string(v.front()[0]) + " is in the wake of module " +
-                       std::to_string(v.front()[1]));
+    const double R = constraints.wake_disc_radius_m;
+    std::optional<std::array<int, 2>> v;
+    if (!known.shape) v = first_wake_violation(modules, params, R);
+    for (int y : known.wake_sources)
+      if (known.shape && !v && y >= 0) v = first_wake_violation_from(modules, params, R, y);
+    if (v) {
+      out = infeasible("module " + std::to_string((*v)[0]) + " is in the wake of module " + std::to_string((*v)[1]));
       return false;
     }
   }
@@ -187,12 +202,13 @@ Score evaluate_objective(const std::vector<ModuleSpec>& modules, const ModulePar
                          const allocation::PreparedProblem& p);
 
 Score evaluate(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
-               const Constraints& constraints, const ScoreOptions& options, bool surrogate, LawsonHint* hint) {
+               const Constraints& constraints, const ScoreOptions& options, bool surrogate, LawsonHint* hint,
+               const KnownChecks& known = {}) {
   if (std::string why = constraints.validate(); !why.empty()) throw InputError(why);
   if (std::string why = options.validate(); !why.empty()) throw InputError(why);
   allocation::PreparedProblem p;
   Score out;
-  if (!common_checks(modules, params, constraints, p, out)) return out;
+  if (!common_checks(modules, params, constraints, known, p, out)) return out;
   return check_deflection(evaluate_objective(modules, params, objective, options, surrogate, hint, p), modules, params,
                           constraints, p);
 }
@@ -238,13 +254,17 @@ Score evaluate_objective(const std::vector<ModuleSpec>& modules, const ModulePar
 
 }  // namespace
 
-bool is_connected(const std::vector<LatticePoint>& points, int skip) {
-  const int n = static_cast<int>(points.size());
+namespace {
+
+/// Connectivity of the points point(0..n−1) but `skip`: a bitmask search for n ≤ 64 (no
+/// allocation), `connected_components` above.
+template <class PointOf>
+bool connected_points(int n, const PointOf& point, int skip) {
   constexpr int kMaskBits = 64;
   if (n > kMaskBits) {
     std::vector<LatticePoint> rest;
     for (int i = 0; i < n; ++i)
-      if (i != skip) rest.push_back(points[static_cast<std::size_t>(i)]);
+      if (i != skip) rest.push_back(point(i));
     return rest.empty() || connected_components(rest).size() == 1;
   }
   std::uint64_t todo = n == kMaskBits ? ~std::uint64_t{0} : (std::uint64_t{1} << n) - 1;
@@ -257,13 +277,26 @@ bool is_connected(const std::vector<LatticePoint>& points, int skip) {
     frontier &= frontier - 1;
     for (std::uint64_t rest = todo; rest != 0; rest &= rest - 1) {
       const int j = __builtin_ctzll(rest);
-      if (geometry::are_neighbours(points[static_cast<std::size_t>(i)], points[static_cast<std::size_t>(j)])) {
+      if (geometry::are_neighbours(point(i), point(j))) {
         todo &= ~(std::uint64_t{1} << j);
         frontier |= std::uint64_t{1} << j;
       }
     }
   }
   return todo == 0;
+}
+
+}  // namespace
+
+bool is_connected(const std::vector<LatticePoint>& points, int skip) {
+  return connected_points(static_cast<int>(points.size()),
+                          [&](int i) -> const LatticePoint& { return points[static_cast<std::size_t>(i)]; }, skip);
+}
+
+bool is_connected(const std::vector<ModuleSpec>& modules, int skip) {
+  return connected_points(static_cast<int>(modules.size()),
+                          [&](int i) -> const LatticePoint& { return modules[static_cast<std::size_t>(i)].lattice; },
+                          skip);
 }
 
 const char* to_string(Objective o) noexcept { return kObjectiveNames[static_cast<std::size_t>(o)]; }
@@ -360,6 +393,35 @@ std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& m
   return out;
 }
 
+std::optional<std::array<int, 2>> first_wake_violation(const std::vector<ModuleSpec>& modules,
+                                                       const ModuleParams& params, double R, int except_source) {
+  const auto& H = geometry::rotor_directions();
+  const int n = static_cast<int>(modules.size());
+  for (int x = 0; x < n; ++x) {
+    const Vector3 p_x = geometry::lattice_to_body(modules[static_cast<std::size_t>(x)].lattice) * params.inradius_m;
+    for (int y = 0; y < n; ++y) {
+      if (x == y || y == except_source) continue;
+      const auto& m = modules[static_cast<std::size_t>(y)];
+      if (in_wake(p_x, geometry::lattice_to_body(m.lattice) * params.inradius_m,
+                  H[static_cast<std::size_t>(m.rotor)].eta, R))
+        return std::array<int, 2>{x, y};
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::array<int, 2>> first_wake_violation_from(const std::vector<ModuleSpec>& modules,
+                                                            const ModuleParams& params, double R, int source) {
+  const auto& m = modules[static_cast<std::size_t>(source)];
+  const Vector3 p_y = geometry::lattice_to_body(m.lattice) * params.inradius_m;
+  const Vector3& eta = geometry::rotor_directions()[static_cast<std::size_t>(m.rotor)].eta;
+  for (int x = 0; x < static_cast<int>(modules.size()); ++x)
+    if (x != source &&
+        in_wake(geometry::lattice_to_body(modules[static_cast<std::size_t>(x)].lattice) * params.inradius_m, p_y, eta, R))
+      return std::array<int, 2>{x, source};
+  return std::nullopt;
+}
+
 ActuationMatrix candidate_actuation(const std::vector<ModuleSpec>& modules, const ModuleParams& params) {
   const int n = static_cast<int>(modules.size());
   Vector3 c = Vector3::Zero();
@@ -443,7 +505,7 @@ Verification verify(const std::vector<ModuleSpec>& modules, const ModuleParams& 
 double violation_measure(const std::vector<ModuleSpec>& modules, const ModuleParams& params, const Constraints& c) {
   Constraints free = c;
   free.max_layers = 0;
-  if (!check_candidate(modules, free).empty()) return kInvalidViolation;
+  if (!shape_error(modules, free).empty()) return kInvalidViolation;
   double v = 0.0;
   if (c.wake) v += static_cast<double>(wake_violations(modules, params, c.wake_disc_radius_m).size());
   if (c.max_layers > 0) {
@@ -520,6 +582,11 @@ Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, 
 Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
             const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint) {
   return evaluate(modules, params, objective, constraints, options, false, hint);
+}
+
+Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+            const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint, const KnownChecks& known) {
+  return evaluate(modules, params, objective, constraints, options, false, hint, known);
 }
 
 Score surrogate_score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,

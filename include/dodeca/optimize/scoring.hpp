@@ -16,6 +16,7 @@
 /// (C = M_tt⁺) and the value is closed form.
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,6 +79,8 @@ struct Constraints {
 /// (Definition II.10). O(n²) neighbour tests with a bitmask search for n ≤ 64, the general
 /// `connected_components` above: the search calls it for every candidate.
 [[nodiscard]] bool is_connected(const std::vector<LatticePoint>& points, int skip = -1);
+/// The same for the lattice points of a candidate's modules.
+[[nodiscard]] bool is_connected(const std::vector<ModuleSpec>& modules, int skip = -1);
 
 /// The 10 directions of H with positive vertical component (tilt 0°, 41.8°, 70.5°).
 [[nodiscard]] const std::vector<int>& upward_rotors();
@@ -113,6 +116,17 @@ using allocation::MinimaxResult;
 [[nodiscard]] std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& modules,
                                                               const ModuleParams& params, double disc_radius_m);
 
+/// The first pair of `wake_violations` (same order), skipping the pairs whose wake source y (the
+/// module whose wake is tested) is `except_source` (−1: none skipped); nothing if wake-free.
+[[nodiscard]] std::optional<std::array<int, 2>> first_wake_violation(const std::vector<ModuleSpec>& modules,
+                                                                     const ModuleParams& params, double disc_radius_m,
+                                                                     int except_source = -1);
+
+/// The first pair (x, source) with module x in the wake of module `source`; nothing if none.
+[[nodiscard]] std::optional<std::array<int, 2>> first_wake_violation_from(const std::vector<ModuleSpec>& modules,
+                                                                          const ModuleParams& params,
+                                                                          double disc_radius_m, int source);
+
 /// One column of M_tt (Fact II.6): thrust k_th η and torque k_to ε η + k_th p × η of a module with
 /// rotor index `rotor` of H and spin ε at `centred_position_m` (metres, about the centre of mass).
 [[nodiscard]] Wrench actuation_column(int rotor, Spin spin, const Vector3& centred_position_m, const ModuleParams& params);
@@ -146,6 +160,21 @@ struct Score {
 [[nodiscard]] double violation_measure(const std::vector<ModuleSpec>& modules, const ModuleParams& params,
                                        const Constraints& constraints);
 
+/// Why a candidate is not a valid shape (distinct lattice points of the right parity, connected,
+/// rotors in `constraints.allowed_rotors`, at most `max_layers` layers), or empty.
+[[nodiscard]] std::string shape_error(const std::vector<ModuleSpec>& modules, const Constraints& constraints);
+
+/// Checks of `score` a caller has already made, for a candidate that differs from a feasible
+/// configuration in a known way (the search's moves); `score` skips them. A rotor change of
+/// module y moves only y's own wake, a spin change none, so a rotor, spin or swap move needs the
+/// wake of at most two modules checked, and the rotor × spin refits of a relocation share
+/// everything but the moved module's wake.
+struct KnownChecks {
+  bool shape = false;  ///< `shape_error` is known empty
+  /// With `shape`: every wake pair whose source is not listed here is known clear (−1: unused).
+  std::array<int, 2> wake_sources{-1, -1};
+};
+
 /// Scores a candidate exactly (see file comment). Never throws for an invalid candidate: it is
 /// reported infeasible with the reason. @throws InputError for invalid constraints/options.
 [[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
@@ -156,6 +185,12 @@ struct Score {
 /// otherwise). `stop_below` is in objective units (the radius).
 [[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
                           const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint);
+
+/// `score` with a hint, skipping the checks in `known` (a candidate that fails them is not
+/// detected: the caller's claim is trusted).
+[[nodiscard]] Score score(const std::vector<ModuleSpec>& modules, const ModuleParams& params, Objective objective,
+                          const Constraints& constraints, const ScoreOptions& options, LawsonHint* hint,
+                          const KnownChecks& known);
 
 /// ‖K⁺ c‖₂ of eq. (40)–(44): the deflection of the free frame (all 6 DOF of every joint) under
 /// the hover load c of the modules at input u (their thrust k_th u_i η_i, rotor drag torque and

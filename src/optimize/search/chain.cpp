@@ -81,10 +81,15 @@ Chain::Chain(SearchContext& ctx, int index, ChainResult& result, unsigned long l
     : ctx_(ctx), o_(ctx.options), start_(start ? start : (ctx.options.start ? &*ctx.options.start : nullptr)),
       t_(index), res_(result), rng_(seed) {}
 
-Score Chain::eval(const std::vector<ModuleSpec>& m, LawsonHint* hint) {
+Score Chain::eval(const std::vector<ModuleSpec>& m, LawsonHint* hint, const KnownChecks& known) {
   ++ctx_.evaluations;
   ++evaluations_;
-  return score(m, ctx_.params, o_.objective, o_.constraints, ctx_.loose, hint);
+  return score(m, ctx_.params, o_.objective, o_.constraints, ctx_.loose, hint, known);
+}
+
+void Chain::count_rejected(long long k) {
+  ctx_.evaluations += k;
+  evaluations_ += k;
 }
 
 void Chain::improve_best(const std::vector<ModuleSpec>& state, const Score& sc) {
@@ -106,7 +111,7 @@ std::optional<Move> Chain::repair_move(const std::vector<ModuleSpec>& cur, const
   const auto& allowed = ctx_.allowed;
   if (!wakes.empty() && rng_.below(2) == 0) {
     // Targeted: re-aim the rotor of a module whose wake covers another (large n has many).
-    Move mv{cur, -1};
+    Move mv{cur, -1, {}};
     const int y = wakes[rng_.below(wakes.size())][1];
     mv.candidate[static_cast<std::size_t>(y)].rotor = allowed[rng_.below(allowed.size())];
     return mv;
@@ -174,27 +179,46 @@ void Chain::step(State& rp, double temp) {
   std::vector<ModuleSpec> chosen;
   Score chosen_s;
   VectorX chosen_w;
-  auto try_candidate = [&](std::vector<ModuleSpec>& cand, double floor) {
+  auto try_candidate = [&](std::vector<ModuleSpec>& cand, double floor, const KnownChecks& known) {
     hint.weights = rp.weights;
     hint.stop_below = ctx_.maximise ? std::max(floor, 0.0) : 0.0;
-    const Score sc = eval(cand, &hint);
+    const Score sc = eval(cand, &hint, known);
     if (!sc.feasible || sc.cut_off || sc.merit < floor) return;
     chosen = cand;
     chosen_s = sc;
     chosen_w = hint.weights;
   };
   if (mv->refit < 0) {
-    try_candidate(mv->candidate, threshold);
+    // The state is feasible (a repaired start or an accepted candidate), so the move's known
+    // checks hold; the test keeps that true should a caller ever anneal from an infeasible one.
+    try_candidate(mv->candidate, threshold, rp.score.feasible ? mv->known : KnownChecks{});
   } else {
-    // Relocation: the best rotor and spin for the module at its new site.
+    // Relocation: the best rotor and spin for the module at its new site. The 2|allowed| refits
+    // share the shape and every wake but the module's own, so those are checked once (and each
+    // rotor's wake once for both spins); a refit that fails them counts as a rejected candidate.
     auto& cand = mv->candidate;
-    ModuleSpec& m = cand[static_cast<std::size_t>(mv->refit)];
-    for (int a : ctx_.allowed)
-      for (Spin sp : {Spin::kCW, Spin::kCCW}) {
-        m.rotor = a;
-        m.spin = sp;
-        try_candidate(cand, chosen.empty() ? threshold : std::max(threshold, chosen_s.merit));
+    const int k = mv->refit;
+    ModuleSpec& m = cand[static_cast<std::size_t>(k)];
+    const auto& cons = o_.constraints;
+    const double R = cons.wake_disc_radius_m;
+    const long long refits = 2 * static_cast<long long>(ctx_.allowed.size());
+    m.rotor = ctx_.allowed.front();  // the shape check then holds for every refit, whatever the old rotor
+    if (!shape_error(cand, cons).empty() || (cons.wake && first_wake_violation(cand, ctx_.params, R, k))) {
+      count_rejected(refits);
+      return;
+    }
+    const KnownChecks all_known{true, {-1, -1}};
+    for (int a : ctx_.allowed) {
+      m.rotor = a;
+      if (cons.wake && first_wake_violation_from(cand, ctx_.params, R, k)) {
+        count_rejected(2);
+        continue;
       }
+      for (Spin sp : {Spin::kCW, Spin::kCCW}) {
+        m.spin = sp;
+        try_candidate(cand, chosen.empty() ? threshold : std::max(threshold, chosen_s.merit), all_known);
+      }
+    }
   }
   if (chosen.empty()) return;
   rp.cur = std::move(chosen);

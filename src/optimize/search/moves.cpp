@@ -9,10 +9,7 @@
 namespace dodeca::optimize::annealing {
 
 bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
-  std::vector<LatticePoint> pts;
-  pts.reserve(m.size());
-  for (const auto& s : m) pts.push_back(s.lattice);
-  return is_connected(pts, static_cast<int>(skip));
+  return is_connected(m, static_cast<int>(skip));
 }
 
 std::set<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip) {
@@ -82,7 +79,7 @@ bool shift_branch(std::vector<ModuleSpec>& c, Rng& rng) {
 }
 
 std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vector<int>& allowed, Rng& rng) {
-  Move mv{cur, -1};
+  Move mv{cur, -1, {}};
   std::vector<ModuleSpec>& c = mv.candidate;
   const std::size_t n = c.size();
   // 3/9 relocate (+refit), 3/9 rotor, 1/9 spin, 1/9 swap, 1/9 branch shift.
@@ -108,11 +105,13 @@ std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vecto
     const int r = allowed[rng.below(allowed.size())];
     if (r == c[i].rotor) return std::nullopt;
     c[i].rotor = r;
+    mv.known = {true, {static_cast<int>(i), -1}};
     return mv;
   }
   if (kind == 6) {
     const std::size_t i = rng.below(n);
     c[i].spin = c[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
+    mv.known = {true, {-1, -1}};
     return mv;
   }
   if (n < 2) return std::nullopt;
@@ -120,6 +119,7 @@ std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vecto
   if (i == j || (c[i].rotor == c[j].rotor && c[i].spin == c[j].spin)) return std::nullopt;
   std::swap(c[i].rotor, c[j].rotor);
   std::swap(c[i].spin, c[j].spin);
+  mv.known = {true, {static_cast<int>(i), static_cast<int>(j)}};
   return mv;
 }
 

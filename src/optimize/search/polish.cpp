@@ -24,13 +24,15 @@ std::vector<ModuleSpec> best_neighbour(SearchContext& ctx, const std::vector<Mod
   LawsonHint base;
   (void)score(cur, ctx.params, o.objective, o.constraints, ctx.loose, &base);
   bool stopped = false;
-  auto consider = [&](const std::vector<ModuleSpec>& m) {
+  // A rotor or spin change of a feasible `cur` keeps its shape and every wake but the module's own.
+  const bool feasible = best_ns.feasible;
+  auto consider = [&](const std::vector<ModuleSpec>& m, const KnownChecks& known = {}) {
     if (budget <= 0 || stopped || (stopped = stop())) return;
     --budget;
     ++ctx.evaluations;
     const double floor = best_ns.merit + kPolishMinGain * std::abs(best_ns.merit);
     LawsonHint h{base.weights, ctx.maximise ? std::max(floor, 0.0) : 0.0};
-    const Score s = score(m, ctx.params, o.objective, o.constraints, ctx.loose, &h);
+    const Score s = score(m, ctx.params, o.objective, o.constraints, ctx.loose, &h, feasible ? known : KnownChecks{});
     if (s.feasible && !s.cut_off && s.merit > floor) {
       best_ns = s;
       best_n = m;
@@ -42,11 +44,11 @@ std::vector<ModuleSpec> best_neighbour(SearchContext& ctx, const std::vector<Mod
       if (a == cur[i].rotor) continue;
       auto m = cur;
       m[i].rotor = a;
-      consider(m);
+      consider(m, {true, {static_cast<int>(i), -1}});
     }
     auto m = cur;
     m[i].spin = m[i].spin == Spin::kCW ? Spin::kCCW : Spin::kCW;
-    consider(m);
+    consider(m, {true, {-1, -1}});
     if (n > 1 && connected_without(cur, i)) {
       for (const auto& st : relocation_sites(cur, i)) {
         auto mm = cur;

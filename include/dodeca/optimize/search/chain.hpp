@@ -78,7 +78,9 @@ class Chain {
     Score score;
     VectorX weights;
   };
-  Score eval(const std::vector<ModuleSpec>& m, LawsonHint* hint);
+  Score eval(const std::vector<ModuleSpec>& m, LawsonHint* hint, const KnownChecks& known = {});
+  /// Counts `k` candidates rejected without scoring (they failed a check shared with others).
+  void count_rejected(long long k);
   void improve_best(const std::vector<ModuleSpec>& state, const Score& sc);
   void note_violation(const Score& sc);
   bool repair(std::vector<ModuleSpec>& cur, Score& cur_s, long long attempts);

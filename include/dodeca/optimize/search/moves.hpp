@@ -28,10 +28,13 @@ struct Rng {
 [[nodiscard]] std::set<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip);
 
 /// A proposed move: the candidate state, and the element whose rotor and spin are to be refitted
-/// (chosen as the best of every allowed rotor and spin at its new site), or −1.
+/// (chosen as the best of every allowed rotor and spin at its new site), or −1; `known`: the
+/// checks the candidate passes whenever `cur` is feasible (rotor, spin and swap moves keep the
+/// shape and every wake but those of the modules whose rotor changed).
 struct Move {
   std::vector<ModuleSpec> candidate;
   int refit = -1;
+  KnownChecks known;
 };
 
 /// Branch shift: the part of the vehicle hanging at module i off its neighbour j (the component
