@@ -10,19 +10,45 @@
 namespace dodeca::allocation {
 namespace {
 
+/// M_tt = U diag(s) Vᵀ: U 6 × 6, s descending (min(6, n) values), V n × min(6, n).
 struct RangeSvd {
-  Eigen::JacobiSVD<Eigen::MatrixXd> svd;
+  Matrix6 U;
+  VectorX s;
+  MatrixX V;
   int rank = 0;
 };
+
+/// Columns of M_tt from which the SVD goes through the QR of M_ttᵀ (below it, Eigen's own route).
+constexpr Eigen::Index kQrFirstColumns = 6;
 
 RangeSvd decompose(const ActuationMatrix& M_tt) {
   if (M_tt.cols() == 0) throw InputError("actuation matrix: has no columns (no modules)");
   if (!M_tt.allFinite()) throw InputError("actuation matrix: contains a non-finite entry");
-  RangeSvd r{Eigen::JacobiSVD<Eigen::MatrixXd>(M_tt, Eigen::ComputeFullU | Eigen::ComputeThinV), 0};
-  const auto& s = r.svd.singularValues();
-  const double smax = s.size() > 0 ? s(0) : 0.0;
-  for (Eigen::Index i = 0; i < s.size(); ++i) {
-    if (s(i) > tol::kRankRelative * smax) ++r.rank;
+  const Eigen::Index n = M_tt.cols();
+  RangeSvd r;
+  if (n >= kQrFirstColumns) {
+    // M_ttᵀ = Q R (Householder, n × 6), then the SVD of the 6 × 6 Rᵀ = U Σ Wᵀ at compile-time
+    // size, so M_tt = U Σ (Q W)ᵀ. That is the QR preconditioning Eigen's JacobiSVD applies to a
+    // wide matrix itself; done here, the Jacobi sweeps run unrolled and without heap
+    // allocation (the search scores every candidate through this SVD).
+    using Tall = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+    const Eigen::HouseholderQR<Tall> qr(M_tt.transpose());
+    const Matrix6 Rt = qr.matrixQR().topRows<6>().triangularView<Eigen::Upper>().toDenseMatrix().transpose();
+    const Eigen::JacobiSVD<Matrix6, Eigen::NoQRPreconditioner> svd(Rt, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    r.U = svd.matrixU();
+    r.s = svd.singularValues();
+    Tall Q = Tall::Identity(n, 6);
+    qr.householderQ().applyThisOnTheLeft(Q);
+    r.V = Q * svd.matrixV();
+  } else {
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M_tt, Eigen::ComputeFullU | Eigen::ComputeThinV);
+    r.U = svd.matrixU();
+    r.s = svd.singularValues();
+    r.V = svd.matrixV();
+  }
+  const double smax = r.s.size() > 0 ? r.s(0) : 0.0;
+  for (Eigen::Index i = 0; i < r.s.size(); ++i) {
+    if (r.s(i) > tol::kRankRelative * smax) ++r.rank;
   }
   return r;
 }
@@ -30,15 +56,13 @@ RangeSvd decompose(const ActuationMatrix& M_tt) {
 }  // namespace
 
 RangeDecomposition range_decomposition(const ActuationMatrix& M_tt) {
-  const RangeSvd r = decompose(M_tt);
-  const auto& U = r.svd.matrixU();
-  const auto& V = r.svd.matrixV();
+  RangeSvd r = decompose(M_tt);
   RangeDecomposition d;
-  d.singular_values = r.svd.singularValues();
   d.rank = r.rank;
-  d.K = U.leftCols(r.rank);
-  d.pinv = AllocationMatrix::Zero(M_tt.cols(), 6);
-  for (int i = 0; i < r.rank; ++i) d.pinv += (V.col(i) / d.singular_values(i)) * U.col(i).transpose();
+  d.K = r.U.leftCols(r.rank);
+  // M_tt⁺ = V_r Σ_r⁻¹ U_rᵀ over the singular values above the threshold.
+  d.pinv = r.V.leftCols(r.rank) * r.s.head(r.rank).cwiseInverse().asDiagonal() * d.K.transpose();
+  d.singular_values = std::move(r.s);
   return d;
 }
 
@@ -46,7 +70,7 @@ AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt) { return range_deco
 
 Eigen::Matrix<double, 6, Eigen::Dynamic> range_basis(const ActuationMatrix& M_tt) {
   const RangeSvd r = decompose(M_tt);
-  return r.svd.matrixU().leftCols(r.rank);
+  return r.U.leftCols(r.rank);
 }
 
 Matrix6 range_projector(const ActuationMatrix& M_tt) {

@@ -55,7 +55,11 @@ TEST(ProgramIII3, LawsonAgreesWithIpoptAndBracketsIt) {
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), ellipse_Qs(0.5),
                              subspace_projector(Subspace::kTorque3d)}) {
       ProgramOptions lo = with(Backend::kLawson);
-      lo.lawson_max_iterations = 20000;  // the Lawson bracket itself, without the Ipopt hand-over
+      // The Lawson bracket itself, without the Ipopt hand-over. The last digits of the bracket
+      // (gap 1e-10) move slowly on the n = 10, seed-1 problems, and how slowly depends on
+      // round-off: 783 / 5072 / 3313 iterations (Q = I, Q_s, S_torque) with one SVD of M_tt,
+      // 2442 / 947 / 20 899 with another as accurate (the QR-first route of pseudo_inverse.cpp).
+      lo.lawson_max_iterations = 100000;
       const ProgramResult l = largest_ellipse(p, Q, lo);
       const ProgramResult i = largest_ellipse(p, Q, with(Backend::kIpopt));
       const ProgramResult d = largest_ellipse(p, Q);  // the default (Lawson, Ipopt if it stalls)

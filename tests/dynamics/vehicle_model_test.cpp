@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
@@ -192,6 +194,30 @@ TEST(Projector, OneDecompositionEqualsTheSeparateOnes) {
     EXPECT_LT((d.singular_values - actuation_singular_values(M)).norm(), 1e-9 * d.singular_values(0)) << name;
   }
   EXPECT_THROW((void)allocation::range_decomposition(ActuationMatrix(6, 0)), InputError);
+}
+
+TEST(Projector, DecompositionAgreesWithAnIndependentOneAtEveryWidth) {
+  // From 6 columns on the SVD goes through a QR of M_ttᵀ, below it through Eigen's own route: both
+  // against Eigen's complete orthogonal decomposition (no SVD) and a plain JacobiSVD, on random
+  // matrices of full rank and of rank 3 and 5 (random products), either side of 6 columns.
+  std::srand(7);
+  for (int n : {1, 3, 5, 6, 7, 12, 40}) {
+    for (int rank : {6, 5, 3}) {
+      const int k = std::min({rank, n, 6});
+      const ActuationMatrix M = Eigen::MatrixXd::Random(6, k) * Eigen::MatrixXd::Random(k, n);
+      const auto d = allocation::range_decomposition(M);
+      EXPECT_EQ(d.rank, k) << n << " columns, rank " << rank;
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
+      EXPECT_LT((d.singular_values - svd.singularValues()).norm(), 1e-12 * svd.singularValues()(0));
+      Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(M);
+      cod.setThreshold(1e-9);
+      EXPECT_LT((d.pinv - cod.pseudoInverse()).norm(), 1e-8 * d.pinv.norm()) << n << " columns, rank " << rank;
+      const Matrix6 H = d.K * d.K.transpose();
+      EXPECT_LT((M * d.pinv - H).norm(), 1e-10) << n << " columns, rank " << rank;
+      EXPECT_LT((H * M - M).norm(), 1e-12 * M.norm());
+      EXPECT_LT((d.K.transpose() * d.K - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-12);
+    }
+  }
 }
 
 }  // namespace
