@@ -124,9 +124,12 @@ bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& p
   if (constraints.wake) {
     const double R = constraints.wake_disc_radius_m;
     std::optional<std::array<int, 2>> v;
-    if (!known.shape) v = first_wake_violation(modules, params, R);
-    for (int y : known.wake_sources)
-      if (known.shape && !v && y >= 0) v = first_wake_violation_from(modules, params, R, y);
+    if (!known.shape) {
+      v = first_wake_violation(modules, params, R);
+    } else {
+      for (int y : known.wake_sources)
+        if (y >= 0 && !v) v = first_wake_violation_from(modules, params, R, y);
+    }
     if (v) {
       out = infeasible("module " + std::to_string((*v)[0]) + " is in the wake of module " + std::to_string((*v)[1]));
       return false;

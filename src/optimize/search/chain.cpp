@@ -190,7 +190,7 @@ void Chain::step(State& rp, double temp) {
   };
   if (mv->refit < 0) {
     // The state is feasible (a repaired start or an accepted candidate), so the move's known
-    // checks hold; the test keeps that true should a caller ever anneal from an infeasible one.
+    // checks hold; tested rather than assumed, so an infeasible state would get every check.
     try_candidate(mv->candidate, threshold, rp.score.feasible ? mv->known : KnownChecks{});
   } else {
     // Relocation: the best rotor and spin for the module at its new site. The 2|allowed| refits
