@@ -103,7 +103,7 @@ EnumerationResult enumerate(const EnumerationOptions& o, const ModuleParams& par
     std::vector<std::size_t> digit(static_cast<std::size_t>(n), 0);
     while (true) {
       for (int i = 0; i < n; ++i) m[static_cast<std::size_t>(i)].rotor = allowed[digit[static_cast<std::size_t>(i)]];
-      const bool wake_ok = !o.constraints.wake || wake_violations(m, params, o.constraints.wake_disc_radius_m).empty();
+      const bool wake_ok = !o.constraints.wake || !first_wake_violation(m, params, o.constraints.wake_disc_radius_m);
       for (unsigned s = 0; s < spin_count; ++s) {
         if (o.fix_first_spin && (s & 1u)) continue;
         ++res.candidates;
