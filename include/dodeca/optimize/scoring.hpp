@@ -116,13 +116,15 @@ using allocation::MinimaxResult;
 [[nodiscard]] std::vector<std::array<int, 2>> wake_violations(const std::vector<ModuleSpec>& modules,
                                                               const ModuleParams& params, double disc_radius_m);
 
-/// The first pair of `wake_violations` (same order), skipping the pairs whose wake source y (the
-/// module whose wake is tested) is `except_source` (−1: none skipped); nothing if wake-free.
+/// Eq. (38) stopped at its first violation: the first pair of `wake_violations` (same order),
+/// skipping the pairs whose wake source y (the module whose wake is tested) is `except_source`
+/// (−1: none skipped); nothing if wake-free.
 [[nodiscard]] std::optional<std::array<int, 2>> first_wake_violation(const std::vector<ModuleSpec>& modules,
                                                                      const ModuleParams& params, double disc_radius_m,
                                                                      int except_source = -1);
 
-/// The first pair (x, source) with module x in the wake of module `source`; nothing if none.
+/// Eq. (38) for the wake of one module: the first pair (x, source) with module x in the wake of
+/// module `source`; nothing if none.
 [[nodiscard]] std::optional<std::array<int, 2>> first_wake_violation_from(const std::vector<ModuleSpec>& modules,
                                                                           const ModuleParams& params,
                                                                           double disc_radius_m, int source);
