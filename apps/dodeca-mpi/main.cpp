@@ -16,6 +16,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "commands/optimize_hook.hpp"
+#include "dodeca/optimize/allocator.hpp"
 #include "dodeca/status.hpp"
 
 namespace {
@@ -104,6 +105,8 @@ void install_hook() {
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
+  // The solvers free and re-allocate workspaces at a high rate; keep those pages mapped.
+  (void)dodeca::optimize::tune_allocator_for_solvers();
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   CLI::App app{

@@ -8,10 +8,13 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "dodeca/optimize/allocator.hpp"
 #include "dodeca/status.hpp"
 
 int main(int argc, char** argv) {
   using dodeca::ExitCode;
+  // The solvers free and re-allocate workspaces at a high rate; keep those pages mapped.
+  (void)dodeca::optimize::tune_allocator_for_solvers();
   CLI::App app{
       "dodeca: design, analyse and fly modular multirotor vehicles built from dodecahedron-shaped rotor modules.\n"
       "CONFIG is a built-in name (see `dodeca list`) or a configuration file (JSON, format dodeca-config v1).\n"
