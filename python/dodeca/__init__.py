@@ -29,6 +29,7 @@ from ._dodeca import (  # noqa: F401  (the public surface)
     rotor_directions,
     simulate,
     structure,
+    tune_allocator_for_solvers,
     __version__,
 )
 
@@ -36,4 +37,5 @@ __all__ = [
     "Allocation", "CancelToken", "Configuration", "Error", "Export", "Infeasible", "InputError", "Model",
     "Optimization", "Simulation", "SolverError", "Structure", "allocate", "builtins", "builtins_info", "export",
     "export_formats", "model", "optimize", "rotor_directions", "simulate", "structure",
+    "tune_allocator_for_solvers",
 ]

@@ -4,6 +4,7 @@
 #include "common.hpp"
 #include "dodeca/api/optimize.hpp"
 #include "dodeca/config/config_io.hpp"
+#include "dodeca/optimize/allocator.hpp"
 
 namespace dodeca::python {
 
@@ -98,6 +99,8 @@ Optimization run(const OptimizeArgs& a) {
 }  // namespace
 
 void expose_optimize(py::module_& m) {
+  m.def("tune_allocator_for_solvers", &optimize::tune_allocator_for_solvers,
+        doc::allocator__tune_allocator_for_solvers);
   py::class_<CancelToken>(m, "CancelToken", doc::cancel)
       .def(py::init<>())
       .def("request", &CancelToken::request, doc::cancel__CancelToken__request)

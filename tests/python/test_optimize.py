@@ -1,5 +1,10 @@
 """dodeca.optimize against `dodeca optimize --json` on the same requests (iteration budgets, so
 that the results do not depend on the machine), its progress reports and its errors."""
+import json
+import platform
+import subprocess
+import sys
+
 import pytest
 
 import dodeca
@@ -123,3 +128,18 @@ def test_errors_are_the_clis():
     with pytest.raises(dodeca.Infeasible) as e:
         dodeca.optimize(3, 6)
     assert str(e.value) == message
+
+
+def test_allocator_setting_changes_speed_not_results():
+    # Process-wide, so it runs in a child interpreter; the certified 4-module optimum there (after
+    # the setting) is this process's (without it), node for node (one thread: a shared incumbent
+    # makes node counts depend on timing).
+    child = ("import json, dodeca; ok = dodeca.tune_allocator_for_solvers(); "
+             "r = dodeca.optimize(4, 4, method='certify', time_limit=120, warm_start=0, threads=1); "
+             "print(json.dumps({'ok': ok, 'value': r.value, 'status': r.status, 'nodes': r.json['nodes']}))")
+    out = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True, check=True).stdout
+    tuned = json.loads(out)
+    here = dodeca.optimize(4, 4, method="certify", time_limit=120, warm_start=0, threads=1)
+    assert tuned["ok"] == (platform.libc_ver()[0] == "glibc")
+    assert tuned["status"] == here.status == "optimal"
+    assert tuned["value"] == here.value and tuned["nodes"] == here.json["nodes"]
