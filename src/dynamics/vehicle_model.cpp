@@ -76,6 +76,8 @@ LpResult solve_lp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, const std:
   const int rows = static_cast<int>(A.rows()), cols = static_cast<int>(A.cols());
   CoinPackedMatrix matrix(true, 0, 0);  // column ordered
   matrix.setDimensions(rows, 0);
+  // Reserved: without it every appended column re-allocates and copies the whole matrix.
+  matrix.reserve(cols, static_cast<CoinBigIndex>((A.array() != 0.0).count()));
   for (int j = 0; j < cols; ++j) {
     std::vector<int> idx;
     std::vector<double> val;

@@ -113,8 +113,14 @@ std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off
                                     const ModuleParams& params, bool& unattainable) {
   const int n = static_cast<int>(v.animal->choices.size());
   const int cols = 6 + n;
+  int num_rows = 1;
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < static_cast<int>(v.animal->choices[static_cast<std::size_t>(i)].size()); ++c)
+      num_rows += active(v.fixed[static_cast<std::size_t>(i)], c) ? 2 : 0;
   CoinPackedMatrix rows(false, 0, 0);
   rows.setDimensions(0, cols);
+  // Reserved: without it every appended row re-allocates and copies the whole matrix.
+  rows.reserve(num_rows, 7 * (num_rows - 1) + 3);
   std::vector<double> rlo, rhi;
   std::array<int, 7> idx{};
   std::array<double, 7> val{};
@@ -248,6 +254,8 @@ double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixe
   const int cols = 1 + static_cast<int>(var.size());
   CoinPackedMatrix rows(false, 0, 0);
   rows.setDimensions(0, cols);
+  // Reserved: without it every appended row re-allocates and copies the whole matrix.
+  rows.reserve(static_cast<int>(nd + n), static_cast<CoinBigIndex>(nd * static_cast<std::size_t>(cols) + var.size()));
   std::vector<double> rlo, rhi;
   std::vector<int> idx;
   std::vector<double> val;

@@ -92,7 +92,9 @@ class LinearModel {
 
  private:
   std::vector<double> collb_, colub_, obj_, rlb_, rub_;
-  CoinPackedMatrix A_{false, 0, 0};
+  // Row ordered; extra major 1.0: the row storage doubles when full (with 0 every added row
+  // re-allocates and copies the whole matrix).
+  CoinPackedMatrix A_{false, 1.0, 0.0};
 };
 
 /// What the row groups read: the site set, the rotor options and the constants of the model.
