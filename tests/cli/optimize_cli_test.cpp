@@ -211,7 +211,8 @@ TEST(OptimizeCli, MipInfeasibleModelExitThreeAndLimitExitFour) {
   auto r = run_cli("optimize --modules 12 --dof 6 --method mip --graph-radius 1 --warm-start 0 --node-limit 5000 "
                    "--time-limit 100000 --quiet");
   EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("optimize --method mip: the model is infeasible: no configuration satisfies the constraints"),
+  EXPECT_NE(r.err.find("optimize --method mip: the model is infeasible: no configuration on its 13 sites satisfies "
+                       "the constraints"),
             std::string::npos)
       << r.err;
   // G_2 without a warm start and 0.01 s: no machine solves this model's root LP in that time, so

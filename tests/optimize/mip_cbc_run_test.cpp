@@ -48,6 +48,13 @@ TEST(MipCbcRun, InfeasibleAndLimits) {
   mip::classify(run, "", 1e-10, r);
   EXPECT_EQ(r.status, SolveStatus::kInfeasible);
   EXPECT_EQ(r.message, "the model is infeasible: no configuration satisfies the constraints");
+  // With the model's site count known, the message says the proof is for those sites.
+  MipResult on_sites;
+  on_sites.sites = 13;
+  mip::classify(run, "", 1e-10, on_sites);
+  EXPECT_EQ(on_sites.message,
+            "the model is infeasible: no configuration on its 13 sites satisfies the constraints (a proof for these "
+            "sites only: more sites may admit one)");
   // Proven but without an incumbent: infeasible too.
   mip::CbcOutcome empty;
   empty.ran = empty.proven = true;

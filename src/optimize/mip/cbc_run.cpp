@@ -330,7 +330,11 @@ void classify(const CbcOutcome& run, const std::string& deflection_note, double 
   const bool proven = run.proven;
   if (run.infeasible || (proven && run.best_x.empty())) {
     out.status = SolveStatus::kInfeasible;
-    out.message = "the model is infeasible: no configuration satisfies the constraints";
+    // A proof for the model's sites only: a vehicle of n modules may exist that does not fit them.
+    out.message = out.sites > 0 ? "the model is infeasible: no configuration on its " + std::to_string(out.sites) +
+                                      " sites satisfies the constraints (a proof for these sites only: more sites may "
+                                      "admit one)"
+                                : "the model is infeasible: no configuration satisfies the constraints";
     out.bound = 0.0;
     return;
   }
