@@ -27,7 +27,7 @@ PreparedProblem prepare(const AllocationProblem& in) {
   RangeDecomposition svd = range_decomposition(in.M_tt);  // one SVD for K, σ_max and M_tt⁺
   p.K = std::move(svd.K);
   p.rank = svd.rank;
-  p.H = p.K * p.K.transpose();
+  p.H = p.K.lazyProduct(p.K.transpose());
   p.sigma_max = svd.singular_values(0);
   const double scale = std::max(in.t_h.norm(), p.sigma_max * std::max(std::abs(in.u_min), std::abs(in.u_max)));
   const double tol_abs = tol::kLpFeasibility * std::max(scale, 1.0);

@@ -3,6 +3,7 @@
 #include "dodeca/status.hpp"
 #include "dodeca/tolerances.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <limits>
 #include <string>
@@ -16,16 +17,45 @@ struct RangeSvd {
   VectorX s;
   MatrixX V;
   int rank = 0;
+  bool from_gram = false;  ///< taken from the eigen decomposition of M_tt M_ttᵀ (decompose_well_conditioned)
 };
 
 /// Columns of M_tt from which the SVD goes through the QR of M_ttᵀ (below it, Eigen's own route).
 constexpr Eigen::Index kQrFirstColumns = 6;
+
+/// Smallest λ_min / λ_max of the Gram matrix G = M_tt M_ttᵀ at which the decomposition is taken
+/// from the eigen decomposition of G instead of the SVD. Then σ_min / σ_max ≥ 1e-3: six orders of
+/// magnitude above the rank threshold tol::kRankRelative, which eigenvalues of G computed to an
+/// absolute error of about n ε λ_max cannot misjudge, so the rank is 6 as the SVD would decide; U
+/// and Σ² are the eigenvectors and eigenvalues of G, V = M_ttᵀ U Σ⁻¹, and M_tt⁺ = M_ttᵀ G⁻¹ has a
+/// relative error of about cond(G) ε ≤ 1e-10, which one refinement step (range_decomposition)
+/// squares, leaving the SVD's cond(M_tt) ε. Rank-deficient and ill-conditioned matrices (the 4- and 5-DOF vehicles, a
+/// candidate near a singular placement) go through the SVD.
+constexpr double kGramFullRankRatio = 1e-6;
+
+/// The decomposition from G = M_tt M_ttᵀ when it is well conditioned (kGramFullRankRatio), else
+/// false. The search scores every candidate through this: one 6 × 6 symmetric eigen solve costs
+/// less than a QR of M_ttᵀ and a Jacobi SVD.
+bool decompose_well_conditioned(const ActuationMatrix& M_tt, RangeSvd& r) {
+  const Matrix6 G = M_tt.lazyProduct(M_tt.transpose());  // coefficient-based: no blocked GEMM for 6 × n
+  const Eigen::SelfAdjointEigenSolver<Matrix6> es(G);
+  if (es.info() != Eigen::Success) return false;
+  const auto& lambda = es.eigenvalues();  // ascending
+  if (!(lambda(0) >= kGramFullRankRatio * lambda(5)) || !(lambda(5) > 0.0)) return false;
+  r.U = es.eigenvectors().rowwise().reverse();  // descending σ, as the SVD orders them
+  r.s = lambda.reverse().cwiseSqrt();
+  r.V = M_tt.transpose().lazyProduct(r.U * r.s.cwiseInverse().asDiagonal());
+  r.rank = 6;
+  r.from_gram = true;
+  return true;
+}
 
 RangeSvd decompose(const ActuationMatrix& M_tt) {
   if (M_tt.cols() == 0) throw InputError("actuation matrix: has no columns (no modules)");
   if (!M_tt.allFinite()) throw InputError("actuation matrix: contains a non-finite entry");
   const Eigen::Index n = M_tt.cols();
   RangeSvd r;
+  if (n >= kQrFirstColumns && decompose_well_conditioned(M_tt, r)) return r;
   if (n >= kQrFirstColumns) {
     // M_ttᵀ = Q R (Householder, n × 6), then the SVD of the 6 × 6 Rᵀ = U Σ Wᵀ at compile-time
     // size, so M_tt = U Σ (Q W)ᵀ. That is the QR preconditioning Eigen's JacobiSVD applies to a
@@ -61,7 +91,14 @@ RangeDecomposition range_decomposition(const ActuationMatrix& M_tt) {
   d.rank = r.rank;
   d.K = r.U.leftCols(r.rank);
   // M_tt⁺ = V_r Σ_r⁻¹ U_rᵀ over the singular values above the threshold.
-  d.pinv = r.V.leftCols(r.rank) * r.s.head(r.rank).cwiseInverse().asDiagonal() * d.K.transpose();
+  d.pinv = (r.V.leftCols(r.rank) * r.s.head(r.rank).cwiseInverse().asDiagonal()).lazyProduct(d.K.transpose());
+  if (r.from_gram) {
+    // One refinement step X ← X + X (I − M_tt X): M_tt X = I − E becomes I − E², and X stays in
+    // range(M_ttᵀ); the Gram route's cond(G) ε becomes the SVD's accuracy.
+    Matrix6 E = -M_tt.lazyProduct(d.pinv);
+    E.diagonal().array() += 1.0;
+    d.pinv += d.pinv.lazyProduct(E);
+  }
   d.singular_values = std::move(r.s);
   return d;
 }

@@ -58,7 +58,8 @@ TEST(ProgramIII3, LawsonAgreesWithIpoptAndBracketsIt) {
       // The Lawson bracket itself, without the Ipopt hand-over. The last digits of the bracket
       // (gap 1e-10) move slowly on the n = 10, seed-1 problems, and how slowly depends on
       // round-off: 783 / 5072 / 3313 iterations (Q = I, Q_s, S_torque) with one SVD of M_tt,
-      // 2442 / 947 / 20 899 with another as accurate (the QR-first route of pseudo_inverse.cpp).
+      // 2442 / 947 / 20 899 with another as accurate (the QR-first route of pseudo_inverse.cpp),
+      // 3596 / 8791 / 10 304 with the Gram-matrix route there and the Cholesky solves of lawson.cpp.
       lo.lawson_max_iterations = 100000;
       const ProgramResult l = largest_ellipse(p, Q, lo);
       const ProgramResult i = largest_ellipse(p, Q, with(Backend::kIpopt));

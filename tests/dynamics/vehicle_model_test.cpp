@@ -9,6 +9,7 @@
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
+#include "dodeca/tolerances.hpp"
 
 namespace dodeca {
 namespace {
@@ -216,6 +217,42 @@ TEST(Projector, DecompositionAgreesWithAnIndependentOneAtEveryWidth) {
       EXPECT_LT((M * d.pinv - H).norm(), 1e-10) << n << " columns, rank " << rank;
       EXPECT_LT((H * M - M).norm(), 1e-12 * M.norm());
       EXPECT_LT((d.K.transpose() * d.K - Eigen::MatrixXd::Identity(k, k)).norm(), 1e-12);
+    }
+  }
+}
+
+TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
+  // A well-conditioned M_tt (σ_min / σ_max ≥ 1e-3) is decomposed from the eigenvalues of
+  // M_tt M_ttᵀ, any other by the SVD. M_tt = U diag(σ) Vᵀ with prescribed ratios either side of
+  // the screen and of the rank threshold (1e-9): the rank, the singular values and M_tt⁺ must
+  // agree with a plain JacobiSVD and Eigen's complete orthogonal decomposition on both routes.
+  std::srand(13);
+  for (int n : {6, 12, 30}) {
+    const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ();
+    const Eigen::MatrixXd V =
+        Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(n, 6)).householderQ() *
+        Eigen::MatrixXd::Identity(n, 6);
+    for (double ratio : {0.3, 1e-2, 1.2e-3, 0.8e-3, 1e-5, 1e-8, 1e-11}) {
+      Eigen::VectorXd s(6);
+      s << 40.0, 30.0, 22.0, 15.0, 9.0, 40.0 * ratio;
+      const ActuationMatrix M = U * s.asDiagonal() * V.transpose();
+      const auto d = allocation::range_decomposition(M);
+      const int expected_rank = ratio > tol::kRankRelative ? 6 : 5;
+      EXPECT_EQ(d.rank, expected_rank) << n << " columns, ratio " << ratio;
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
+      // Relative to σ_max the Gram route's σ_min is accurate to about ε cond: 1e-12 is ample.
+      EXPECT_LT((d.singular_values - svd.singularValues()).norm(), 1e-12 * s(0)) << n << ", ratio " << ratio;
+      // M_tt⁺ from the factors (σ_6 dropped below the threshold) against the computed one; its
+      // norm is 1/σ_min, and its relative error grows with the condition on either route.
+      const Eigen::VectorXd s_inv = (s.array() > tol::kRankRelative * s(0)).select(s.cwiseInverse(), 0.0);
+      const Eigen::MatrixXd exact = V * s_inv.asDiagonal() * U.transpose();
+      const double rel = (d.pinv - exact).norm() / exact.norm();
+      EXPECT_LT(rel, 1e-14 / std::max(ratio, 1e-9)) << n << " columns, ratio " << ratio;
+      // H M_tt = M_tt but for the dropped direction.
+      const Matrix6 H = d.K * d.K.transpose();
+      const double dropped = expected_rank == 6 ? 0.0 : s(5);
+      EXPECT_LT((H * M - M).norm(), dropped + 1e-12 * M.norm()) << n << " columns, ratio " << ratio;
+      EXPECT_LT((d.K.transpose() * d.K - Eigen::MatrixXd::Identity(d.rank, d.rank)).norm(), 1e-12);
     }
   }
 }
