@@ -106,7 +106,10 @@ MinimaxResult minimax_ellipse(const PreparedProblem& p, const Matrix6& Q, const 
         solved = true;
       }
     }
-    if (!solved) weighted_solution_qr(P, w, X);
+    if (!solved) {
+      weighted_solution_qr(P, w, X);
+      ++best.qr_iterations;
+    }
     E.noalias() = -P.lazyProduct(X.transpose());
     E.diagonal().array() += 1.0;
     X.noalias() += E.transpose().lazyProduct(PPt_inv_P);

@@ -33,12 +33,15 @@ LawsonOptions tight() {
   return o;
 }
 
-TEST(Lawson, WarmStartsThatSpreadTheWeightsAgreeWithTheUniformStart) {
-  // A warm start whose weights span 1e12 puts cond(P)² · max w / min w far above the Cholesky
-  // route's bound from the first iteration (the QR route), the uniform start stays below it
-  // until the weights separate: the same optimum either way, inside both brackets.
-  for (unsigned seed : {3u, 4u}) {
-    const PreparedProblem p = prepare(testing::synthetic_problem(14, seed));
+TEST(Lawson, BothRoutesOfATightSolveAgreeWithIpoptFromTwoStarts) {
+  // A tight solve starts on the Cholesky route and moves to the QR route once the weights of the
+  // inactive modules have fallen far enough (cond(P)² · max w / min w > 1e8); a warm start (its
+  // weights floored at 1e-3 of the largest) takes another path. Both brackets must contain
+  // Ipopt's optimum: a lower bound computed wrongly on either route would stay in the bracket.
+  // (Synthetic vehicles whose tight solves take both routes; many, omni-12 among them, converge
+  // before the weights spread that far.)
+  for (int n : {10, 14}) {
+    const PreparedProblem p = prepare(testing::synthetic_problem(n, 4));
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), subspace_projector(Subspace::kTorque3d)}) {
       const MinimaxResult uniform = minimax_ellipse(p, Q, tight());
       LawsonHint spread;
@@ -49,8 +52,10 @@ TEST(Lawson, WarmStartsThatSpreadTheWeightsAgreeWithTheUniformStart) {
       ASSERT_EQ(ref.status, SolveStatus::kOptimal) << ref.solver_status;
       ASSERT_TRUE(uniform.converged);
       ASSERT_TRUE(skewed.converged);
+      EXPECT_GT(uniform.qr_iterations, 0);
+      EXPECT_LT(uniform.qr_iterations, uniform.iterations);
       for (const MinimaxResult* m : {&uniform, &skewed}) {
-        EXPECT_NEAR(m->radius, ref.radius, kAgreement * ref.radius) << "seed " << seed;
+        EXPECT_NEAR(m->radius, ref.radius, kAgreement * ref.radius) << "n " << n;
         EXPECT_LE(m->radius, ref.radius * (1 + 1e-8));
         EXPECT_GE(m->upper, ref.radius * (1 - 1e-8));
         // The allocation matrix behind the radius is proper (Fact III.1: M_tt C = H).
@@ -88,6 +93,7 @@ TEST(Lawson, IllConditionedActuationTakesTheQrRouteAndStaysCertified) {
   const ProgramResult ref = largest_ellipse(p, Q, ipopt());
   ASSERT_EQ(ref.status, SolveStatus::kOptimal) << ref.solver_status;
   ASSERT_TRUE(m.converged);
+  EXPECT_EQ(m.qr_iterations, m.iterations);
   EXPECT_NEAR(m.radius, ref.radius, kAgreement * ref.radius);
   EXPECT_LE(m.radius, ref.radius * (1 + 1e-8));
   EXPECT_GE(m.upper, ref.radius * (1 - 1e-8));

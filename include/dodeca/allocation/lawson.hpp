@@ -30,6 +30,7 @@ struct MinimaxResult {
   double radius = 0.0;     ///< ellipse radius of C: a certified lower bound on the optimum 1/s*
   double upper = 0.0;      ///< certified upper bound on the optimum radius
   int iterations = 0;
+  int qr_iterations = 0;   ///< of those, solved by the QR route (the rest by Cholesky, see lawson.cpp)
   bool converged = false;  ///< (upper − radius) ≤ tolerance · upper
   bool cut_off = false;    ///< stopped early: `upper` fell below LawsonHint::stop_below
   VectorX weights;         ///< final Lawson weights (a warm start for a neighbouring problem)
