@@ -2,7 +2,6 @@
 #include "dodeca/allocation/lawson.hpp"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -28,13 +27,17 @@ constexpr double kWarmStartFloor = 1e-3;
 /// (1e-16). Late iterations of a tight solve (weights spread towards kWeightFloor) take the QR.
 constexpr double kNormalEquationsMaxCondition = 1e8;
 
-/// r × r (r ≤ 6: the wrench dimension) without heap allocation; r × n with r ≤ 6.
-using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
-using Wide = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, Eigen::Dynamic>;
+/// r × r (r ≤ 6: the wrench dimension) without heap allocation, and r × n; R = r at compile time
+/// for the 6-DOF vehicles (most of what the search scores), else Eigen::Dynamic.
+template <int R>
+using Small = Eigen::Matrix<double, R, R, 0, 6, 6>;
+template <int R>
+using Wide = Eigen::Matrix<double, R, Eigen::Dynamic, 0, 6, Eigen::Dynamic>;
 
 /// Dᵀ = (P V^{-1/2})⁺ᵀ V^{-1/2}... written into X (r × n) by the QR of P̃ᵀ = (P diag(√w))ᵀ:
 /// P̃⁺ = Q R⁻ᵀ, D = diag(√w) P̃⁺, so Dᵀ = R⁻¹ Qᵀ diag(√w).
-void weighted_solution_qr(const Wide& P, const VectorX& w, Wide& X) {
+template <class WideMatrix>
+void weighted_solution_qr(const WideMatrix& P, const VectorX& w, WideMatrix& X) {
   const Eigen::Index n = P.cols(), r = P.rows();
   const VectorX sq = w.cwiseSqrt();
   const MatrixX Pt = (P * sq.asDiagonal()).transpose();  // n × r
@@ -42,6 +45,18 @@ void weighted_solution_qr(const Wide& P, const VectorX& w, Wide& X) {
   const MatrixX Qthin = qr.householderQ() * MatrixX::Identity(n, r);
   const MatrixX Rr = qr.matrixQR().topRows(r).triangularView<Eigen::Upper>();
   X = Rr.triangularView<Eigen::Upper>().solve(Qthin.transpose()) * sq.asDiagonal();
+}
+
+/// psd_pseudo_inverse(Q), kept for the last Q this thread asked for: the search scores every
+/// candidate with the same Q, and its eigen solve costs as much as a Cholesky iteration.
+const Matrix6& cached_psd_pseudo_inverse(const Matrix6& Q) {
+  thread_local Matrix6 last_Q = Matrix6::Constant(std::numeric_limits<double>::quiet_NaN());
+  thread_local Matrix6 last_Qp = Matrix6::Zero();
+  if (!(Q.array() == last_Q.array()).all()) {
+    last_Qp = psd_pseudo_inverse(Q, "Q");  // throws for an invalid Q, leaving the cache as it was
+    last_Q = Q;
+  }
+  return last_Qp;
 }
 
 }  // namespace
@@ -53,13 +68,16 @@ std::string LawsonOptions::validate() const {
   return m.str();
 }
 
-MinimaxResult minimax_ellipse(const PreparedProblem& p, const Matrix6& Q, const LawsonOptions& options,
-                              const LawsonHint* hint) {
-  if (const std::string why = options.validate(); !why.empty()) throw InputError(why);
+namespace {
+
+template <int R>
+MinimaxResult lawson_iteration(const PreparedProblem& p, const Matrix6& Qp, const LawsonOptions& options,
+                               const LawsonHint* hint) {
+  using Small = allocation::Small<R>;
+  using Wide = allocation::Wide<R>;
   // Program III.3 in the reduced form of programs.hpp: C = D Kᵀ, P D = I_r, cone j:
   // √(d_j W d_jᵀ) ≤ margin_j s. Lawson weights v_j; e_j = √(d_j W d_jᵀ) / margin_j. The
   // iteration works on X = Dᵀ (r × n), so that d_j is the contiguous column j of X.
-  const Matrix6 Qp = psd_pseudo_inverse(Q, "Q");
   const int n = p.n(), r = p.rank;
   // Products of these small matrices are coefficient-based (lazyProduct): Eigen's blocked GEMM,
   // which it picks for dynamic sizes, costs more than the arithmetic at r ≤ 6.
@@ -80,13 +98,15 @@ MinimaxResult minimax_ellipse(const PreparedProblem& p, const Matrix6& Q, const 
   double lower_s = 0.0;
   // Minimum-norm correction onto P D = I_r: Dᵀ += (I − P D)ᵀ (P Pᵀ)⁻¹ P.
   const Small PPt = P.lazyProduct(P.transpose());
-  const Wide PPt_inv_P = PPt.ldlt().solve(P);
-  // cond(P)² = cond(P Pᵀ), for the choice of solver of each iteration.
-  const auto ev = Eigen::SelfAdjointEigenSolver<Small>(PPt, Eigen::EigenvaluesOnly).eigenvalues();
-  const double cond_P2 = ev(0) > 0.0 ? ev(r - 1) / ev(0) : std::numeric_limits<double>::infinity();
+  const Small PPt_inv = PPt.ldlt().solve(Small::Identity(r, r));
+  const Wide PPt_inv_P = PPt_inv.lazyProduct(P);
+  // A bound on cond(P)² = cond(P Pᵀ) for the choice of solver of each iteration: λ_max ≤ trace and
+  // 1/λ_min ≤ ‖(P Pᵀ)⁻¹‖_F, at most r^{3/2} times the true value and cheaper than its eigenvalues
+  // (NaN for a singular P Pᵀ, which then takes the QR route).
+  const double cond_P2 = PPt.trace() * PPt_inv.norm();
   const VectorX margin2 = p.margin.cwiseAbs2();
   VectorX w(n), e(n);
-  Wide X(r, n), Pw(r, n), WX(r, n);
+  Wide X(r, n), Pw(r, n), WX(r, n), best_X(r, n);
   Small G(r, r), E(r, r);
   for (int it = 0; it < options.max_iterations; ++it) {
     // D = V⁻¹ Pᵀ (P V⁻¹ Pᵀ)⁻¹ with V⁻¹ = diag(w), w_j = margin_j² / v_j: by the Cholesky factor of
@@ -125,12 +145,12 @@ MinimaxResult minimax_ellipse(const PreparedProblem& p, const Matrix6& Q, const 
     ++best.iterations;
     if (emax > 0.0 && 1.0 / emax > best.radius) {
       best.radius = 1.0 / emax;
-      best.C = X.transpose() * p.K.transpose();
+      best_X = X;  // C = Dᵀ Kᵀ is formed once, at the end
     }
     if (lower_s > 0.0) best.upper = 1.0 / lower_s;
     if (emax == 0.0) {  // W = 0 on range: unbounded ellipse
       best.radius = std::numeric_limits<double>::infinity();
-      best.C = X.transpose() * p.K.transpose();
+      best_X = X;
       best.converged = true;
       break;
     }
@@ -153,7 +173,17 @@ MinimaxResult minimax_ellipse(const PreparedProblem& p, const Matrix6& Q, const 
     for (int j = 0; j < n; ++j) v(j) = std::max(v(j) / tot, kWeightFloor * vmax);
   }
   best.weights = v;
+  if (best.radius > 0.0) best.C = best_X.transpose().lazyProduct(p.K.transpose());
   return best;
+}
+
+}  // namespace
+
+MinimaxResult minimax_ellipse(const PreparedProblem& p, const Matrix6& Q, const LawsonOptions& options,
+                              const LawsonHint* hint) {
+  if (const std::string why = options.validate(); !why.empty()) throw InputError(why);
+  const Matrix6& Qp = cached_psd_pseudo_inverse(Q);
+  return p.rank == 6 ? lawson_iteration<6>(p, Qp, options, hint) : lawson_iteration<Eigen::Dynamic>(p, Qp, options, hint);
 }
 
 }  // namespace dodeca::allocation
