@@ -12,6 +12,12 @@ inline constexpr double kGeometry = 1e-9;
 /// ~1e-15 * sigma_max, the weakest genuine ones of any realistic vehicle above 1e-6 * sigma_max.
 inline constexpr double kRankRelative = 1e-9;
 
+/// A 6 × n M_tt whose Gram matrix M_tt M_ttᵀ has λ_min ≥ kGramFullRankRatio · λ_max has rank 6
+/// without an SVD: then σ_min / σ_max ≥ 1e-3, six orders of magnitude above kRankRelative, which
+/// eigenvalues of the Gram matrix (absolute error ≈ n ε λ_max) cannot misjudge. The rank decision
+/// is the SVD's; only its cost is saved (the configuration search decides it for every candidate).
+inline constexpr double kGramFullRankRatio = 1e-6;
+
 /// Default angular tolerance when matching a rotor direction of a file to H (docs/configuration.md).
 inline constexpr double kRotorMatchDeg = 0.5;
 

@@ -23,25 +23,19 @@ struct RangeSvd {
 /// Columns of M_tt from which the SVD goes through the QR of M_ttᵀ (below it, Eigen's own route).
 constexpr Eigen::Index kQrFirstColumns = 6;
 
-/// Smallest λ_min / λ_max of the Gram matrix G = M_tt M_ttᵀ at which the decomposition is taken
-/// from the eigen decomposition of G instead of the SVD. Then σ_min / σ_max ≥ 1e-3: six orders of
-/// magnitude above the rank threshold tol::kRankRelative, which eigenvalues of G computed to an
-/// absolute error of about n ε λ_max cannot misjudge, so the rank is 6 as the SVD would decide; U
-/// and Σ² are the eigenvectors and eigenvalues of G, V = M_ttᵀ U Σ⁻¹, and M_tt⁺ = M_ttᵀ G⁻¹ has a
-/// relative error of about cond(G) ε ≤ 1e-10, which one refinement step (range_decomposition)
-/// squares, leaving the SVD's cond(M_tt) ε. Rank-deficient and ill-conditioned matrices (the 4- and 5-DOF vehicles, a
-/// candidate near a singular placement) go through the SVD.
-constexpr double kGramFullRankRatio = 1e-6;
-
-/// The decomposition from G = M_tt M_ttᵀ when it is well conditioned (kGramFullRankRatio), else
-/// false. The search scores every candidate through this: one 6 × 6 symmetric eigen solve costs
-/// less than a QR of M_ttᵀ and a Jacobi SVD.
+/// From the Gram matrix G = M_tt M_ttᵀ when it is well conditioned (tol::kGramFullRankRatio): the
+/// rank is 6 as the SVD would decide, U and Σ² are the eigenvectors and eigenvalues of G, V = M_ttᵀ U
+/// Σ⁻¹, and M_tt⁺ = M_ttᵀ G⁻¹ has a relative error of about cond(G) ε ≤ 1e-10, which one refinement
+/// step (range_decomposition) squares, leaving the SVD's cond(M_tt) ε. Rank-deficient and
+/// ill-conditioned matrices (the 4- and 5-DOF vehicles, a candidate near a singular placement) go
+/// through the SVD (returns false). The search scores every candidate through this: one 6 × 6
+/// symmetric eigen solve costs less than a QR of M_ttᵀ and a Jacobi SVD.
 bool decompose_well_conditioned(const ActuationMatrix& M_tt, RangeSvd& r) {
   const Matrix6 G = M_tt.lazyProduct(M_tt.transpose());  // coefficient-based: no blocked GEMM for 6 × n
   const Eigen::SelfAdjointEigenSolver<Matrix6> es(G);
   if (es.info() != Eigen::Success) return false;
   const auto& lambda = es.eigenvalues();  // ascending
-  if (!(lambda(0) >= kGramFullRankRatio * lambda(5)) || !(lambda(5) > 0.0)) return false;
+  if (!(lambda(0) >= tol::kGramFullRankRatio * lambda(5)) || !(lambda(5) > 0.0)) return false;
   r.U = es.eigenvectors().rowwise().reverse();  // descending σ, as the SVD orders them
   r.s = lambda.reverse().cwiseSqrt();
   r.V = M_tt.transpose().lazyProduct(r.U * r.s.cwiseInverse().asDiagonal());

@@ -1,6 +1,7 @@
 #include "dodeca/dynamics/vehicle_model.hpp"
 
 #include <ClpSimplex.hpp>
+#include <Eigen/Eigenvalues>
 #include <CoinPackedMatrix.hpp>
 #include <cmath>
 #include <vector>
@@ -55,6 +56,13 @@ Eigen::VectorXd actuation_singular_values(const ActuationMatrix& M_tt) {
 }
 
 int degrees_of_freedom(const ActuationMatrix& M_tt) {
+  // Full rank from the eigenvalues of the Gram matrix when it is well conditioned
+  // (tol::kGramFullRankRatio: the SVD's decision at a fraction of its cost), else the SVD.
+  if (M_tt.cols() >= 6 && M_tt.allFinite()) {
+    const Eigen::SelfAdjointEigenSolver<Matrix6> es(M_tt.lazyProduct(M_tt.transpose()), Eigen::EigenvaluesOnly);
+    const auto& lambda = es.eigenvalues();  // ascending
+    if (es.info() == Eigen::Success && lambda(5) > 0.0 && lambda(0) >= tol::kGramFullRankRatio * lambda(5)) return 6;
+  }
   const Eigen::VectorXd s = actuation_singular_values(M_tt);
   if (s.size() == 0 || s(0) == 0.0) return 0;
   int r = 0;

@@ -222,8 +222,8 @@ TEST(Projector, DecompositionAgreesWithAnIndependentOneAtEveryWidth) {
 }
 
 TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
-  // A well-conditioned M_tt (σ_min / σ_max ≥ 1e-3) is decomposed from the eigenvalues of
-  // M_tt M_ttᵀ, any other by the SVD. M_tt = U diag(σ) Vᵀ with prescribed ratios either side of
+  // A well-conditioned M_tt (σ_min / σ_max ≥ 1e-3) is decomposed, and its DOF decided, from the
+  // eigenvalues of M_tt M_ttᵀ, any other by the SVD. M_tt = U diag(σ) Vᵀ with prescribed ratios either side of
   // the screen and of the rank threshold (1e-9): the rank, the singular values and M_tt⁺ must
   // agree with a plain JacobiSVD and Eigen's complete orthogonal decomposition on both routes.
   std::srand(13);
@@ -239,6 +239,7 @@ TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
       const auto d = allocation::range_decomposition(M);
       const int expected_rank = ratio > tol::kRankRelative ? 6 : 5;
       EXPECT_EQ(d.rank, expected_rank) << n << " columns, ratio " << ratio;
+      EXPECT_EQ(degrees_of_freedom(M), expected_rank) << n << " columns, ratio " << ratio;
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
       // Relative to σ_max the Gram route's σ_min is accurate to about ε cond: 1e-12 is ample.
       EXPECT_LT((d.singular_values - svd.singularValues()).norm(), 1e-12 * s(0)) << n << ", ratio " << ratio;
