@@ -34,8 +34,8 @@ using Small = Eigen::Matrix<double, R, R, 0, 6, 6>;
 template <int R>
 using Wide = Eigen::Matrix<double, R, Eigen::Dynamic, 0, 6, Eigen::Dynamic>;
 
-/// Dᵀ = (P V^{-1/2})⁺ᵀ V^{-1/2}... written into X (r × n) by the QR of P̃ᵀ = (P diag(√w))ᵀ:
-/// P̃⁺ = Q R⁻ᵀ, D = diag(√w) P̃⁺, so Dᵀ = R⁻¹ Qᵀ diag(√w).
+/// The weighted least-squares solution Dᵀ (r × n) into X by the QR of P̃ᵀ = (P diag(√w))ᵀ = Q R:
+/// P̃⁺ = Q R⁻ᵀ and D = diag(√w) P̃⁺, so Dᵀ = R⁻¹ Qᵀ diag(√w).
 template <class WideMatrix>
 void weighted_solution_qr(const WideMatrix& P, const VectorX& w, WideMatrix& X) {
   const Eigen::Index n = P.cols(), r = P.rows();
