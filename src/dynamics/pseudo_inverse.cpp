@@ -35,7 +35,7 @@ bool decompose_well_conditioned(const ActuationMatrix& M_tt, RangeSvd& r) {
   const Eigen::SelfAdjointEigenSolver<Matrix6> es(G);
   if (es.info() != Eigen::Success) return false;
   const auto& lambda = es.eigenvalues();  // ascending
-  if (!(lambda(0) >= tol::kGramFullRankRatio * lambda(5)) || !(lambda(5) > 0.0)) return false;
+  if (!gram_proves_full_rank(lambda)) return false;
   r.U = es.eigenvectors().rowwise().reverse();  // descending σ, as the SVD orders them
   r.s = lambda.reverse().cwiseSqrt();
   r.V = M_tt.transpose().lazyProduct(r.U * r.s.cwiseInverse().asDiagonal());

@@ -60,8 +60,7 @@ int degrees_of_freedom(const ActuationMatrix& M_tt) {
   // (tol::kGramFullRankRatio: the SVD's decision at a fraction of its cost), else the SVD.
   if (M_tt.cols() >= 6 && M_tt.allFinite()) {
     const Eigen::SelfAdjointEigenSolver<Matrix6> es(M_tt.lazyProduct(M_tt.transpose()), Eigen::EigenvaluesOnly);
-    const auto& lambda = es.eigenvalues();  // ascending
-    if (es.info() == Eigen::Success && lambda(5) > 0.0 && lambda(0) >= tol::kGramFullRankRatio * lambda(5)) return 6;
+    if (es.info() == Eigen::Success && allocation::gram_proves_full_rank(es.eigenvalues())) return 6;
   }
   const Eigen::VectorXd s = actuation_singular_values(M_tt);
   if (s.size() == 0 || s(0) == 0.0) return 0;

@@ -4,12 +4,14 @@
 /// minimum-norm hover input, and allocation depends on dynamics, not the reverse. The functions
 /// keep the namespace `allocation` of the programs of Section III that are built on them.
 
+#include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
 
 namespace dodeca::allocation {
 
 /// Moore–Penrose inverse M_tt⁺ (n × 6) by SVD, singular values below
-/// tol::kRankRelative · σ_max treated as zero (Fact III.2: a proper allocation matrix).
+/// tol::kRankRelative · σ_max treated as zero (Fact III.2: a proper allocation matrix); a matrix
+/// that gram_proves_full_rank is decomposed from its Gram matrix instead, the SVD's rank decision.
 [[nodiscard]] AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt);
 
 /// Orthogonal projector H on range(M_tt) (6 × 6), from the same SVD and threshold (Fact III.1).
@@ -19,13 +21,20 @@ namespace dodeca::allocation {
 [[nodiscard]] Eigen::Matrix<double, 6, Eigen::Dynamic> range_basis(const ActuationMatrix& M_tt);
 
 /// Everything the allocation programs derive from the SVD of M_tt, from one decomposition
-/// (same threshold as above): callers needing several of them pay for one SVD, not three.
+/// (same threshold and Gram route as above): callers needing several of them pay for one, not three.
 struct RangeDecomposition {
   Eigen::Matrix<double, 6, Eigen::Dynamic> K;  ///< orthonormal basis of range(M_tt), as range_basis
   VectorX singular_values;                     ///< all of them, descending
   int rank = 0;
   AllocationMatrix pinv;                       ///< M_tt⁺, as pseudo_inverse
 };
+
+/// True when the ascending eigenvalues of the Gram matrix M_tt M_ttᵀ (6 × 6) prove rank 6 without
+/// an SVD: λ_min ≥ tol::kGramFullRankRatio · λ_max > 0. Shared by range_decomposition and
+/// degrees_of_freedom, so both take the Gram route for the same matrices.
+[[nodiscard]] inline bool gram_proves_full_rank(const Eigen::Matrix<double, 6, 1>& ascending_eigenvalues) noexcept {
+  return ascending_eigenvalues(5) > 0.0 && ascending_eigenvalues(0) >= tol::kGramFullRankRatio * ascending_eigenvalues(5);
+}
 
 /// The decomposition above. @throws InputError for an empty or non-finite M_tt.
 [[nodiscard]] RangeDecomposition range_decomposition(const ActuationMatrix& M_tt);
