@@ -58,3 +58,14 @@ function(dodeca_config_dependencies out)
   list(JOIN lines "\n" text)
   set(${out} "${text}" PARENT_SCOPE)
 endfunction()
+
+# dodeca_require(<package> <Debian package> [find_package arguments]): dodeca_find_package, but a
+# build without the package stops with a message naming the Debian package that provides it.
+macro(dodeca_require name debian)
+  find_package(${name} ${ARGN} QUIET)
+  if(NOT ${name}_FOUND)
+    message(FATAL_ERROR "dodeca needs ${name}: install Debian's ${debian} (scripts/install-deps.sh installs "
+                        "every package the build needs)")
+  endif()
+  dodeca_find_package(${name} ${ARGN})
+endmacro()

@@ -25,7 +25,10 @@ PACKAGES=(
   # the Python package: bindings, its tests and examples
   python3-dev pybind11-dev pybind11-json-dev python3-pytest python3-matplotlib
   # export parsers used by tests (flight stacks, URDF, glTF)
-  lua5.4 liburdfdom-dev libtinygltf-dev
+  lua5.4 liburdfdom-dev liburdfdom-tools libtinygltf-dev
+  # simulators: MuJoCo (the MJCF export and `simulate --engine mujoco`), libsdformat and `ign sdf`
+  # (the SDF export for Gazebo; ign sdf -p also converts the URDF)
+  libmujoco-dev libsdformat-dev ignition-tools
   # `dodeca serve`: cpp-httplib (Debian builds it with TLS, gzip and brotli, whose headers it includes)
   libcpp-httplib-dev libssl-dev zlib1g-dev libbrotli-dev
   # dodeca-mpi, the optimize search as islands on MPI processes (mpirun, mpicxx)

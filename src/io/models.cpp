@@ -14,38 +14,20 @@
 
 #include "dodeca/geometry/dodecahedron.hpp"
 #include "dodeca/io/exports.hpp"
+#include "dodeca/io/simulator_parts.hpp"
+#include "xml_number.hpp"
 #include "dodeca/tolerances.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::io {
 namespace {
 
-/// Radius of the prototype's 39.3 cm propeller (Section VI.A), m.
-constexpr double kRotorRadius = 0.393 / 2.0;
-/// Propeller disc thickness drawn in URDF and glTF, m.
-constexpr double kDiscThickness = 0.004;
-/// Mass attributed to a rotor link in URDF (the module mass already includes it), kg.
-constexpr double kRotorLinkMass = 0.0;
 /// Frame tube width drawn in glTF (the prototype's 10 mm tubes), m.
 constexpr double kTubeWidth = 0.010;
 /// Segments of a rotor disc in glTF.
 constexpr int kDiscSegments = 32;
 
-std::string g(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.9g", std::abs(v) < tol::kPrintZero ? 0.0 : v);
-  return buf;
-}
-
-/// Rotation taking +z to `eta` (shortest arc; 180° about x for −z).
-Matrix3 z_to(const Vector3& eta) {
-  return Eigen::Quaterniond::FromTwoVectors(Vector3::UnitZ(), eta).toRotationMatrix();
-}
-
-/// URDF rpy (fixed-axis X-Y-Z: R = Rz(yaw) Ry(pitch) Rx(roll)).
-Vector3 rpy_of(const Matrix3& R) {
-  return {std::atan2(R(2, 1), R(2, 2)), std::asin(std::clamp(-R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
-}
+using xml::num;
 
 std::string base64(const std::vector<unsigned char>& data) {
   static const char* kTable = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -96,7 +78,7 @@ struct MeshBuilder {
   }
   /// A disc of radius r centred at c with normal n (fan, double-sided).
   void disc(const Vector3& c, const Vector3& n, double r) {
-    const Matrix3 R = z_to(n);
+    const Matrix3 R = rotor_frame(n);
     const std::uint32_t centre = add(c);
     std::vector<std::uint32_t> ring;
     for (int k = 0; k < kDiscSegments; ++k) {
@@ -114,39 +96,46 @@ struct MeshBuilder {
 }  // namespace
 
 std::string urdf(const Configuration& c) {
-  const auto& p = c.params();
-  const Matrix3& J = p.inertia_kgm2;
+  const SpinningRotorSplit split = spinning_rotor_split(c);
+  const PrincipalInertia J = principal_inertia(split.frame_inertia_kgm2);
+  const Vector3& Jd = split.propeller.principal_inertia_kgm2;
+  const double a = c.params().inradius_m;
   std::ostringstream s;
   s << "<?xml version=\"1.0\"?>\n"
-    << "<!-- Dodecacopter configuration '" << c.name() << "' (dodeca export --format urdf): one link per module on a\n"
-    << "     fixed joint at its centre, one propeller link per module on a continuous joint about the rotor\n"
-    << "     direction (positive velocity = the rotor's spin). Body frame x forward, y left, z up; metres. -->\n"
-    << "<robot name=\"" << c.name() << "\">\n"
+    << "<!-- Dodecacopter configuration '" << xml::comment_text(c.name()) << "' (dodeca export --format urdf):\n"
+    << "     base_link at the centre of mass carries the frames (a sphere of the frame inradius per module);\n"
+    << "     rotor_i is module i's propeller on a continuous joint about its rotor direction (positive\n"
+    << "     velocity = the rotor's spin). base_link + the propellers = the vehicle's mass and inertia.\n"
+    << "     Body frame x forward, y left, z up; metres. -->\n"
+    << "<robot name=\"" << xml::escape(c.name()) << "\">\n"
     << "  <material name=\"frame\"><color rgba=\"0.3 0.3 0.3 1\"/></material>\n"
     << "  <material name=\"rotor_cw\"><color rgba=\"0.85 0.2 0.2 0.6\"/></material>\n"
     << "  <material name=\"rotor_ccw\"><color rgba=\"0.2 0.35 0.85 0.6\"/></material>\n"
-    << "  <link name=\"base_link\"/>\n";
+    << "  <link name=\"base_link\">\n"
+    << "    <inertial><origin xyz=\"0 0 0\" rpy=\"" << xml::vec(fixed_axis_rpy(J.frame)) << "\"/><mass value=\""
+    << num(split.frame_mass_kg) << "\"/><inertia ixx=\"" << num(J.moments.x()) << "\" ixy=\"0\" ixz=\"0\" iyy=\""
+    << num(J.moments.y()) << "\" iyz=\"0\" izz=\"" << num(J.moments.z()) << "\"/></inertial>\n";
   for (int i = 0; i < c.size(); ++i) {
-    const std::string m = "module_" + std::to_string(i), r = "rotor_" + std::to_string(i);
-    const Vector3 pos = c.position_m(i);
-    s << "  <link name=\"" << m << "\">\n"
-      << "    <inertial><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><mass value=\"" << g(p.mass_kg) << "\"/>"
-      << "<inertia ixx=\"" << g(J(0, 0)) << "\" ixy=\"" << g(J(0, 1)) << "\" ixz=\"" << g(J(0, 2)) << "\" iyy=\""
-      << g(J(1, 1)) << "\" iyz=\"" << g(J(1, 2)) << "\" izz=\"" << g(J(2, 2)) << "\"/></inertial>\n"
-      << "    <visual><geometry><sphere radius=\"" << g(p.inradius_m) << "\"/></geometry><material name=\"frame\"/></visual>\n"
-      << "    <collision><geometry><sphere radius=\"" << g(p.inradius_m) << "\"/></geometry></collision>\n"
-      << "  </link>\n"
-      << "  <joint name=\"" << m << "_mount\" type=\"fixed\"><parent link=\"base_link\"/><child link=\"" << m
-      << "\"/><origin xyz=\"" << g(pos.x()) << " " << g(pos.y()) << " " << g(pos.z()) << "\" rpy=\"0 0 0\"/></joint>\n";
-    const Vector3 rpy = rpy_of(z_to(c.rotor(i)));
+    const std::string origin = "<origin xyz=\"" + xml::vec(c.position_m(i)) + "\" rpy=\"0 0 0\"/>";
+    s << "    <visual name=\"module_" << i << "\">" << origin << "<geometry><sphere radius=\"" << num(a)
+      << "\"/></geometry><material name=\"frame\"/></visual>\n"
+      << "    <collision name=\"module_" << i << "_collision\">" << origin << "<geometry><sphere radius=\"" << num(a)
+      << "\"/></geometry></collision>\n";
+  }
+  s << "  </link>\n";
+  for (int i = 0; i < c.size(); ++i) {
+    const std::string r = "rotor_" + std::to_string(i);
     s << "  <link name=\"" << r << "\">\n"
-      << "    <inertial><mass value=\"" << g(kRotorLinkMass) << "\"/><inertia ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"/></inertial>\n"
-      << "    <visual><geometry><cylinder radius=\"" << g(kRotorRadius) << "\" length=\"" << g(kDiscThickness)
-      << "\"/></geometry><material name=\"" << (c.spin(i) > 0 ? "rotor_cw" : "rotor_ccw") << "\"/></visual>\n"
+      << "    <inertial><origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><mass value=\"" << num(split.propeller.mass_kg)
+      << "\"/><inertia ixx=\"" << num(Jd.x()) << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << num(Jd.y()) << "\" iyz=\"0\" izz=\""
+      << num(Jd.z()) << "\"/></inertial>\n"
+      << "    <visual><geometry><cylinder radius=\"" << num(kPropellerRadius) << "\" length=\""
+      << num(kPropellerDiscThickness) << "\"/></geometry><material name=\""
+      << (c.spin(i) > 0 ? "rotor_cw" : "rotor_ccw") << "\"/></visual>\n"
       << "  </link>\n"
       // Joint frame z = η_i. A CW rotor (ε = +1, seen from above the disc) turns about −η.
-      << "  <joint name=\"" << r << "_spin\" type=\"continuous\"><parent link=\"" << m << "\"/><child link=\"" << r
-      << "\"/><origin xyz=\"0 0 0\" rpy=\"" << g(rpy.x()) << " " << g(rpy.y()) << " " << g(rpy.z())
+      << "  <joint name=\"" << r << "_spin\" type=\"continuous\"><parent link=\"base_link\"/><child link=\"" << r
+      << "\"/><origin xyz=\"" << xml::vec(c.position_m(i)) << "\" rpy=\"" << xml::vec(fixed_axis_rpy(rotor_frame(c.rotor(i))))
       << "\"/><axis xyz=\"0 0 " << (c.spin(i) > 0 ? "-1" : "1") << "\"/></joint>\n";
   }
   s << "</robot>\n";
@@ -176,7 +165,7 @@ std::string gltf(const Configuration& c) {
     for (const auto& e : D.edges)
       frame.tube(p + a * D.vertices[static_cast<std::size_t>(e[0])], p + a * D.vertices[static_cast<std::size_t>(e[1])],
                  kTubeWidth);
-    (c.spin(i) > 0 ? cw : ccw).disc(p, c.rotor(i), kRotorRadius);
+    (c.spin(i) > 0 ? cw : ccw).disc(p, c.rotor(i), kPropellerRadius);
   }
   std::vector<unsigned char> buffer;
   nlohmann::json views = nlohmann::json::array(), accessors = nlohmann::json::array(),

@@ -170,8 +170,8 @@ TEST(Urdf, ParsesWithLiburdfdom) {
     const Configuration c = builtin(name);
     const UrdfSummary s = parse_urdf(urdf(c));
     EXPECT_EQ(s.name, name);
-    EXPECT_EQ(s.links, 1 + 2 * c.size());
-    EXPECT_EQ(s.joints, 2 * c.size());
+    EXPECT_EQ(s.links, 1 + c.size());  // base_link and the propellers
+    EXPECT_EQ(s.joints, c.size());
     EXPECT_EQ(s.continuous_joints, c.size());
     EXPECT_NEAR(s.total_mass_kg, vehicle_mass(c), 1e-9);
   }
@@ -189,8 +189,7 @@ TEST(Urdf, RotorJointAxesAreTheRotorDirections) {
     const Vector3 axis = Q * Vector3(j->axis.x, j->axis.y, j->axis.z);
     // Positive joint velocity = spin: CCW (ε = −1) about +η, CW about −η.
     EXPECT_LT((axis + c.spin(i) * c.rotor(i)).norm(), 1e-6) << "rotor " << i;
-    const auto mount = m->getJoint("module_" + std::to_string(i) + "_mount");
-    const auto& t = mount->parent_to_joint_origin_transform.position;
+    const auto& t = j->parent_to_joint_origin_transform.position;
     EXPECT_LT((Vector3(t.x, t.y, t.z) - c.position_m(i)).norm(), 1e-8);
   }
 }

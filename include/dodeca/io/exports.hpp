@@ -44,10 +44,12 @@ inline constexpr int kPx4MaxRotors = 12;
 /// PX4 recomputes its own allocation from this geometry, and rotor counts above kPx4MaxRotors.
 [[nodiscard]] std::string px4_params(const Configuration& c, std::vector<std::string>* warnings = nullptr);
 
-/// URDF: link `base_link`, per module a link `module_i` (mass and inertia of the module, a sphere of
-/// the frame inradius as visual/collision) on a fixed joint at p_i, and a link `rotor_i` (the
-/// propeller disc) on a continuous joint whose axis is the rotor direction η_i, signed so that a
-/// positive joint velocity is the rotor's spin (CCW about +η for ε = −1).
+/// URDF: link `base_link` at the centre of mass with the frame's part of spinning_rotor_split(c)
+/// (simulator_parts.hpp) and per module a visual and a collision sphere of the frame inradius at
+/// p_i; per module a link `rotor_i` (the propeller disc, with its small inertia) on a continuous
+/// joint `rotor_i_spin` at p_i whose axis is the rotor direction η_i, signed so that a positive
+/// joint velocity is the rotor's spin (CCW about +η for ε = −1). Every link has an inertial, and
+/// the links add up to m_κ and J_κ (eqs. 3–4).
 [[nodiscard]] std::string urdf(const Configuration& c);
 
 /// glTF 2.0 (JSON with an embedded base64 buffer): the dodecahedron frames as thin square tubes
