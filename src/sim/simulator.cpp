@@ -96,11 +96,11 @@ class FlightRun {
             const Wrench& t_h, std::unique_ptr<Allocator> alloc, const ControllerGains& gains, SimResult& res)
       : plant_(plant), opt_(opt), n_(plant.rotors()), events_(std::move(events)), factory_(std::move(factory)), t_h_(t_h),
         res_(res), ctrl_(plant.mass_kg, plant.inertia_kgm2, std::move(alloc), gains),
-        body_(plant, opt.motor_time_constant_s), w_fail_(VectorX::Ones(n_)), rng_(opt.noise.seed),
+        body_(make_body_engine(opt.engine, plant, opt.motor_time_constant_s, opt.mujoco_model)), w_fail_(VectorX::Ones(n_)), rng_(opt.noise.seed),
         w_ref_(gains.position_bandwidth), failed_(static_cast<std::size_t>(n_), false) {
     w_wake_ = wake_effectiveness(plant, opt.wake);
     res_.wake_effectiveness = w_wake_;
-    body_.set_effectiveness(w_wake_);
+    body_->set_effectiveness(w_wake_);
     s_.u = ctrl_.allocator().hover_input().cwiseMax(plant.u_min).cwiseMin(plant.u_max);
     u_cmd_ = s_.u;
     loads_.force_I = opt.disturbance.force_I;
@@ -131,7 +131,7 @@ class FlightRun {
       if (!observe(t, k % log_every == 0)) break;
       if (k == steps) break;
       if (k % opt_.control_decimation == 0) control(t);
-      body_.step(s_, u_cmd_, loads_, opt_.dt_s);
+      body_->step(s_, u_cmd_, loads_, opt_.dt_s);
       shape_reference();
     }
     // The last sample closes the kept series even when the decimation would have dropped it.
@@ -181,7 +181,7 @@ class FlightRun {
       failed_[r] = true;
       w_fail_(ev.rotor) = 0.0;
       res_.failed_rotors.push_back(ev.rotor);
-      body_.set_effectiveness(w_wake_.cwiseProduct(w_fail_));
+      body_->set_effectiveness(w_wake_.cwiseProduct(w_fail_));
       pending_realloc_.emplace_back(t + opt_.failure_detection_s, ev.rotor);
     }
   }
@@ -379,7 +379,7 @@ class FlightRun {
   Wrench t_h_;
   SimResult& res_;
   FlightController ctrl_;
-  RigidBodyIntegrator body_;
+  std::unique_ptr<BodyEngine> body_;
   VectorX w_wake_, w_fail_;
   RigidBodyState s_;
   VectorX u_cmd_;
@@ -437,6 +437,8 @@ std::string SimOptions::validate() const {
   if (stats_start_fraction < 0.0 || stats_start_fraction >= 1.0) return "stats_start_fraction: must be in [0, 1)";
   if (const std::string w = wake.validate(); !w.empty()) return w;
   if (const std::string t = tuning.validate(); !t.empty()) return t;
+  if (engine == Engine::kMujoco && mujoco_model.empty())
+    return "mujoco_model: the mujoco engine needs the vehicle's MJCF model (io::mjcf)";
   if (!disturbance.force_I.allFinite() || !disturbance.torque_B.allFinite()) return "disturbance: must be finite";
   for (std::size_t i = 0; i < events.size(); ++i)
     if (bad(events[i].time_s) || bad(events[i].mass_kg)) return "events[" + std::to_string(i) + "]: must be finite";
@@ -454,6 +456,7 @@ SimResult simulate(const PlantModel& plant, const SimOptions& opt) {
   SimResult res;
   res.scenario = opt.scenario;
   res.duration_s = opt.duration_s;
+  res.engine = opt.engine;
   res.dof = degrees_of_freedom(plant.M_tt);
   res.mode = res.dof >= 6 ? ControlMode::kFullyActuated : ControlMode::kUnderactuated;
   res.wake_enabled = opt.wake.enabled;

@@ -60,21 +60,32 @@ struct ExternalLoads {
   double extra_mass_kg = 0.0;          ///< payload mass carried at the centre of mass
 };
 
-/// Fixed-step RK4 integrator of eqs. (7)–(9) with motor lag u̇ = (sat(u_cmd) − u) / τ_m.
-/// Holds a workspace so that a step performs no heap allocation.
-class RigidBodyIntegrator {
+/// One rigid-body integrator as the flight loop uses it (a flight engine, flight_engine.hpp).
+class BodyEngine {
+ public:
+  virtual ~BodyEngine() = default;
+  /// Per-rotor thrust effectiveness w_i in [0, 1]: the produced wrench is M_tt diag(w) u.
+  virtual void set_effectiveness(const VectorX& w) = 0;
+  /// Advances `s` by `dt` with `u_cmd` held (zero-order hold, saturated to [u_min, u_max] first),
+  /// the motor lag u̇ = (sat(u_cmd) − u) / τ_m and the external loads.
+  virtual void step(RigidBodyState& s, const VectorX& u_cmd, const ExternalLoads& loads, double dt) = 0;
+};
+
+/// Fixed-step RK4 integrator of eqs. (7)–(9) with motor lag u̇ = (sat(u_cmd) − u) / τ_m (the
+/// `rk4` flight engine). Holds a workspace so that a step performs no heap allocation.
+class RigidBodyIntegrator final : public BodyEngine {
  public:
   /// @param motor_time_constant_s τ_m > 0. @throws InputError on an invalid plant or τ_m.
   RigidBodyIntegrator(PlantModel plant, double motor_time_constant_s);
 
   /// Per-rotor thrust effectiveness w_i in [0, 1] (1 nominal, 0 failed, <1 wake loss): the
   /// produced wrench is M_tt diag(w) u.
-  void set_effectiveness(const VectorX& w);
+  void set_effectiveness(const VectorX& w) override;
   [[nodiscard]] const VectorX& effectiveness() const noexcept { return w_; }
 
   /// Advances `s` by `dt` with the command `u_cmd` held constant (zero-order hold); u_cmd is
   /// saturated to [u_min, u_max] first. Implements eqs. (7)–(9).
-  void step(RigidBodyState& s, const VectorX& u_cmd, const ExternalLoads& loads, double dt);
+  void step(RigidBodyState& s, const VectorX& u_cmd, const ExternalLoads& loads, double dt) override;
 
   /// Body wrench [f; τ] produced by inputs u (with the effectiveness), Fact II.6.
   [[nodiscard]] Wrench wrench(const VectorX& u) const;

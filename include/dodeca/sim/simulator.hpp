@@ -11,6 +11,7 @@
 #include "dodeca/cancel.hpp"
 #include "dodeca/sim/allocator.hpp"
 #include "dodeca/sim/controller.hpp"
+#include "dodeca/sim/flight_engine.hpp"
 #include "dodeca/sim/rigid_body.hpp"
 #include "dodeca/sim/wake.hpp"
 
@@ -57,7 +58,11 @@ struct SimSample;
 struct SimOptions {
   Scenario scenario = Scenario::kHover;
   double duration_s = 10.0;
-  double dt_s = 0.001;                 ///< integration step: 1 kHz RK4
+  double dt_s = 0.001;                 ///< integration step: 1 kHz
+  Engine engine = Engine::kRk4;        ///< what integrates the rigid body (flight_engine.hpp)
+  /// Engine::kMujoco: the vehicle's MJCF (io::mjcf with modules_as_bodies = false; api::simulate
+  /// writes it from the configuration).
+  std::string mujoco_model;
   int control_decimation = 1;          ///< controller runs every k steps
   double motor_time_constant_s = kDefaultMotorTimeConstant;
   double log_rate_hz = 100.0;          ///< rate of the recorded time series
@@ -127,6 +132,7 @@ struct SimMetrics {
 
 struct SimResult {
   Scenario scenario = Scenario::kHover;
+  Engine engine = Engine::kRk4;
   double duration_s = 0.0;
   ControlMode mode = ControlMode::kUnderactuated;
   int dof = 0;
