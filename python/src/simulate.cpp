@@ -112,7 +112,7 @@ void expose_simulate(py::module_& m) {
       "simulate",
       [](const Configuration& c, const std::string& scenario, std::optional<double> duration, bool wake,
          double wake_loss, const std::string& allocation, const std::string& allocator, double motor_tau, double dt,
-         int failed_rotor, double event_time, bool noise, std::uint64_t seed, std::optional<Vector3> wind,
+         const std::string& engine, int failed_rotor, double event_time, bool noise, std::uint64_t seed, std::optional<Vector3> wind,
          double payload, double payload_time, std::optional<std::string> csv, std::optional<std::string> plot) {
         api::SimulateRequest q;
         q.scenario = scenario;
@@ -123,6 +123,7 @@ void expose_simulate(py::module_& m) {
         q.allocator = allocator;
         q.motor_tau = motor_tau;
         q.dt = dt;
+        q.engine = engine;
         q.failed_rotor = failed_rotor;
         q.event_time = event_time;
         q.noise = noise;
@@ -143,7 +144,7 @@ void expose_simulate(py::module_& m) {
       py::arg("cfg"), py::arg("scenario") = "hover", py::arg("duration") = py::none(), py::kw_only(),
       py::arg("wake") = false, py::arg("wake_loss") = sim::kDefaultWakeLoss, py::arg("allocation") = "pinv",
       py::arg("allocator") = "matrix", py::arg("motor_tau") = sim::kDefaultMotorTimeConstant, py::arg("dt") = 0.001,
-      py::arg("failed_rotor") = 0, py::arg("event_time") = 1.0, py::arg("noise") = false, py::arg("seed") = 1,
+      py::arg("engine") = "rk4", py::arg("failed_rotor") = 0, py::arg("event_time") = 1.0, py::arg("noise") = false, py::arg("seed") = 1,
       py::arg("wind") = py::none(), py::arg("payload") = 0.0, py::arg("payload_time") = 1.0,
       py::arg("csv") = py::none(), py::arg("plot") = py::none(),
       paragraphs({"A closed-loop flight of `cfg`, as `dodeca simulate`.", doc::simulate,
@@ -153,6 +154,7 @@ void expose_simulate(py::module_& m) {
                               {"allocation", doc::simulate__SimulateRequest__allocation},
                               {"allocator", doc::simulate__SimulateRequest__allocator},
                               {"dt", doc::simulate__SimulateRequest__dt},
+                              {"engine", doc::simulate__SimulateRequest__engine},
                               {"failed_rotor", doc::simulate__SimulateRequest__failed_rotor},
                               {"event_time", doc::simulate__SimulateRequest__event_time},
                               {"wind", doc::simulate__SimulateRequest__wind},

@@ -8,6 +8,10 @@
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/io/exports.hpp"
+#include "dodeca/io/mjcf.hpp"
+#include "dodeca/io/sdf.hpp"
+#include "dodeca/sim/mujoco_engine.hpp"
+#include "dodeca/sim/rigid_body.hpp"
 #include "dodeca/status.hpp"
 
 namespace dodeca::api {
@@ -37,10 +41,15 @@ std::string file_stem(const std::string& name) {
   return s.empty() ? "vehicle" : s;
 }
 
+/// "2.2.2" from mj_version()'s 222.
+std::string mujoco_version(int v) {
+  return std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
+}
+
 }  // namespace
 
 const std::vector<std::string>& export_formats() {
-  static const std::vector<std::string> kFormats{"ardupilot-lua", "px4-params", "urdf", "gltf"};
+  static const std::vector<std::string> kFormats{"ardupilot-lua", "px4-params", "urdf", "gltf", "mjcf", "sdf"};
   return kFormats;
 }
 
@@ -69,8 +78,27 @@ ExportReport export_config(const Configuration& c, const ExportRequest& q) {
     const io::GltfSummary s = io::parse_gltf(r.text);
     r.validation = "loaded by tinygltf: " + std::to_string(s.triangles) + " triangles";
     ext = ".gltf";
+  } else if (q.format == "mjcf") {
+    std::string warning;
+    r.text = io::mjcf(c, io::export_hover_input(c, &warning));
+    if (!warning.empty()) r.warnings.push_back(warning);
+    const sim::MujocoSummary s = sim::load_mujoco_model(r.text);
+    r.validation = "loaded by MuJoCo " + mujoco_version(s.version) + ": " + std::to_string(s.bodies - 1) + " bodies, " +
+                   std::to_string(s.actuators) + " actuators";
+    ext = ".xml";
+  } else if (q.format == "sdf") {
+    r.text = io::sdf(c, sim::kDefaultMotorTimeConstant);
+    const io::SdfSummary s = io::parse_sdf(r.text);
+    r.validation = "loaded by libsdformat: " + std::to_string(s.links) + " links, " + std::to_string(s.joints) +
+                   " joints, " + std::to_string(s.motor_plugins) + " motor plugins";
+    if (c.size() > io::kPx4MaxRotors)
+      r.warnings.push_back("the configuration has " + std::to_string(c.size()) + " rotors; PX4's gz SITL drives at most " +
+                           std::to_string(io::kPx4MaxRotors) + " (CA_ROTOR_COUNT), Gazebo itself any number");
+    ext = ".sdf";
   } else {
-    throw InputError("--format: unknown format '" + q.format + "' (expected ardupilot-lua, px4-params, urdf or gltf)");
+    std::string list;
+    for (const std::string& f : export_formats()) list += (list.empty() ? "" : ", ") + f;
+    throw InputError("--format: unknown format '" + q.format + "' (expected one of " + list + ")");
   }
   r.filename = file_stem(c.name()) + ext;
   return r;

@@ -7,6 +7,7 @@
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/api/json.hpp"
 #include "dodeca/api/limits.hpp"
+#include "dodeca/io/mjcf.hpp"
 #include "dodeca/sim/allocation_bridge.hpp"
 #include "dodeca/render/flight_plots.hpp"
 #include "dodeca/sim/flight_csv.hpp"
@@ -44,6 +45,13 @@ SimulateReport simulate(const Configuration& c, const SimulateRequest& q) {
   so.duration_s = q.duration ? *q.duration
                              : (so.scenario == sim::Scenario::kHover ? kDefaultHoverDuration : kDefaultManoeuvreDuration);
   so.dt_s = q.dt;
+  so.engine = sim::engine_from_string(q.engine);
+  if (so.engine == sim::Engine::kMujoco) {
+    io::MjcfOptions mo;
+    mo.modules_as_bodies = false;
+    mo.timestep_s = q.dt;
+    so.mujoco_model = io::mjcf(c, io::export_hover_input(c), mo);
+  }
   so.motor_time_constant_s = q.motor_tau;
   so.wake.enabled = q.wake;
   so.wake.loss_per_overlap = q.wake_loss;
@@ -95,6 +103,7 @@ nlohmann::json to_json(const SimulateReport& rep) {
       {"dof", r.dof},
       {"control_mode", sim::to_string(r.mode)},
       {"allocator", r.allocator_name},
+      {"engine", sim::to_string(r.engine)},
       {"final_position_error_m", num(m.final_position_error_m)},
       {"max_tilt_deg", num(m.max_tilt_deg)},
       {"max_yaw_error_deg", num(m.max_yaw_error_deg)},

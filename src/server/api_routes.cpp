@@ -74,7 +74,7 @@ json compute(Impl& s, std::function<json()> fn) {
 
 std::string export_mime(const std::string& format) {
   if (format == "ardupilot-lua") return "text/x-lua; charset=utf-8";
-  if (format == "urdf") return "application/xml";
+  if (format == "urdf" || format == "mjcf" || format == "sdf") return "application/xml";
   if (format == "gltf") return "model/gltf+json";
   return "text/plain; charset=utf-8";
 }

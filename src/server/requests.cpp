@@ -162,7 +162,7 @@ api::StructureRequest structure_request(const json& body) {
 
 SimulateCall simulate_request(const json& body, const ServerOptions& o) {
   const Fields f(body, {"config", "scenario", "duration", "wake", "wake_loss", "allocation", "allocator", "motor_tau", "dt",
-                        "failed_rotor", "event_time", "noise", "seed", "wind", "payload_kg", "payload_time", "points"});
+                        "engine", "failed_rotor", "event_time", "noise", "seed", "wind", "payload_kg", "payload_time", "points"});
   SimulateCall call;
   auto& q = call.request;
   f.get("scenario", q.scenario);
@@ -173,6 +173,7 @@ SimulateCall simulate_request(const json& body, const ServerOptions& o) {
   f.get("allocator", q.allocator);
   f.get("motor_tau", q.motor_tau);
   f.get("dt", q.dt);
+  f.get("engine", q.engine);
   f.get("failed_rotor", q.failed_rotor);
   f.get("event_time", q.event_time);
   f.get("noise", q.noise);

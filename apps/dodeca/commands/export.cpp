@@ -43,11 +43,14 @@ void setup(CLI::App& app, ExitCode* code) {
       "set_throttle_factor for 4DOF, FRAME_CLASS 16 Motors_6DoF:add_motor for 6DOF) with factors from the "
       "allocation matrix (--allocation, default pinv), parameter lines as comments. px4-params: CA_ROTOR_COUNT "
       "and CA_ROTORn_PX/PY/PZ/AX/AY/AZ/CT/KM (FRD, KM + for CCW) as param set-default lines; PX4 recomputes "
-      "its own allocation, and at most 12 rotors are supported (warned). urdf: one link per module and a "
-      "continuous rotor joint per module (validated with liburdfdom). gltf: glTF 2.0 mesh of the frames and "
-      "rotor discs (validated with tinygltf).");
+      "its own allocation, and at most 12 rotors are supported (warned). urdf: base_link with the frames' mass and "
+      "inertia, a propeller link on a continuous joint per module (validated with liburdfdom). gltf: glTF 2.0 mesh "
+      "of the frames and rotor discs (validated with tinygltf). mjcf: MuJoCo model, one free body with an "
+      "actuator per rotor whose force for ctrl = u is the wrench M_tt u, keyframe hover (loaded by MuJoCo). sdf: "
+      "SDFormat 1.9 for Gazebo / PX4 gz SITL with a multicopter motor plugin per rotor (loaded by libsdformat). "
+      "docs/exports.md says how to open each in its tool.");
   add_config_args(cmd, o->config);
-  cmd->add_option("--format", o->format, "ardupilot-lua | px4-params | urdf | gltf")->required();
+  cmd->add_option("--format", o->format, "ardupilot-lua | px4-params | urdf | gltf | mjcf | sdf")->required();
   cmd->add_option("-o,--output", o->output, "output file")->required();
   cmd->add_option("--allocation", o->allocation, "ardupilot-lua: pinv (default) | sphere | ellipse | power");
   cmd->add_flag("--json", o->json, "print one JSON object");

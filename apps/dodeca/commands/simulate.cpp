@@ -28,6 +28,7 @@ struct SimulateCli {
   std::string allocator = "matrix";
   double motor_tau = sim::kDefaultMotorTimeConstant;
   double dt = 0.001;
+  std::string engine = "rk4";
   int failed_rotor = 0;
   double event_time = 1.0;
   bool noise = false;
@@ -50,6 +51,7 @@ void run(const SimulateCli& o, ExitCode* code) {
   q.allocator = o.allocator;
   q.motor_tau = o.motor_tau;
   q.dt = o.dt;
+  q.engine = o.engine;
   q.failed_rotor = o.failed_rotor;
   q.event_time = o.event_time;
   q.noise = o.noise;
@@ -77,7 +79,7 @@ void run(const SimulateCli& o, ExitCode* code) {
     print_json(j);
   } else {
     std::cout << c.name() << ": scenario " << sim::to_string(r.scenario) << ", " << fmt(r.duration_s, 1) << " s at "
-              << fmt(1.0 / so.dt_s, 0) << " Hz (RK4), " << r.dof << "DOF " << sim::to_string(r.mode) << " control, "
+              << fmt(1.0 / so.dt_s, 0) << " Hz (" << (r.engine == sim::Engine::kMujoco ? "MuJoCo" : "RK4") << "), " << r.dof << "DOF " << sim::to_string(r.mode) << " control, "
               << r.allocator_name << " allocation, motor lag " << so.motor_time_constant_s << " s\n";
     if (r.wake_enabled)
       std::cout << "rotor-wake thrust-loss model ON (loss " << so.wake.loss_per_overlap
@@ -134,6 +136,9 @@ void setup(CLI::App& app, ExitCode* code) {
                   "sequential (prioritised axis groups) | wls (box-constrained weighted least squares)");
   cmd->add_option("--motor-tau", o->motor_tau, "motor time constant in s (default 0.05)");
   cmd->add_option("--dt", o->dt, "integration step in s (default 0.001 = 1 kHz)");
+  cmd->add_option("--engine", o->engine,
+                  "flight engine: rk4 (default: dodeca's own Runge-Kutta) | mujoco (MuJoCo steps the vehicle's MJCF; "
+                  "controller, allocator, motor lag, wake, wind, payload and failures stay dodeca's)");
   cmd->add_option("--failed-rotor", o->failed_rotor, "rotor that fails in the failure scenario (default 0)");
   cmd->add_option("--event-time", o->event_time, "time of the step / failure in s (default 1)");
   cmd->add_flag("--noise", o->noise, "add Gaussian sensor noise (seeded)");

@@ -30,6 +30,7 @@ struct SimulateRequest {
   std::string allocator = "matrix";    ///< matrix | sequential | wls (real-time allocator in the loop)
   double motor_tau = sim::kDefaultMotorTimeConstant;
   double dt = 0.001;                   ///< integration step (s)
+  std::string engine = "rk4";          ///< rk4 (dodeca's own) | mujoco (MuJoCo steps the vehicle's MJCF)
   int failed_rotor = 0;                ///< failure scenario
   double event_time = 1.0;             ///< step / failure time (s)
   bool noise = false;
@@ -56,7 +57,7 @@ struct SimulateReport {
 
 /// The `dodeca simulate --json` summary: name, scenario, duration_s, stable, mean_motor_input,
 /// motor_input_std, max_position_error_m, max_attitude_error_deg, saturated_fraction,
-/// failed_rotors, dof, control_mode, allocator, ..., wake, gains.
+/// failed_rotors, dof, control_mode, allocator, engine, ..., wake, gains.
 [[nodiscard]] nlohmann::json to_json(const SimulateReport& r);
 
 /// The recorded time series decimated to at most `max_points` samples (first and last kept):
