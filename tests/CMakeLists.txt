@@ -1,8 +1,10 @@
-# One GoogleTest executable per module: tests/<module>/*_test.cpp -> dodeca_<module>_tests.
+# One GoogleTest executable per module: tests/<module>/*_test.cpp -> dodeca_<module>_tests; and
+# two that link every module: cli (runs the dodeca tool) and exports (reads every export back with
+# the program that consumes it: MuJoCo, liburdfdom, libsdformat, lua5.4, check_urdf, ign sdf).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(DODECA_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
-foreach(m IN LISTS DODECA_MODULES ITEMS cli)
+foreach(m IN LISTS DODECA_MODULES ITEMS cli exports)
   file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_test.cpp)
   if(NOT tsrcs)
     continue()
@@ -18,6 +20,9 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli)
     target_link_libraries(${t} PRIVATE dodeca_${m} ${module_libs})
   else()
     target_link_libraries(${t} PRIVATE dodeca::dodeca)
+  endif()
+  if(m STREQUAL "exports")
+    target_link_libraries(${t} PRIVATE mujoco::mujoco sdformat12::sdformat12 PkgConfig::DODECA_URDFDOM)
   endif()
   target_link_libraries(${t} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock dodeca_warnings)
   target_compile_definitions(${t} PRIVATE DODECA_TEST_DATA="${DODECA_TEST_DATA}"

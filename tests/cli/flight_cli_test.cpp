@@ -114,6 +114,23 @@ TEST(SimulateCli, BadInputExitsWithTwoAndNamesTheOption) {
   EXPECT_NE(r.err.find("--plot: file name must end in .png or .svg, got 'out.jpg'"), std::string::npos) << r.err;
 }
 
+TEST(SimulateCli, EngineOptionChoosesTheIntegrator) {
+  const auto mj = run_cli("simulate omni-12 --scenario step --duration 4 --engine mujoco --json");
+  ASSERT_EQ(mj.exit_code, 0) << mj.err;
+  const auto rk = run_cli("simulate omni-12 --scenario step --duration 4 --json");
+  ASSERT_EQ(rk.exit_code, 0) << rk.err;
+  const auto a = nlohmann::json::parse(mj.out), b = nlohmann::json::parse(rk.out);
+  EXPECT_EQ(a["engine"], "mujoco");
+  EXPECT_EQ(b["engine"], "rk4");
+  EXPECT_TRUE(a["stable"].get<bool>());
+  EXPECT_NEAR(a["max_position_error_m"].get<double>(), b["max_position_error_m"].get<double>(), 1e-4);
+  const auto text = run_cli("simulate quadrotor --duration 1 --engine mujoco");
+  EXPECT_NE(text.out.find("at 1000 Hz (MuJoCo)"), std::string::npos) << text.out;
+  const auto bad = run_cli("simulate quadrotor --engine ode");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--engine: unknown engine 'ode' (expected rk4 or mujoco)"), std::string::npos) << bad.err;
+}
+
 TEST(ExportCli, EveryFormatWritesAValidatedFile) {
   struct Case {
     const char* config;
@@ -124,7 +141,9 @@ TEST(ExportCli, EveryFormatWritesAValidatedFile) {
                         Case{"omni-12", "ardupilot-lua", "Motors_6DoF:add_motor(11,"},
                         Case{"hexarotor", "px4-params", "param set-default CA_ROTOR_COUNT 6"},
                         Case{"tetra-deca", "urdf", "<joint name=\"rotor_9_spin\" type=\"continuous\">"},
-                        Case{"quadrotor", "gltf", "\"version\":\"2.0\""}}) {
+                        Case{"quadrotor", "gltf", "\"version\":\"2.0\""},
+                        Case{"omni-12", "mjcf", "<general name=\"motor_11\" site=\"rotor_11\""},
+                        Case{"tetra-quad", "sdf", "<motorNumber>3</motorNumber>"}}) {
     const fs::path out = tmp(std::string(c.config) + "." + c.format);
     const auto r = run_cli(std::string("export ") + c.config + " --format " + c.format + " -o " + out.string() + " --json");
     ASSERT_EQ(r.exit_code, 0) << c.format << ": " << r.err;
@@ -149,6 +168,20 @@ TEST(ExportCli, ArduPilotScriptRunsUnderLua) {
   fs::remove(log);
 }
 
+TEST(ExportCli, SimulatorFormatsSayWhoReadThemBack) {
+  const fs::path out = tmp("omni.xml");
+  auto r = run_cli("export omni-12 --format mjcf -o " + out.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["validation"], "loaded by MuJoCo 2.2.2: 13 bodies, 12 actuators");
+  r = run_cli("export array-4x4 --format sdf -o " + out.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["validation"], "loaded by libsdformat: 17 links, 16 joints, 16 motor plugins");
+  ASSERT_EQ(j["warnings"].size(), 1u);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("PX4's gz SITL drives at most 12"), std::string::npos);
+  fs::remove(out);
+}
+
 TEST(ExportCli, Px4WarningAndBadFormat) {
   const fs::path out = tmp("a.params");
   const auto r = run_cli("export array-4x4 --format px4-params -o " + out.string());
@@ -156,9 +189,9 @@ TEST(ExportCli, Px4WarningAndBadFormat) {
   EXPECT_NE(r.out.find("warning: the configuration has 16 rotors but PX4 supports at most 12"), std::string::npos)
       << r.out;
   fs::remove(out);
-  const auto b = run_cli("export quadrotor --format sdf -o " + out.string());
+  const auto b = run_cli("export quadrotor --format stl -o " + out.string());
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--format: unknown format 'sdf' (expected ardupilot-lua, px4-params, urdf or gltf)"),
+  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected one of ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf)"),
             std::string::npos)
       << b.err;
 }

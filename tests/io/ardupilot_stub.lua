@@ -1,9 +1,12 @@
 -- Stub of the ArduPilot scripting bindings used by frame scripts (MotorsMatrix, Motors_6DoF,
 -- motors, gcs). It checks names, argument counts and ranges, runs the script given as arg[1],
 -- then checks that every motor 0..n-1 was defined exactly once and init(n) was called.
--- Prints "OK <class> <n>" on success; errors (non-zero exit) otherwise.
+-- Prints "OK <class> <n>" on success; errors (non-zero exit) otherwise. With DODECA_STUB_FACTORS
+-- set, first one line per motor: "FACTORS <i> <roll> <pitch> <yaw> <throttle> <forward> <right>"
+-- (forward and right 0 for MotorsMatrix), as the frame handed them to ArduPilot.
 
 local added, throttle, init_n, class = {}, {}, nil, nil
+local factors = {}
 
 local function check_number(x, lo, hi, what)
   if type(x) ~= "number" then error(what .. " is not a number", 3) end
@@ -32,6 +35,7 @@ function MotorsMatrix:add_motor_raw(...)
   check_number(a[4], -1, 1, "yaw factor")
   if math.type(a[5]) ~= "integer" or a[5] < 1 then error("testing order must be a positive integer", 2) end
   added[a[1]] = true
+  factors[a[1]] = {a[2], a[3], a[4], 0, 0, 0}
 end
 function MotorsMatrix:set_throttle_factor(...)
   local a = table.pack(...)
@@ -40,6 +44,7 @@ function MotorsMatrix:set_throttle_factor(...)
   if not added[a[1]] then error("set_throttle_factor before add_motor_raw for motor " .. a[1], 2) end
   check_number(a[2], 0, 1, "throttle factor")
   throttle[a[1]] = a[2]
+  factors[a[1]][4] = a[2]
   return true
 end
 function MotorsMatrix:init(...)
@@ -67,6 +72,7 @@ function Motors_6DoF:add_motor(...)
   if math.type(a[9]) ~= "integer" or a[9] < 1 then error("testing order must be a positive integer", 2) end
   added[a[1]] = true
   throttle[a[1]] = a[5]
+  factors[a[1]] = {a[2], a[3], a[4], a[5], a[6], a[7]}
 end
 function Motors_6DoF:init(...)
   local a = table.pack(...)
@@ -93,5 +99,11 @@ for i = 0, init_n - 1 do
 end
 for k, _ in pairs(added) do
   if k >= init_n then error("motor " .. k .. " beyond init(" .. init_n .. ")") end
+end
+if os.getenv("DODECA_STUB_FACTORS") then
+  for i = 0, init_n - 1 do
+    local f = factors[i]
+    print(string.format("FACTORS %d %.17g %.17g %.17g %.17g %.17g %.17g", i, f[1], f[2], f[3], f[4], f[5], f[6]))
+  end
 end
 print("OK " .. class .. " " .. init_n)

@@ -86,6 +86,20 @@ def test_options_reach_the_library(out_dir):
     assert plot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
+def test_the_mujoco_engine_is_the_clis():
+    # Every option the rk4 test above passes, through MuJoCo: wind, payload, noise, wake, failure.
+    c = dodeca.Configuration.builtin("hexarotor-6dof")
+    ref = cli_json("simulate", "hexarotor-6dof", "--scenario", "failure", "--failed-rotor", "2", "--duration", "3",
+                   "--wind", "1,0.5,0", "--payload", "0.5", "--noise", "--seed", "7", "--wake", "--engine", "mujoco")
+    r = dodeca.simulate(c, "failure", 3.0, failed_rotor=2, wind=[1, 0.5, 0], payload=0.5, noise=True, seed=7,
+                        wake=True, engine="mujoco")
+    assert_same(r.json, ref)
+    assert r.json["engine"] == "mujoco"
+    assert dodeca.simulate(c, "hover", 1.0).json["engine"] == "rk4"
+    with pytest.raises(dodeca.InputError, match=r"--engine: unknown engine 'ode' \(expected rk4 or mujoco\)"):
+        dodeca.simulate(c, "hover", 1.0, engine="ode")
+
+
 def test_errors_are_the_clis():
     c = dodeca.Configuration.builtin("quadrotor")
     for args, kwargs in [(["--scenario", "loop"], {"scenario": "loop"}),

@@ -55,6 +55,8 @@ TEST(Requests, KeysReachTheirFields) {
   EXPECT_EQ(*s.request.duration, 3.0);
   EXPECT_EQ(s.request.wind->x(), 1.0);
   EXPECT_EQ(s.points, 20);
+  EXPECT_EQ(s.request.engine, "rk4");
+  EXPECT_EQ(simulate_request(json{{"engine", "mujoco"}}, {}).request.engine, "mujoco");
   const auto q = optimize_request(json{{"config", "quadrotor"}, {"start", true}, {"objective", "thrust"}, {"dof", 4},
                                        {"min_authority", {"tz=0.5"}}, {"time_limit", 5}},
                                   {});
