@@ -1,11 +1,13 @@
 // Real-time factor of the flight simulator (target >= 1000x real time): simulated
 // seconds per wall-clock second for 16-module vehicles at 1 kHz with the constrained allocator
-// (matrix allocation with a-posteriori scaling into [u_min, u_max]) in the loop.
+// (matrix allocation with a-posteriori scaling into [u_min, u_max]) in the loop, for both flight
+// engines: rk4 (dodeca's own) and mujoco (MuJoCo steps the vehicle's MJCF), the same flights.
 
 #include <benchmark/benchmark.h>
 
 #include "dodeca/api/simulate.hpp"
 #include "dodeca/config/builtins.hpp"
+#include "dodeca/io/mjcf.hpp"
 #include "dodeca/sim/allocation_bridge.hpp"
 #include "dodeca/sim/simulator.hpp"
 
@@ -17,10 +19,16 @@ constexpr double kSimulated = 10.0;  // s per iteration
 
 void run(benchmark::State& state, const char* name, sim::Scenario sc, bool wake, bool noise,
          allocation::Method method = allocation::Method::kPinv,
-         sim::RealtimeAllocator rt = sim::RealtimeAllocator::kMatrix) {
+         sim::RealtimeAllocator rt = sim::RealtimeAllocator::kMatrix, sim::Engine engine = sim::Engine::kRk4) {
   const Configuration c = builtin(name);
   const sim::PlantModel plant = sim::plant_from_configuration(c);
   sim::SimOptions o;
+  o.engine = engine;
+  if (engine == sim::Engine::kMujoco) {
+    io::MjcfOptions mo;
+    mo.modules_as_bodies = false;
+    o.mujoco_model = io::mjcf(c, io::export_hover_input(c), mo);
+  }
   o.scenario = sc;
   o.duration_s = kSimulated;
   o.log_rate_hz = 10.0;
@@ -55,6 +63,28 @@ void BM_Translate_Array4x4_Sequential_1kHz(benchmark::State& s) {
       sim::RealtimeAllocator::kSequential);
 }
 void BM_Hover_Quadrotor_1kHz(benchmark::State& s) { run(s, "quadrotor", sim::Scenario::kHover, false, false); }
+// The same flights with the mujoco engine (BM_..._Mujoco next to its rk4 twin above).
+constexpr auto kMujoco = sim::Engine::kMujoco;
+void BM_Hover_Quadrotor_1kHz_Mujoco(benchmark::State& s) {
+  run(s, "quadrotor", sim::Scenario::kHover, false, false, allocation::Method::kPinv, sim::RealtimeAllocator::kMatrix,
+      kMujoco);
+}
+void BM_Hover_Array4x4_1kHz_Mujoco(benchmark::State& s) {
+  run(s, "array-4x4", sim::Scenario::kHover, false, false, allocation::Method::kPinv, sim::RealtimeAllocator::kMatrix,
+      kMujoco);
+}
+void BM_Translate_Array4x4_1kHz_Mujoco(benchmark::State& s) {
+  run(s, "array-4x4", sim::Scenario::kTranslate, false, false, allocation::Method::kPinv,
+      sim::RealtimeAllocator::kMatrix, kMujoco);
+}
+void BM_Hover_TetraHexadeca_WakeNoise_1kHz_Mujoco(benchmark::State& s) {
+  run(s, "tetra-hexadeca", sim::Scenario::kHover, true, true, allocation::Method::kPinv,
+      sim::RealtimeAllocator::kMatrix, kMujoco);
+}
+void BM_Failure_TetraHexadeca_1kHz_Mujoco(benchmark::State& s) {
+  run(s, "tetra-hexadeca", sim::Scenario::kFailure, false, false, allocation::Method::kPinv,
+      sim::RealtimeAllocator::kMatrix, kMujoco);
+}
 
 // Memory of the series a long run keeps (1000 s of hover at the 100 Hz log rate, 100 001 samples):
 // every sample (cap 0, the behaviour before the cap) against the api's cap kMaxKeptSamples.
@@ -86,6 +116,11 @@ BENCHMARK(BM_Translate_Array4x4_Wls_1kHz)->Unit(benchmark::kMillisecond)->UseRea
 BENCHMARK(BM_Translate_Array4x4_Sequential_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Hover_TetraHexadeca_WakeNoise_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Failure_TetraHexadeca_1kHz)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hover_Quadrotor_1kHz_Mujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hover_Array4x4_1kHz_Mujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Translate_Array4x4_1kHz_Mujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Hover_TetraHexadeca_WakeNoise_1kHz_Mujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Failure_TetraHexadeca_1kHz_Mujoco)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

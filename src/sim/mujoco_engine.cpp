@@ -116,6 +116,9 @@ MujocoEngine::MujocoEngine(const PlantModel& plant, double motor_time_constant_s
   if (rel_mass > kModelAgreement || rel_inertia > kModelAgreement)
     throw InputError("mujoco: the model's mass or inertia differs from the vehicle's (relative " +
                      std::to_string(std::max(rel_mass, rel_inertia)) + ", allowed 1e-6): it is not this vehicle's model");
+  // A vehicle in free flight: no contacts, limits or passive forces, and the flight loop reads no
+  // MuJoCo sensor; skipping those stages leaves the dynamics as they are.
+  m->opt.disableflags |= mjDSBL_CONSTRAINT | mjDSBL_CONTACT | mjDSBL_PASSIVE | mjDSBL_WARMSTART | mjDSBL_SENSOR;
   e.data.reset(mj_makeData(m));
   e.mass_kg = plant.mass_kg;
   e.tau = motor_time_constant_s;
