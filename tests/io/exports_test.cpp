@@ -1,5 +1,6 @@
-// Exports: ArduPilot Lua (run under lua5.4 against a stub), PX4 parameters (effectiveness rebuilt
-// with PX4's formula), URDF (liburdfdom), glTF (tinygltf).
+// Exports, format by format: ArduPilot Lua (run under lua5.4 against a stub), PX4 parameters
+// (warnings), URDF (liburdfdom), glTF (tinygltf). What each consumer rebuilds of the model, on every
+// built-in and random configurations, is in tests/exports/.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -116,45 +117,7 @@ TEST(ArduPilot, BadAllocationMatrixSizeNamesTheField) {
   }
 }
 
-std::map<std::string, double> parse_px4(const std::string& text) {
-  std::map<std::string, double> m;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
-    std::string a, b, name;
-    double v = 0;
-    ls >> a >> b >> name >> v;
-    EXPECT_EQ(a + " " + b, "param set-default") << line;
-    m[name] = v;
-  }
-  return m;
-}
-
-TEST(Px4, EffectivenessRebuiltWithPx4sFormulaIsTheActuationMatrix) {
-  // PX4 (ActuatorEffectivenessRotors): thrust = CT a, moment = CT p × a − CT KM a, in FRD.
-  // Converting back to dodeca's body frame must reproduce M_tt (Fact II.6) column by column.
-  for (const char* name : {"quadrotor", "tetra-quad", "hexarotor-6dof", "omni-12"}) {
-    const Configuration c = builtin(name);
-    std::vector<std::string> warnings;
-    const auto P = parse_px4(px4_params(c, &warnings));
-    ASSERT_EQ(static_cast<int>(P.at("CA_ROTOR_COUNT")), c.size());
-    EXPECT_EQ(warnings.size(), 1u) << name;  // only "PX4 recomputes its own allocation"
-    const ActuationMatrix M = actuation_matrix(c);
-    for (int i = 0; i < c.size(); ++i) {
-      const std::string r = "CA_ROTOR" + std::to_string(i) + "_";
-      const Vector3 p(P.at(r + "PX"), P.at(r + "PY"), P.at(r + "PZ"));
-      const Vector3 a(P.at(r + "AX"), P.at(r + "AY"), P.at(r + "AZ"));
-      const double ct = P.at(r + "CT"), km = P.at(r + "KM");
-      const Vector3 f = ct * a, m = ct * p.cross(a) - ct * km * a;
-      // FRD → body is its own inverse.
-      const Vector3 f_B = body_to_frd(f), m_B = body_to_frd(m);
-      // 6-decimal printing: 1e-6 m and 1e-6 of a unit vector times k_th ≈ 56 N.
-      EXPECT_LT((f_B - M.col(i).head<3>()).norm(), 1e-4) << name << " rotor " << i;
-      EXPECT_LT((m_B - M.col(i).tail<3>()).norm(), 1e-4) << name << " rotor " << i;
-    }
-  }
-}
+// PX4's effectiveness rebuilt from the parameters: tests/exports/flight_stacks_consumer_test.cpp.
 
 TEST(Px4, WarnsWhenTheRotorCountExceedsPx4sMaximum) {
   std::vector<std::string> warnings;
@@ -177,22 +140,8 @@ TEST(Urdf, ParsesWithLiburdfdom) {
   }
 }
 
-TEST(Urdf, RotorJointAxesAreTheRotorDirections) {
-  const Configuration c = builtin("hexarotor-6dof");
-  const urdf::ModelInterfaceSharedPtr m = urdf::parseURDF(urdf(c));
-  ASSERT_TRUE(m);
-  for (int i = 0; i < c.size(); ++i) {
-    const auto j = m->getJoint("rotor_" + std::to_string(i) + "_spin");
-    ASSERT_TRUE(j);
-    const auto& q = j->parent_to_joint_origin_transform.rotation;
-    const Eigen::Quaterniond Q(q.w, q.x, q.y, q.z);
-    const Vector3 axis = Q * Vector3(j->axis.x, j->axis.y, j->axis.z);
-    // Positive joint velocity = spin: CCW (ε = −1) about +η, CW about −η.
-    EXPECT_LT((axis + c.spin(i) * c.rotor(i)).norm(), 1e-6) << "rotor " << i;
-    const auto& t = j->parent_to_joint_origin_transform.position;
-    EXPECT_LT((Vector3(t.x, t.y, t.z) - c.position_m(i)).norm(), 1e-8);
-  }
-}
+// Mass properties, rotor axes and spins read back by liburdfdom, MuJoCo and check_urdf:
+// tests/exports/urdf_consumer_test.cpp.
 
 TEST(Urdf, MalformedDocumentIsReported) {
   try {
