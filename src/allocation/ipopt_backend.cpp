@@ -196,6 +196,11 @@ void project_onto_equalities(const Eigen::MatrixXd& P, Eigen::MatrixXd& D) {
   D += P.transpose() * PPt.ldlt().solve(R);
 }
 
+/// Largest unscaled KKT error (dual infeasibility, constraint violation, complementarity) of a
+/// point Ipopt returns as Solved_To_Acceptable_Level that counts as optimal: Ipopt's own default
+/// acceptable_tol. The programs' data are O(1) (rows scaled by 1/w_j, M_tt by 1/σ_max).
+constexpr double kIpoptAcceptableKkt = 1e-6;
+
 RowSolution solve_ipopt(const RowProgram& prog, const ProgramOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   RowSolution out;
@@ -212,9 +217,24 @@ RowSolution solve_ipopt(const RowProgram& prog, const ProgramOptions& options) {
   Ipopt::ApplicationReturnStatus st = app->Initialize();
   if (st == Ipopt::Solve_Succeeded) st = app->OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(GetRawPtr(nlp)));
   out.solver_status = return_text(st);
+  double dual_inf = 0.0, constr_viol = 0.0, complementarity = 0.0, kkt_error = 0.0;
+  if (Ipopt::IsValid(app->Statistics())) {
+    out.iterations = app->Statistics()->IterationCount();
+    app->Statistics()->Infeasibilities(dual_inf, constr_viol, complementarity, kkt_error);
+    out.dual_infeasibility = dual_inf;
+  }
   switch (st) {
     case Ipopt::Solve_Succeeded: out.status = SolveStatus::kOptimal; break;
     case Ipopt::Solved_To_Acceptable_Level:
+      // Ipopt stops here when `tol` cannot be met but its acceptable level held for several
+      // iterations: round-off at the optimum, which depends on the BLAS kernel. The point is an
+      // optimum when its own KKT error (unscaled) is within kIpoptAcceptableKkt.
+      if (kkt_error <= kIpoptAcceptableKkt && constr_viol <= kIpoptAcceptableKkt) {
+        out.status = SolveStatus::kOptimal;
+        out.message = "Ipopt converged to its acceptable level (KKT error " + std::to_string(kkt_error) + ")";
+        break;
+      }
+      [[fallthrough]];
     case Ipopt::Feasible_Point_Found:
       out.status = SolveStatus::kFeasible;
       out.message = "Ipopt stopped at an acceptable (not fully converged) point";
@@ -237,12 +257,6 @@ RowSolution solve_ipopt(const RowProgram& prog, const ProgramOptions& options) {
     out.D = prog.D0;
     out.tau = 0.0;
     if (out.status == SolveStatus::kOptimal) out.status = SolveStatus::kFailure;
-  }
-  if (Ipopt::IsValid(app->Statistics())) {
-    out.iterations = app->Statistics()->IterationCount();
-    double di = 0, cv = 0, co = 0, kkt = 0;
-    app->Statistics()->Infeasibilities(di, cv, co, kkt);
-    out.dual_infeasibility = di;
   }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

@@ -172,21 +172,22 @@ TEST(ProgramIII3, ModuleNearItsBoundAgreesAcrossBackends) {
   const Matrix6 S = subspace_projector(Subspace::kTorque3d);
   const ProgramResult a = largest_ellipse(p, S, with(Backend::kIpopt));
   const ProgramResult b = largest_ellipse(p, S, with(Backend::kCsdp));
-  ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_status;
+  // Which kernel OpenBLAS picks decides whether Ipopt meets its tolerance 1e-10 here or stops at
+  // its acceptable level (a KKT error within 1e-6): either is an optimum, and what makes it one is
+  // checked: the constraints of Fact III.2 hold, and the radius is CSDP's.
+  ASSERT_EQ(a.status, SolveStatus::kOptimal) << a.solver_status << ": " << a.message;
   ASSERT_EQ(b.status, SolveStatus::kOptimal) << b.solver_status;
-  EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * b.radius);
+  EXPECT_TRUE(a.proper.ok(kFactTol)) << a.solver_status;
+  EXPECT_LE(a.gap, 1e-6) << a.solver_status;
+  EXPECT_NEAR(a.radius, b.radius, kSolverAgreement * b.radius) << a.solver_status;
 }
 
 TEST(ProgramIII2, EveryBuiltinBothBackends) {
   for (const auto& info : builtin_list()) {
     SCOPED_TRACE(info.name);
     const Configuration c = builtin(info.name);
-    PreparedProblem p;
-    try {
-      p = prepare(make_problem(c));
-    } catch (const InfeasibleError& e) {
-      GTEST_SKIP() << info.name << ": " << e.what();
-    }
+    // Every built-in hovers with u^h strictly inside the box, so every one is checked.
+    const PreparedProblem p = prepare(make_problem(c));
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), ellipse_Qs(1.0)}) {
       const ProgramResult a = largest_ellipse(p, Q, with(Backend::kIpopt));
       const ProgramResult b = largest_ellipse(p, Q, with(Backend::kCsdp));
