@@ -27,7 +27,8 @@ TEST(RotorFailures, AlternatingHexarotorLosesAllAuthority) {
   for (int i = 0; i < c.size(); ++i) az.push_back({std::atan2(c.position(i).y(), c.position(i).x()), c.spin(i)});
   std::sort(az.begin(), az.end());
   for (std::size_t i = 0; i < az.size(); ++i) alternating &= az[i].second != az[(i + 1) % az.size()].second;
-  if (!alternating) GTEST_SKIP() << "built-in hexarotor is not PNPNPN";
+  // The paper's case is the alternating hexarotor: the built-in must be one.
+  ASSERT_TRUE(alternating) << "built-in hexarotor is not PNPNPN around its ring";
   const PreparedProblem p = prepare(make_problem(c));
   const auto cases = rotor_failures(p);
   ASSERT_EQ(cases.size(), 6u);  // n < 8: singles only

@@ -80,7 +80,8 @@ TEST(RenderCli, MissingOutputIsExit2) {
 TEST(ReportCli, WritesASelfContainedPageWithTheOverviewAndItsPictures) {
   const fs::path dir = scratch("report");
   const auto r = run_cli("report --quick --out " + dir.string() + " --configs quadrotor,tetra-quad --json");
-  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 4) << r.err;
+  // Every section of the quick report of these two vehicles succeeds (exit 4 would mean one failed).
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["file"], (dir / "report.html").string());
   const std::string html = read_file(dir / "report.html");
@@ -102,8 +103,8 @@ TEST(ReportCli, WritesASelfContainedPageWithTheOverviewAndItsPictures) {
     if (s["title"] == "Configurations") overview_ok = s["ok"].get<bool>();
   }
   EXPECT_TRUE(overview_ok);
-  EXPECT_EQ(r.exit_code, failed > 0 ? 4 : 0);
-  EXPECT_EQ(html.find("class=\"error-box\"") != std::string::npos, failed > 0);
+  EXPECT_EQ(failed, 0);
+  EXPECT_EQ(html.find("class=\"error-box\""), std::string::npos);
   for (const char* f : {"overview_quadrotor_iso.png", "overview_quadrotor_top.png", "overview_tetra-quad_iso.png",
                         "overview_tetra-quad_top.png"}) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
