@@ -16,8 +16,12 @@ configure: deps
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
-# The main job: out/report.html with its pictures, for every built-in configuration.
-demo: build
+# The main job: out/report.html with its pictures, for every built-in configuration. Builds only
+# what it runs: the CLI with its libraries, and the designer page (`dodeca serve`); `make test`
+# builds the rest (tests, benchmarks, Python package, dodeca-mpi).
+DEMO_TARGETS = dodeca_cli $(if $(shell command -v node 2>/dev/null),dodeca_web)
+demo: configure
+	@cmake --build $(BUILD) -j $(JOBS) --target $(DEMO_TARGETS)
 	@./$(BUILD)/dodeca report --out out
 	@echo "demo: open out/report.html"
 
