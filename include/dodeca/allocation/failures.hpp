@@ -20,7 +20,8 @@ struct FailureOptions {
   bool pairs = true;           ///< also every pair of failures when n ≥ kPairsFromModules
   ProgramOptions program;      ///< for the re-optimisation
 };
-/// Pairs of failures are analysed from this many modules on (the brief's "n ≥ 8").
+/// Pairs of failures are analysed from this many modules on (n ≥ 8; smaller vehicles get single
+/// failures only).
 inline constexpr int kPairsFromModules = 8;
 
 /// Outcome of one failure case.

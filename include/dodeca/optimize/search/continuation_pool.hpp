@@ -10,7 +10,7 @@
 namespace dodeca::optimize::annealing {
 
 /// A result is continued only if it lies at most this share of |best merit| below the best: the first continuations that reached the best known 12-module value started at
-/// 0.92–0.955 of it (bench/README.md), results further down are other basins' leftovers.
+/// 0.92–0.955 of it (bench/HISTORY.md), results further down are other basins' leftovers.
 constexpr double kContinueWithin = 0.08;
 /// A continuation's result is a new result (continued in turn) only if it improves on the one it
 /// continued by this share of |merit|; otherwise the one continued is exhausted.
@@ -22,7 +22,7 @@ constexpr std::size_t kContinuePoolCapacity = 256;
 /// The distinct results of a search's chains, each continued (re-heated restarts from it) at most
 /// once. Measured at 12 modules: the first continuation of a good result reaches the best known
 /// value in 5 of 37 chains (14 %), a fresh start in about 7 %, and continuing a result that a chain
-/// already failed to improve in 0 of 35 (bench/README.md); so a continuation slot takes the best
+/// already failed to improve in 0 of 35 (bench/HISTORY.md); so a continuation slot takes the best
 /// result not yet continued rather than the incumbent again.
 class ContinuationPool {
  public:
