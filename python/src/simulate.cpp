@@ -2,6 +2,7 @@
 // CLI's JSON plus the recorded time series as numpy arrays, one row per sample.
 
 #include "common.hpp"
+#include "schema_arguments.hpp"
 #include "dodeca/api/simulate.hpp"
 
 namespace dodeca::python {
@@ -108,58 +109,41 @@ void expose_simulate(py::module_& m) {
     return "<dodeca.Simulation '" + r.report.name + "' " + r.report.request.scenario + ">";
   });
 
+  // Every computation option from api::simulate_schema(); the files to write are this function's own.
+  static const std::vector<std::string> kPositional{"scenario", "duration"};
+  static const std::vector<OwnArgument> kOwn{
+      {"csv", "write the time series to this CSV file (streamed during the run: every sample)"},
+      {"plot", "write a fig. 18-style plot (.png or .svg)"}};
+  py::options options;
+  options.disable_function_signatures();  // the docstring's first line is the schema's signature
   m.def(
       "simulate",
-      [](const Configuration& c, const std::string& scenario, std::optional<double> duration, bool wake,
-         double wake_loss, const std::string& allocation, const std::string& allocator, double motor_tau, double dt,
-         const std::string& engine, int failed_rotor, double event_time, bool noise, std::uint64_t seed, std::optional<Vector3> wind,
-         double payload, double payload_time, std::optional<std::string> csv, std::optional<std::string> plot) {
+      [](const Configuration& c, const py::args& args, const py::kwargs& kwargs) {
         api::SimulateRequest q;
-        q.scenario = scenario;
-        q.duration = duration;
-        q.wake = wake;
-        q.wake_loss = wake_loss;
-        q.allocation = allocation;
-        q.allocator = allocator;
-        q.motor_tau = motor_tau;
-        q.dt = dt;
-        q.engine = engine;
-        q.failed_rotor = failed_rotor;
-        q.event_time = event_time;
-        q.noise = noise;
-        q.seed = seed;
-        q.wind = wind;
-        q.payload_kg = payload;
-        q.payload_time = payload_time;
-        q.csv = csv.value_or("");  // streamed as the run goes: every sample, whatever the length of the run
+        std::map<std::string, py::object> own;
+        read_arguments(q, api::simulate_schema(), "simulate", kPositional, args, kwargs, kOwn, own);
+        auto text = [&own](const char* name) -> std::string {
+          const auto it = own.find(name);
+          return it == own.end() || it->second.is_none() ? std::string() : py::str(it->second).cast<std::string>();
+        };
+        q.csv = text("csv");  // streamed as the run goes: every sample, whatever the length of the run
+        const std::string plot = text("plot");
         api::SimulateReport r = [&] {
           py::gil_scoped_release release;
-          api::SimulateReport out = api::simulate(c, q);
-          api::write_flight_files(out, "", plot.value_or(""));
-          return out;
+          try {
+            api::SimulateReport out = api::simulate(c, q);
+            api::write_flight_files(out, "", plot);
+            return out;
+          } catch (const InputError& e) {
+            throw InputError(api::respelled(e.what(), api::FrontEnd::kPython));  // name the keyword
+          }
         }();
         nlohmann::json j = api::to_json(r);
         return Simulation{std::move(r), std::move(j)};
       },
-      py::arg("cfg"), py::arg("scenario") = "hover", py::arg("duration") = py::none(), py::kw_only(),
-      py::arg("wake") = false, py::arg("wake_loss") = sim::kDefaultWakeLoss, py::arg("allocation") = "pinv",
-      py::arg("allocator") = "matrix", py::arg("motor_tau") = sim::kDefaultMotorTimeConstant, py::arg("dt") = 0.001,
-      py::arg("engine") = "rk4", py::arg("failed_rotor") = 0, py::arg("event_time") = 1.0, py::arg("noise") = false, py::arg("seed") = 1,
-      py::arg("wind") = py::none(), py::arg("payload") = 0.0, py::arg("payload_time") = 1.0,
-      py::arg("csv") = py::none(), py::arg("plot") = py::none(),
-      paragraphs({"A closed-loop flight of `cfg`, as `dodeca simulate`.", doc::simulate,
-                  parameters({{"scenario", doc::simulate__SimulateRequest__scenario},
-                              {"duration", doc::simulate__SimulateRequest__duration},
-                              {"wake", doc::simulate__SimulateRequest__wake},
-                              {"allocation", doc::simulate__SimulateRequest__allocation},
-                              {"allocator", doc::simulate__SimulateRequest__allocator},
-                              {"dt", doc::simulate__SimulateRequest__dt},
-                              {"engine", doc::simulate__SimulateRequest__engine},
-                              {"failed_rotor", doc::simulate__SimulateRequest__failed_rotor},
-                              {"event_time", doc::simulate__SimulateRequest__event_time},
-                              {"wind", doc::simulate__SimulateRequest__wind},
-                              {"payload", doc::simulate__SimulateRequest__payload_kg},
-                              {"csv, plot", doc::simulate__write_flight_files}}),
+      py::arg("cfg"),
+      paragraphs({schema_docstring(api::simulate_schema(), "simulate", kPositional, kOwn),
+                  "A closed-loop flight of `cfg`, as `dodeca simulate`.", doc::simulate, doc::simulate__write_flight_files,
                   doc::simulate__simulate})
           .c_str());
 }

@@ -1,6 +1,7 @@
 // dodeca.structure: the space-frame analysis (api::structure, as `dodeca structure`).
 
 #include "common.hpp"
+#include "schema_arguments.hpp"
 #include "dodeca/api/json.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/structure/stiffness.hpp"
@@ -84,37 +85,40 @@ void expose_structure(py::module_& m) {
     return "<dodeca.Structure '" + r.report.name + "': sigma1 " + api::plain(r.report.result.sigma1) + " m/N>";
   });
 
+  // Every computation option from api::structure_schema(); the files to write are this function's own.
+  static const std::vector<OwnArgument> kOwn{{"render", "draw the deformed frame of the load case (.png or .svg)"},
+                                             {"vtu", "write the frame with displacements and axial loads as VTK .vtu"},
+                                             {"frame3dd", "write a Frame3DD .3dd input file with the load case"}};
+  py::options options;
+  options.disable_function_signatures();  // the docstring's first line is the schema's signature
   m.def(
       "structure",
-      [](const Configuration& c, const std::string& load_case, const std::string& backend, bool balanced_only,
-         bool relative, bool modal, std::optional<std::string> render, std::optional<std::string> vtu,
-         std::optional<std::string> frame3dd) {
+      [](const Configuration& c, const py::args& args, const py::kwargs& kwargs) {
         api::StructureRequest q;
-        q.load_case = load_case;
-        q.backend = backend;
-        q.balanced_only = balanced_only;
-        q.relative = relative;
-        q.modal = modal;
+        std::map<std::string, py::object> own;
+        read_arguments(q, api::structure_schema(), "structure", {}, args, kwargs, kOwn, own);
+        auto text = [&own](const char* name) -> std::string {
+          const auto it = own.find(name);
+          return it == own.end() || it->second.is_none() ? std::string() : py::str(it->second).cast<std::string>();
+        };
+        const std::string render = text("render"), vtu = text("vtu"), frame3dd = text("frame3dd");
         api::StructureReport r = [&] {
           py::gil_scoped_release release;
-          api::StructureReport out = api::structure(c, q);
-          api::write_structure_files(out, render.value_or(""), vtu.value_or(""), frame3dd.value_or(""));
-          return out;
+          try {
+            api::StructureReport out = api::structure(c, q);
+            api::write_structure_files(out, render, vtu, frame3dd);
+            return out;
+          } catch (const InputError& e) {
+            throw InputError(api::respelled(e.what(), api::FrontEnd::kPython));  // name the keyword
+          }
         }();
         nlohmann::json j = api::to_json(r);
         return Structure{std::move(r), std::move(j)};
       },
-      py::arg("cfg"), py::kw_only(), py::arg("load_case") = "worst", py::arg("backend") = "cholmod",
-      py::arg("balanced_only") = false, py::arg("relative") = true, py::arg("modal") = false,
-      py::arg("render") = py::none(), py::arg("vtu") = py::none(), py::arg("frame3dd") = py::none(),
-      paragraphs({"The space-frame analysis of `cfg`, as `dodeca structure`.", doc::structure,
-                  parameters({{"load_case", doc::structure__StructureRequest__load_case},
-                              {"backend", doc::structure__StructureRequest__backend},
-                              {"balanced_only", doc::structure__StructureRequest__balanced_only},
-                              {"relative", doc::structure__StructureRequest__relative},
-                              {"modal", doc::structure__StructureRequest__modal},
-                              {"render, vtu, frame3dd", doc::structure__write_structure_files}}),
-                  doc::structure__structure})
+      py::arg("cfg"),
+      paragraphs({schema_docstring(api::structure_schema(), "structure", {}, kOwn),
+                  "The space-frame analysis of `cfg`, as `dodeca structure`.", doc::structure,
+                  doc::structure__write_structure_files, doc::structure__structure})
           .c_str());
 }
 

@@ -17,10 +17,16 @@ std::string bound(double v) {
 
 }  // namespace
 
+std::string range_text(const Limit& l) {
+  return bound(l.min) + " to " + bound(l.max) + (l.unit[0] ? std::string(" ") + l.unit : std::string());
+}
+
+std::string out_of_range_message(const Limit& l, const std::string& value, const std::string& spelling) {
+  return spelling + ": " + value + " is out of range (allowed " + range_text(l) + ")";
+}
+
 std::string out_of_range_message(const Limit& l, const std::string& value) {
-  std::string unit = l.unit[0] ? std::string(" ") + l.unit : std::string();
-  return std::string(l.option) + ": " + value + " is out of range (allowed " + bound(l.min) + " to " + bound(l.max) +
-         unit + ")";
+  return out_of_range_message(l, value, l.option);
 }
 
 void check(const Limit& l, double v) {

@@ -38,6 +38,42 @@ void check_request(const SimulateRequest& q) {
 
 }  // namespace
 
+const Schema<SimulateRequest>& simulate_schema() {
+  using R = SimulateRequest;
+  static const Schema<R> kSchema{
+      "simulate",
+      {
+          {{"scenario", "", "hover (Table II), step (+1 m in z), yaw-step (+30 deg), translate (+1 m in x), failure (a rotor stops)",
+            {}, {"hover", "step", "yaw-step", "translate", "failure"}, {}, ""},
+           &R::scenario},
+          {{"duration", "s", "simulated time", limits::kDuration, {}, {}, "30 s for hover, 20 s otherwise"}, &R::duration},
+          {{"wake", "", "the rotor-wake thrust-loss model", {}, {}, {}, ""}, &R::wake},
+          {{"wake_loss", "", "thrust loss of a fully overlapped rotor (calibrated to Section VI.C)", limits::kWakeLoss, {}, {}, ""},
+           &R::wake_loss},
+          {{"allocation", "", "the allocation matrix C, from the allocation library", {}, {"pinv", "sphere", "ellipse", "power"}, {}, ""},
+           &R::allocation},
+          {{"allocator", "", "the real-time allocator in the loop: matrix (thrust-priority scaling), sequential or wls",
+            {}, {"matrix", "sequential", "wls"}, {}, ""},
+           &R::allocator},
+          {{"engine", "", "what integrates the rigid body: rk4 (dodeca's own) or mujoco (MuJoCo steps the vehicle's MJCF)",
+            {}, {"rk4", "mujoco"}, {}, ""},
+           &R::engine},
+          {{"motor_tau", "s", "motor time constant (first-order lag)", limits::kMotorTau, {}, {}, ""}, &R::motor_tau},
+          {{"dt", "s", "integration step", limits::kDt, {}, {}, ""}, &R::dt},
+          {{"failed_rotor", "", "the rotor that stops in the failure scenario", limits::kFailedRotor, {}, {}, ""},
+           &R::failed_rotor},
+          {{"event_time", "s", "time of the step or the failure", limits::kEventTime, {}, {}, ""}, &R::event_time},
+          {{"noise", "", "seeded Gaussian sensor noise", {}, {}, {}, ""}, &R::noise},
+          {{"seed", "", "seed of the sensor noise", {}, {}, {}, ""}, &R::seed},
+          {{"wind", "N, inertial frame", "constant wind force fx, fy, fz", limits::kWind, {}, {}, ""}, &R::wind},
+          {{"payload_kg", "kg", "payload added at the centre of mass at payload_time (negative: dropped)", limits::kPayload,
+            {}, {"payload"}, ""},
+           &R::payload_kg},
+          {{"payload_time", "s", "time of the payload change", limits::kPayloadTime, {}, {}, ""}, &R::payload_time},
+      }};
+  return kSchema;
+}
+
 SimulateReport simulate(const Configuration& c, const SimulateRequest& q) {
   sim::SimOptions so;
   so.scenario = sim::scenario_from_string(q.scenario);

@@ -65,6 +65,27 @@ LoadCaseFields physical_case(const Configuration& c, const FrameAnalysis& fa, Lo
 
 }  // namespace
 
+const Schema<StructureRequest>& structure_schema() {
+  using R = StructureRequest;
+  static const Schema<R> kSchema{
+      "structure",
+      {
+          {{"load_case", "",
+            "the load case turned into joint and member fields: worst (sigma2's worst-case forces, fig. 13), sigma1 "
+            "(sigma1's, fig. 12), hover or full-thrust (physical loads with inertia relief and buckling safety)",
+            {}, {"worst", "sigma1", "hover", "full-thrust"}, {}, ""},
+           &R::load_case},
+          {{"backend", "", "sparse factorisation of the stiffness matrix", {}, {"cholmod", "ldlt"}, {}, ""}, &R::backend},
+          {{"balanced_only", "", "Deviation from eqs. (28)/(31): maximise over balanced force vectors only", {}, {}, {}, ""},
+           &R::balanced_only},
+          {{"relative", "", "also the ratios to the quadrotor (one analysis more)", {}, {}, {}, ""},
+           &R::relative},
+          {{"modal", "", "also the 6 lowest elastic natural frequencies and the rotor frequency at hover", {}, {}, {}, ""},
+           &R::modal},
+      }};
+  return kSchema;
+}
+
 StructureReport structure(const Configuration& c, const StructureRequest& q) {
   if (q.load_case != "worst" && q.load_case != "sigma1" && q.load_case != "hover" && q.load_case != "full-thrust")
     throw InputError("--load-case: expected worst, sigma1, hover or full-thrust, got '" + q.load_case + "'");

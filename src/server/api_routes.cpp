@@ -9,6 +9,7 @@
 #include "dodeca/api/allocate.hpp"
 #include "dodeca/api/evaluate.hpp"
 #include "dodeca/api/export.hpp"
+#include "dodeca/api/schema.hpp"
 #include "dodeca/api/frame_shape.hpp"
 #include "dodeca/api/info.hpp"
 #include "dodeca/api/json.hpp"
@@ -55,7 +56,9 @@ void guarded(httplib::Response& res, const std::function<void()>& f) {
   try {
     f();
   } catch (const InputError& e) {
-    send_error(res, 400, "input", e.what(), api::json_path_of(e.what()));
+    // The library names options as the CLI spells them; over HTTP the key is named.
+    const std::string message = api::respelled(e.what(), api::FrontEnd::kHttp);
+    send_error(res, 400, "input", message, api::json_path_of(message));
   } catch (const InfeasibleError& e) {
     send_error(res, 422, "infeasible", e.what());
   } catch (const SolverError& e) {

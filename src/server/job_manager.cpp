@@ -1,5 +1,7 @@
 #include "dodeca/server/job_manager.hpp"
 
+#include "dodeca/api/schema.hpp"
+
 #include <cmath>
 
 #include "dodeca/api/json.hpp"
@@ -116,7 +118,7 @@ void JobManager::run() {
         result = api::to_json(r);
       }
     } catch (const InputError& e) {
-      kind = "input", message = e.what();
+      kind = "input", message = api::respelled(e.what(), api::FrontEnd::kHttp);
     } catch (const InfeasibleError& e) {
       kind = "infeasible", message = e.what();
     } catch (const SolverError& e) {

@@ -150,42 +150,18 @@ api::AllocateRequest allocate_request(const json& body) {
 }
 
 api::StructureRequest structure_request(const json& body) {
-  const Fields f(body, {"config", "load_case", "backend", "balanced_only", "relative", "modal"});
   api::StructureRequest q;
-  f.get("load_case", q.load_case);
-  f.get("backend", q.backend);
-  f.get("balanced_only", q.balanced_only);
-  f.get("relative", q.relative);
-  f.get("modal", q.modal);
+  api::read_json_object(q, api::structure_schema(), body, api::FrontEnd::kHttp, {"config"});
   return q;
 }
 
 SimulateCall simulate_request(const json& body, const ServerOptions& o) {
-  const Fields f(body, {"config", "scenario", "duration", "wake", "wake_loss", "allocation", "allocator", "motor_tau", "dt",
-                        "engine", "failed_rotor", "event_time", "noise", "seed", "wind", "payload_kg", "payload_time", "points"});
   SimulateCall call;
   auto& q = call.request;
-  f.get("scenario", q.scenario);
-  f.get("duration", q.duration);
-  f.get("wake", q.wake);
-  f.get("wake_loss", q.wake_loss);
-  f.get("allocation", q.allocation);
-  f.get("allocator", q.allocator);
-  f.get("motor_tau", q.motor_tau);
-  f.get("dt", q.dt);
-  f.get("engine", q.engine);
-  f.get("failed_rotor", q.failed_rotor);
-  f.get("event_time", q.event_time);
-  f.get("noise", q.noise);
-  f.get("seed", q.seed);
-  if (f.has("wind")) {
-    const auto w = f.numbers("wind");
-    if (w.size() != 3) throw InputError("wind: expected 3 numbers (N, inertial frame), got " + std::to_string(w.size()));
-    q.wind = Vector3(w[0], w[1], w[2]);
-  }
-  f.get("payload_kg", q.payload_kg);
-  f.get("payload_time", q.payload_time);
-  f.get("points", call.points);
+  api::read_json_object(q, api::simulate_schema(), body, api::FrontEnd::kHttp, {"config", "points"});
+  if (body.contains("points") && !body["points"].is_null())
+    api::set_from_json(&call.points, {"points", "", "samples of the series sent back", {}, {}, {}, ""}, body["points"],
+                       "points");
   if (q.duration && *q.duration > o.max_simulate_seconds)
     throw InputError("duration: at most " + api::plain(o.max_simulate_seconds) + " s on this server, got " +
                      api::plain(*q.duration));

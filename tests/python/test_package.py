@@ -38,8 +38,6 @@ def doc_comment(header, declaration):
     (dodeca.allocate, "api/allocate.hpp", "double s = 1.0;"),
     (dodeca.optimize, "api/optimize.hpp", 'std::string objective = "torque";'),
     (dodeca.optimize, "api/optimize.hpp", "double max_hover_deflection = 0.0;"),
-    (dodeca.simulate, "api/simulate.hpp", 'std::string scenario = "hover";'),
-    (dodeca.structure, "api/structure.hpp", "bool balanced_only = false;"),
     (dodeca.export, "api/export.hpp", 'std::string allocation = "pinv";'),
 ])
 def test_docstrings_are_the_doc_comments(function, header, declaration):

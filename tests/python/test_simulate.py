@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import dodeca
-from conftest import assert_same, cli_error, cli_json
+from conftest import SOURCE_DIR, assert_same, cli_error, cli_json
 
 # The CSV has 9 significant digits.
 CSV_TOL = 1e-8
@@ -96,8 +96,31 @@ def test_the_mujoco_engine_is_the_clis():
     assert_same(r.json, ref)
     assert r.json["engine"] == "mujoco"
     assert dodeca.simulate(c, "hover", 1.0).json["engine"] == "rk4"
-    with pytest.raises(dodeca.InputError, match=r"--engine: unknown engine 'ode' \(expected rk4 or mujoco\)"):
+    # Errors name the keyword as it was typed (the CLI names the flag).
+    with pytest.raises(dodeca.InputError, match=r"^engine: unknown engine 'ode' \(expected rk4 or mujoco\)$"):
         dodeca.simulate(c, "hover", 1.0, engine="ode")
+    with pytest.raises(dodeca.InputError, match=r"^payload: 500 is out of range \(allowed -100 to 100 kg\)$"):
+        dodeca.simulate(c, "hover", 1.0, payload=500)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'speed'"):
+        dodeca.simulate(c, "hover", 1.0, speed=3)
+    with pytest.raises(TypeError, match="multiple values for argument 'scenario'"):
+        dodeca.simulate(c, "hover", scenario="step")
+
+
+def test_keywords_and_docstring_are_the_schemas():
+    # The keywords, their defaults and the docstring come from the schema docs/cli.md's table shows.
+    table = (SOURCE_DIR / "docs" / "cli.md").read_text().split("<!-- options: simulate -->", 1)[1]
+    rows = [r for r in table.split("<!-- end options -->", 1)[0].splitlines() if r.startswith("| `--")]
+    assert len(rows) >= 16
+    doc = dodeca.simulate.__doc__
+    assert doc.startswith("simulate(cfg, scenario='hover', duration=None, *, wake=False")
+    for row in rows:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        keyword = cells[1].split("`")[1]
+        assert f"\n  {keyword}: " in doc, keyword
+        assert cells[-1] in doc, keyword
+    c = dodeca.Configuration.builtin("quadrotor")
+    assert dodeca.simulate(c, duration=1.0, payload_kg=0.5).json == dodeca.simulate(c, duration=1.0, payload=0.5).json
 
 
 def test_errors_are_the_clis():
@@ -109,7 +132,9 @@ def test_errors_are_the_clis():
         assert code == 2
         with pytest.raises(dodeca.InputError) as e:
             dodeca.simulate(c, **kwargs)
-        assert str(e.value) == message
+        # The same message, naming the keyword where the CLI names the flag.
+        flag = args[-2]
+        assert str(e.value) == message.replace(flag + ":", flag[2:].replace("-", "_") + ":", 1)
 
 
 def test_csv_streams_every_sample_while_the_arrays_are_thinned(out_dir):

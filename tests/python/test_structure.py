@@ -74,9 +74,13 @@ def test_options_and_files(out_dir):
 
 def test_errors():
     c = dodeca.Configuration.builtin("quadrotor")
-    with pytest.raises(dodeca.InputError, match=r"^--load-case: expected worst, sigma1, hover or full-thrust, got 'side'$"):
+    # The schema's check, naming the keyword (the CLI names --load-case).
+    with pytest.raises(dodeca.InputError,
+                       match=r"^load_case: unknown load_case 'side' \(expected worst, sigma1, hover or full-thrust\)$"):
         dodeca.structure(c, load_case="side")
-    with pytest.raises(dodeca.InputError, match=r"^--backend: expected cholmod or ldlt, got 'lu'$"):
+    with pytest.raises(dodeca.InputError, match=r"^backend: unknown backend 'lu' \(expected cholmod or ldlt\)$"):
         dodeca.structure(c, backend="lu")
+    code, message = cli_error("structure", "quadrotor", "--backend", "lu")
+    assert code == 2 and message == "--backend: unknown backend 'lu' (expected cholmod or ldlt)"
     with pytest.raises(TypeError):
         dodeca.structure(c, "worst")  # options are keywords

@@ -63,7 +63,8 @@ std::vector<Case> cases(int port) {
       {"GET", "/api/nowhere", "", 404, [](const json& j) { return j["error"]["kind"] == "not_found"; }},
       {"GET", "/api/evaluate", "", 405, [](const json& j) { return j["error"]["kind"] == "method_not_allowed"; }},
       {"POST", "/api/allocate", json{{"config", "quadrotor"}, {"method", "circle"}}.dump(), 400,
-       [](const json& j) { return j["error"]["message"].get<std::string>().find("--method") != std::string::npos; }},
+       // The key as HTTP spells it, not the CLI's --method.
+       [](const json& j) { return j["error"]["message"].get<std::string>().rfind("method: ", 0) == 0; }},
   };
 }
 

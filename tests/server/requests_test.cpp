@@ -96,7 +96,10 @@ TEST(Requests, ServerLimits) {
   o.max_job_seconds = 60;
   EXPECT_EQ(input_error_of([&] { (void)simulate_request(json{{"duration", 11}}, o); }),
             "duration: at most 10 s on this server, got 11");
-  EXPECT_EQ(input_error_of([&] { (void)simulate_request(json{{"dt", 1e-6}}, o); }), "dt: at least 0.0001 s, got 1e-06");
+  EXPECT_EQ(input_error_of([&] { (void)simulate_request(json{{"dt", 5e-5}}, o); }), "dt: at least 0.0001 s, got 5e-05");
+  // Beyond what any front end allows, the schema's range (naming the key) comes first.
+  EXPECT_EQ(input_error_of([&] { (void)simulate_request(json{{"dt", 1e-6}}, o); }),
+            "dt: 1e-06 is out of range (allowed 1e-05 to 0.02 s)");
   EXPECT_EQ(input_error_of([&] { (void)optimize_request(json{{"time_limit", 61}}, o); }),
             "time_limit: at most 60 s on this server, got 61");
   EXPECT_EQ(input_error_of([&] { (void)optimize_request(json{{"threads", 3}}, o); }),

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli_common.hpp"
+#include "schema_options.hpp"
 #include "command_registry.hpp"
 #include "dodeca/api/simulate.hpp"
 #include "dodeca/sim/simulator.hpp"
@@ -17,25 +18,9 @@ namespace {
 
 struct SimulateCli {
   ConfigArgs config;
-  std::string scenario = "hover";
-  double duration = 0.0;
-  bool duration_given = false;  ///< --duration was on the command line (else the scenario's default)
-  bool wake = false;
-  double wake_loss = sim::kDefaultWakeLoss;
+  SchemaOptions<api::SimulateRequest> options;  ///< every computation option (api::simulate_schema)
   std::string csv, plot;
   bool json = false;
-  std::string allocation = "pinv";
-  std::string allocator = "matrix";
-  double motor_tau = sim::kDefaultMotorTimeConstant;
-  double dt = 0.001;
-  std::string engine = "rk4";
-  int failed_rotor = 0;
-  double event_time = 1.0;
-  bool noise = false;
-  std::uint64_t seed = 1;
-  std::vector<double> wind;
-  double payload_kg = 0.0;
-  double payload_time = 1.0;
 };
 
 void run(const SimulateCli& o, ExitCode* code) {
@@ -43,25 +28,7 @@ void run(const SimulateCli& o, ExitCode* code) {
   api::refuse_input_as_output(o.config, "--plot", o.plot);
   const Configuration c = load_config_args(o.config);
   api::SimulateRequest q;
-  q.scenario = o.scenario;
-  if (o.duration_given) q.duration = o.duration;
-  q.wake = o.wake;
-  q.wake_loss = o.wake_loss;
-  q.allocation = o.allocation;
-  q.allocator = o.allocator;
-  q.motor_tau = o.motor_tau;
-  q.dt = o.dt;
-  q.engine = o.engine;
-  q.failed_rotor = o.failed_rotor;
-  q.event_time = o.event_time;
-  q.noise = o.noise;
-  q.seed = o.seed;
-  if (!o.wind.empty()) {
-    if (o.wind.size() != 3) throw InputError("--wind: expected 3 numbers fx,fy,fz (N), got " + std::to_string(o.wind.size()));
-    q.wind = Vector3(o.wind[0], o.wind[1], o.wind[2]);
-  }
-  q.payload_kg = o.payload_kg;
-  q.payload_time = o.payload_time;
+  o.options.apply(q);
   q.csv = o.csv;  // streamed while the run goes
   q.cancel = interrupt_token();
   if (::isatty(STDERR_FILENO)) q.progress = stderr_progress("simulate", "steps");
@@ -126,33 +93,11 @@ void setup(CLI::App& app, ExitCode* code) {
       "--failed-rotor stops at t = 1 s; re-allocation after 0.05 s). Reports stability, motor input mean/std, "
       "tracking errors, saturation and settling figures.");
   add_config_args(cmd, o->config);
-  cmd->add_option("--scenario", o->scenario, "hover | step | yaw-step | translate | failure (default hover)");
-  cmd->add_option("--duration", o->duration, "simulated time in s (default 30 for hover, 20 otherwise)");
-  cmd->add_flag("--wake", o->wake, "enable the rotor-wake thrust-loss model (off by default; stated in the output)");
-  cmd->add_option("--wake-loss", o->wake_loss, "thrust loss of a fully overlapped rotor (default 0.42, calibrated to Section VI.C)");
-  cmd->add_option("--allocation", o->allocation, "pinv (default) | sphere | ellipse | power (allocation library)");
-  cmd->add_option("--allocator", o->allocator,
-                  "real-time allocator in the loop: matrix (default: thrust-priority a-posteriori scaling) | "
-                  "sequential (prioritised axis groups) | wls (box-constrained weighted least squares)");
-  cmd->add_option("--motor-tau", o->motor_tau, "motor time constant in s (default 0.05)");
-  cmd->add_option("--dt", o->dt, "integration step in s (default 0.001 = 1 kHz)");
-  cmd->add_option("--engine", o->engine,
-                  "flight engine: rk4 (default: dodeca's own Runge-Kutta) | mujoco (MuJoCo steps the vehicle's MJCF; "
-                  "controller, allocator, motor lag, wake, wind, payload and failures stay dodeca's)");
-  cmd->add_option("--failed-rotor", o->failed_rotor, "rotor that fails in the failure scenario (default 0)");
-  cmd->add_option("--event-time", o->event_time, "time of the step / failure in s (default 1)");
-  cmd->add_flag("--noise", o->noise, "add Gaussian sensor noise (seeded)");
-  cmd->add_option("--seed", o->seed, "noise seed (default 1)")->check(non_negative_integer());
-  cmd->add_option("--wind", o->wind, "constant wind force fx,fy,fz in N (inertial frame)")->delimiter(',');
-  cmd->add_option("--payload", o->payload_kg, "payload mass in kg added at --payload-time (default none)");
-  cmd->add_option("--payload-time", o->payload_time, "time of the payload change in s (default 1)");
+  o->options.add(cmd, api::simulate_schema());
   cmd->add_option("--csv", o->csv, "write the time series (100 Hz) to this CSV file");
   cmd->add_option("--plot", o->plot, "write a fig. 18-style plot (.png or .svg)");
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->callback([o, code, cmd] {
-    o->duration_given = cmd->count("--duration") > 0;
-    run(*o, code);
-  });
+  cmd->callback([o, code] { run(*o, code); });
 }
 
 DODECA_REGISTER_COMMAND("simulate", setup);

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "cli_common.hpp"
+#include "schema_options.hpp"
 #include "command_registry.hpp"
 #include "dodeca/api/structure.hpp"
 
@@ -20,11 +21,7 @@ struct StructureCliOptions {
   std::string render;
   std::string vtu;
   std::string frame3dd;
-  std::string load_case = "worst";
-  std::string backend = "cholmod";
-  bool balanced = false;
-  bool no_relative = false;
-  bool modal = false;
+  SchemaOptions<api::StructureRequest> options;  ///< every computation option (api::structure_schema)
 };
 
 void print_human(const Configuration& c, const api::StructureReport& rep) {
@@ -79,27 +76,14 @@ void setup(CLI::App& app, ExitCode* code) {
   cmd->add_option("--render", opt->render, "draw the deformed frame of the load case (.png or .svg)");
   cmd->add_option("--vtu", opt->vtu, "write the frame with displacements and axial loads as VTK .vtu");
   cmd->add_option("--frame3dd", opt->frame3dd, "write a Frame3DD .3dd input file with the load case");
-  cmd->add_option("--load-case", opt->load_case, "worst | sigma1 | hover | full-thrust (default worst)")
-      ->check(CLI::IsMember({"worst", "sigma1", "hover", "full-thrust"}));
-  cmd->add_option("--backend", opt->backend, "sparse factorisation: cholmod | ldlt (default cholmod)")
-      ->check(CLI::IsMember({"cholmod", "ldlt"}));
-  cmd->add_flag("--balanced-only", opt->balanced,
-                "Deviation from eq. (28)/(31): maximise over balanced force vectors only");
-  cmd->add_flag("--no-relative", opt->no_relative, "skip the quadrotor ratios (one analysis less)");
-  cmd->add_flag("--modal", opt->modal,
-                "also the 6 lowest elastic natural frequencies (consistent mass + lumped module mass) and the "
-                "rotor frequency at hover");
+  opt->options.add(cmd, api::structure_schema());
   cmd->callback([opt, code] {
     api::refuse_input_as_output(opt->config, "--render", opt->render);
     api::refuse_input_as_output(opt->config, "--vtu", opt->vtu);
     api::refuse_input_as_output(opt->config, "--frame3dd", opt->frame3dd);
     const Configuration c = load_config_args(opt->config);
     api::StructureRequest q;
-    q.load_case = opt->load_case;
-    q.backend = opt->backend;
-    q.balanced_only = opt->balanced;
-    q.relative = !opt->no_relative;
-    q.modal = opt->modal;
+    opt->options.apply(q);
     q.progress = stderr_progress("structure: sigma2", "members");
     q.cancel = interrupt_token();
     const api::StructureReport rep = api::structure(c, q);

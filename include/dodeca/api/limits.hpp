@@ -70,5 +70,10 @@ inline void check(const Limit& limit, int v) { check(limit, static_cast<long lon
 
 /// The message of check(), for callers that collect reasons instead of throwing.
 [[nodiscard]] std::string out_of_range_message(const Limit& limit, const std::string& value);
+/// The same message naming the option as the user spelled it ("duration", "--duration").
+[[nodiscard]] std::string out_of_range_message(const Limit& limit, const std::string& value,
+                                               const std::string& spelling);
+/// "0.001 to 86400 s": the allowed range as the messages and the docs write it.
+[[nodiscard]] std::string range_text(const Limit& limit);
 
 }  // namespace dodeca::api

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "dodeca/api/schema.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/sim/simulator.hpp"
 
@@ -43,6 +44,11 @@ struct SimulateRequest {
   CancelToken cancel;                  ///< request(): the run stops with what it has (result.interrupted)
   std::function<void(std::uint64_t, std::uint64_t)> progress;  ///< (steps done, steps), or empty
 };
+
+/// The computation options of SimulateRequest (the outputs and callbacks are the front ends' own):
+/// scenario, duration, wake, wake_loss, allocation, allocator, engine, motor_tau, dt, failed_rotor,
+/// event_time, noise, seed, wind, payload_kg (alias payload), payload_time.
+[[nodiscard]] const Schema<SimulateRequest>& simulate_schema();
 
 struct SimulateReport {
   std::string name;

@@ -10,6 +10,7 @@
 #include <functional>
 #include <string>
 
+#include "dodeca/api/schema.hpp"
 #include "dodeca/cancel.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/structure/frame_export.hpp"
@@ -31,6 +32,9 @@ struct StructureRequest {
   /// kInterrupted, σ2 over the members solved (not certified) and no load case, reference or modes.
   CancelToken cancel;
 };
+
+/// The computation options of StructureRequest: load_case, backend, balanced_only, relative, modal.
+[[nodiscard]] const Schema<StructureRequest>& structure_schema();
 
 /// The frame fields of a load case: displacements, rotations, member axial loads and applied forces.
 struct LoadCaseFields {

@@ -1,0 +1,252 @@
+#include "dodeca/api/schema.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+
+#include "dodeca/api/json.hpp"
+
+namespace dodeca::api {
+namespace {
+
+using nlohmann::json;
+
+template <class... F>
+struct Overloaded : F... {
+  using F::operator()...;
+};
+template <class... F>
+Overloaded(F...) -> Overloaded<F...>;
+
+void check_range(const FieldInfo& f, double v, const std::string& text, const std::string& spelling) {
+  if (f.range && !(v >= f.range->min && v <= f.range->max))
+    throw InputError(out_of_range_message(*f.range, text, spelling));
+}
+
+void check_choice(const FieldInfo& f, const std::string& v, const std::string& spelling) {
+  if (f.choices.empty()) return;
+  for (const std::string& c : f.choices)
+    if (c == v) return;
+  std::string list;
+  for (std::size_t k = 0; k < f.choices.size(); ++k)
+    list += (k == 0 ? "" : k + 1 == f.choices.size() ? " or " : ", ") + f.choices[k];
+  throw InputError(spelling + ": unknown " + f.name + " '" + v + "' (expected " + list + ")");
+}
+
+/// A finite number from JSON, else an error naming the field.
+double json_number(const json& v, const std::string& spelling) {
+  if (!v.is_number()) throw InputError(spelling + ": expected a number, got " + std::string(v.type_name()));
+  const double d = v.get<double>();
+  if (!std::isfinite(d)) throw InputError(spelling + ": must be finite");
+  return d;
+}
+
+/// An integer from JSON (an integral float is accepted), within [lo, hi].
+long double json_integer(const json& v, const std::string& spelling, long double lo, long double hi) {
+  if (v.is_number_unsigned()) {
+    const long double u = static_cast<long double>(v.get<std::uint64_t>());
+    if (u > hi) throw InputError(spelling + ": " + v.dump() + " is out of range");
+    return u;
+  }
+  if (v.is_number_integer()) {
+    const long double i = static_cast<long double>(v.get<std::int64_t>());
+    if (i < lo || i > hi) throw InputError(spelling + ": " + v.dump() + " is out of range");
+    return i;
+  }
+  if (v.is_number_float() && std::isfinite(v.get<double>()) && std::floor(v.get<double>()) == v.get<double>()) {
+    const long double d = v.get<double>();
+    if (d < lo || d > hi) throw InputError(spelling + ": " + v.dump() + " is out of range");
+    return d;
+  }
+  throw InputError(spelling + ": expected an integer, got " + v.dump());
+}
+
+/// The whole text as a number ("nan", "inf" and overflows included: a field's range refuses them
+/// with its message), or an error naming the flag.
+double text_number(const FieldInfo& f, const std::string& text, const std::string& spelling) {
+  const char* b = text.c_str();
+  char* end = nullptr;
+  const double d = std::strtod(b, &end);
+  if (text.empty() || end != b + text.size() || (!f.range && !std::isfinite(d)))
+    throw InputError(spelling + ": expected a finite number, got '" + text + "'");
+  return d;
+}
+
+long double text_integer(const std::string& text, const std::string& spelling, long double lo, long double hi) {
+  const char* b = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const bool negative = !text.empty() && text[0] == '-';
+  const long double v = negative ? static_cast<long double>(std::strtoll(b, &end, 10))
+                                 : static_cast<long double>(std::strtoull(b, &end, 10));
+  if (text.empty() || end != b + text.size() || errno == ERANGE)
+    throw InputError(spelling + ": expected an integer, got '" + text + "'");
+  if (v < lo || v > hi) throw InputError(spelling + ": " + text + " is out of range");
+  return v;
+}
+
+template <class Int>
+void set_integer(Int* p, const FieldInfo& f, long double v, const std::string& text, const std::string& spelling) {
+  check_range(f, static_cast<double>(v), text, spelling);
+  *p = static_cast<Int>(v);
+}
+
+}  // namespace
+
+std::string cli_flag(const std::string& name) {
+  std::string s = "--" + name;
+  for (char& ch : s)
+    if (ch == '_') ch = '-';
+  return s;
+}
+
+std::string respelled(const std::string& message, FrontEnd front_end) {
+  if (front_end == FrontEnd::kCli || message.rfind("--", 0) != 0) return message;
+  const std::size_t colon = message.find(':');
+  if (colon == std::string::npos || colon < 3) return message;
+  std::string name = message.substr(2, colon - 2);
+  for (char& ch : name) {
+    if (ch == '-') ch = '_';
+    else if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9'))) return message;
+  }
+  return name + message.substr(colon);
+}
+
+std::string spelled(const FieldInfo& f, FrontEnd front_end) {
+  return front_end == FrontEnd::kCli ? cli_flag(f.name) : f.name;
+}
+
+void set_from_json(const ValuePtr& value, const FieldInfo& f, const json& v, const std::string& spelling) {
+  constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
+  constexpr long double kLlMin = static_cast<long double>(std::numeric_limits<long long>::min());
+  constexpr long double kLlMax = static_cast<long double>(std::numeric_limits<long long>::max());
+  constexpr long double kU64Max = static_cast<long double>(std::numeric_limits<std::uint64_t>::max());
+  std::visit(Overloaded{
+                 [&](bool* p) {
+                   if (!v.is_boolean()) throw InputError(spelling + ": expected true or false, got " + v.dump());
+                   *p = v.get<bool>();
+                 },
+                 [&](int* p) { set_integer(p, f, json_integer(v, spelling, kIntMin, kIntMax), v.dump(), spelling); },
+                 [&](long long* p) { set_integer(p, f, json_integer(v, spelling, kLlMin, kLlMax), v.dump(), spelling); },
+                 [&](std::uint64_t* p) { set_integer(p, f, json_integer(v, spelling, 0, kU64Max), v.dump(), spelling); },
+                 [&](double* p) {
+                   const double d = json_number(v, spelling);
+                   check_range(f, d, plain(d), spelling);
+                   *p = d;
+                 },
+                 [&](std::string* p) {
+                   if (!v.is_string()) throw InputError(spelling + ": expected a string, got " + v.dump());
+                   check_choice(f, v.get<std::string>(), spelling);
+                   *p = v.get<std::string>();
+                 },
+                 [&](std::optional<double>* p) {
+                   if (v.is_null()) return p->reset();
+                   const double d = json_number(v, spelling);
+                   check_range(f, d, plain(d), spelling);
+                   *p = d;
+                 },
+                 [&](std::optional<Vector3>* p) {
+                   if (v.is_null()) return p->reset();
+                   if (!v.is_array() || v.size() != 3)
+                     throw InputError(spelling + ": expected 3 numbers" + (f.unit.empty() ? "" : " (" + f.unit + ")") +
+                                      ", got " + (v.is_array() ? std::to_string(v.size()) : v.dump()));
+                   Vector3 x;
+                   for (int k = 0; k < 3; ++k) {
+                     x(k) = json_number(v[static_cast<std::size_t>(k)], spelling);
+                     check_range(f, x(k), plain(x(k)), spelling);
+                   }
+                   *p = x;
+                 },
+             },
+             value);
+}
+
+void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string& text, const std::string& spelling) {
+  constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
+  constexpr long double kLlMin = static_cast<long double>(std::numeric_limits<long long>::min());
+  constexpr long double kLlMax = static_cast<long double>(std::numeric_limits<long long>::max());
+  constexpr long double kU64Max = static_cast<long double>(std::numeric_limits<std::uint64_t>::max());
+  std::visit(Overloaded{
+                 [&](bool* p) {
+                   if (text != "true" && text != "false")
+                     throw InputError(spelling + ": expected true or false, got '" + text + "'");
+                   *p = text == "true";
+                 },
+                 [&](int* p) { set_integer(p, f, text_integer(text, spelling, kIntMin, kIntMax), text, spelling); },
+                 [&](long long* p) { set_integer(p, f, text_integer(text, spelling, kLlMin, kLlMax), text, spelling); },
+                 [&](std::uint64_t* p) {
+                   if (!text.empty() && text[0] == '-')
+                     throw InputError(spelling + ": " + text + " is out of range (allowed 0 to " +
+                                      std::to_string(std::numeric_limits<std::uint64_t>::max()) + ")");
+                   set_integer(p, f, text_integer(text, spelling, 0, kU64Max), text, spelling);
+                 },
+                 [&](double* p) {
+                   const double d = text_number(f, text, spelling);
+                   check_range(f, d, plain(d), spelling);
+                   *p = d;
+                 },
+                 [&](std::string* p) {
+                   check_choice(f, text, spelling);
+                   *p = text;
+                 },
+                 [&](std::optional<double>* p) {
+                   const double d = text_number(f, text, spelling);
+                   check_range(f, d, plain(d), spelling);
+                   *p = d;
+                 },
+                 [&](std::optional<Vector3>* p) {
+                   std::vector<std::string> parts;
+                   std::stringstream ss(text);
+                   for (std::string part; std::getline(ss, part, ',');) parts.push_back(part);
+                   if (parts.size() != 3)
+                     throw InputError(spelling + ": expected 3 numbers x,y,z" +
+                                      (f.unit.empty() ? "" : " (" + f.unit + ")") + ", got " +
+                                      std::to_string(parts.size()));
+                   Vector3 x;
+                   for (int k = 0; k < 3; ++k) {
+                     x(k) = text_number(f, parts[static_cast<std::size_t>(k)], spelling);
+                     check_range(f, x(k), plain(x(k)), spelling);
+                   }
+                   *p = x;
+                 },
+             },
+             value);
+}
+
+json value_json(const ValuePtr& value) {
+  return std::visit(Overloaded{
+                        [](const std::optional<double>* p) { return *p ? json(**p) : json(nullptr); },
+                        [](const std::optional<Vector3>* p) {
+                          return *p ? json::array({(**p)(0), (**p)(1), (**p)(2)}) : json(nullptr);
+                        },
+                        [](const auto* p) { return json(*p); },
+                    },
+                    value);
+}
+
+std::string value_placeholder(const ValuePtr& value) {
+  return std::visit(Overloaded{
+                        [](bool*) { return std::string(); },
+                        [](int*) { return std::string("INT"); },
+                        [](long long*) { return std::string("INT"); },
+                        [](std::uint64_t*) { return std::string("INT"); },
+                        [](std::string*) { return std::string("NAME"); },
+                        [](std::optional<Vector3>*) { return std::string("X,Y,Z"); },
+                        [](auto*) { return std::string("FLOAT"); },
+                    },
+                    value);
+}
+
+std::string default_text(const FieldInfo& f, const json& v) {
+  if (!f.default_doc.empty()) return f.default_doc;
+  if (v.is_null()) return "none";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number_float()) return plain(v.get<double>()) + (f.unit.empty() ? "" : " " + f.unit);
+  return v.dump() + (v.is_number() && !f.unit.empty() ? " " + f.unit : "");
+}
+
+bool is_flag(const ValuePtr& value) { return std::holds_alternative<bool*>(value); }
+
+}  // namespace dodeca::api

@@ -1,0 +1,108 @@
+// The request schema: one spelling rule, one default, one check for every front end, and the
+// option tables of docs/cli.md generated from it (this test keeps them current).
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "dodeca/api/simulate.hpp"
+#include "dodeca/api/structure.hpp"
+#include "dodeca/status.hpp"
+
+namespace dodeca::api {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Schema, SpellingFollowsOneRule) {
+  EXPECT_EQ(cli_flag("payload_kg"), "--payload-kg");
+  const auto& s = simulate_schema();
+  for (const auto& f : s.fields) {
+    EXPECT_EQ(f.info.name.find('-'), std::string::npos) << f.info.name;  // snake_case keys
+    EXPECT_EQ(spelled(f.info, FrontEnd::kHttp), f.info.name);
+    EXPECT_EQ(spelled(f.info, FrontEnd::kPython), f.info.name);
+  }
+  ASSERT_NE(s.find("payload"), nullptr);  // the CLI's and Python's old spelling stays an alias
+  EXPECT_EQ(s.find("payload")->info.name, "payload_kg");
+  EXPECT_EQ(s.find("no_such_option"), nullptr);
+}
+
+TEST(Schema, DefaultsAreTheRequestsInitialisers) {
+  const nlohmann::json d = simulate_schema().defaults();
+  const SimulateRequest r;
+  EXPECT_EQ(d["scenario"], r.scenario);
+  EXPECT_EQ(d["dt"], r.dt);
+  EXPECT_EQ(d["motor_tau"], r.motor_tau);
+  EXPECT_EQ(d["engine"], "rk4");
+  EXPECT_TRUE(d["duration"].is_null());
+  EXPECT_TRUE(d["wind"].is_null());
+  EXPECT_EQ(d.size(), simulate_schema().fields.size());
+}
+
+TEST(Schema, EveryFrontEndGetsTheSameChecksNamingWhatItTyped) {
+  SimulateRequest q;
+  const auto& s = simulate_schema();
+  // HTTP / Python (JSON values) and the CLI (text) parse into the same members.
+  read_json_object(q, s, {{"duration", 3}, {"wind", {1, 0.5, 0}}, {"payload", 0.5}, {"seed", 7}}, FrontEnd::kHttp);
+  EXPECT_EQ(*q.duration, 3.0);
+  EXPECT_EQ(*q.wind, Vector3(1, 0.5, 0));
+  EXPECT_EQ(q.payload_kg, 0.5);
+  EXPECT_EQ(q.seed, 7u);
+  set_from_text(s.find("wind")->in(q), s.find("wind")->info, "2,0,-1", "--wind");
+  EXPECT_EQ(*q.wind, Vector3(2, 0, -1));
+  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"duration", -3}}, FrontEnd::kHttp); }),
+            "duration: -3 is out of range (allowed 0.001 to 86400 s)");
+  EXPECT_EQ(error_of([&] { set_from_text(s.find("duration")->in(q), s.find("duration")->info, "-3", "--duration"); }),
+            "--duration: -3 is out of range (allowed 0.001 to 86400 s)");
+  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"scenario", "loop"}}, FrontEnd::kHttp); }),
+            "scenario: unknown scenario 'loop' (expected hover, step, yaw-step, translate or failure)");
+  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"failed_rotor", 1.5}}, FrontEnd::kHttp); }),
+            "failed_rotor: expected an integer, got 1.5");
+  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"dt", "fast"}}, FrontEnd::kHttp); }),
+            "dt: expected a number, got string");
+  EXPECT_EQ(error_of([&] { set_from_text(s.find("dt")->in(q), s.find("dt")->info, "1e-3x", "--dt"); }),
+            "--dt: expected a finite number, got '1e-3x'");
+  EXPECT_EQ(error_of([&] { set_from_text(s.find("seed")->in(q), s.find("seed")->info, "-1", "--seed"); }),
+            "--seed: -1 is out of range (allowed 0 to 18446744073709551615)");
+  EXPECT_EQ(error_of([&] { set_from_text(s.find("duration")->in(q), s.find("duration")->info, "nan", "--duration"); }),
+            "--duration: nan is out of range (allowed 0.001 to 86400 s)");
+  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"wind", {1, 2}}}, FrontEnd::kHttp); }),
+            "wind: expected 3 numbers (N, inertial frame), got 2");
+  const std::string unknown = error_of([&] { read_json_object(q, s, {{"speed", 1}}, FrontEnd::kHttp, {"config"}); });
+  EXPECT_EQ(unknown.rfind("speed: unknown key (expected config, scenario, duration, ", 0), 0u) << unknown;
+  // A null leaves an optional as it was asked: empty.
+  read_json_object(q, s, {{"wind", nullptr}}, FrontEnd::kHttp);
+  EXPECT_FALSE(q.wind.has_value());
+}
+
+/// The text between "<!-- options: VERB -->" and "<!-- end options -->" in docs/cli.md.
+std::string documented_table(const std::string& verb) {
+  std::ifstream f(std::string(DODECA_SOURCE_DIR) + "/docs/cli.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str(), begin = "<!-- options: " + verb + " -->\n", end = "<!-- end options -->";
+  const std::size_t a = text.find(begin);
+  if (a == std::string::npos) return "";
+  const std::size_t b = text.find(end, a);
+  return text.substr(a + begin.size(), b - a - begin.size());
+}
+
+TEST(Schema, DocsTablesAreCurrent) {
+  EXPECT_EQ(documented_table("simulate"), options_table(simulate_schema()))
+      << "docs/cli.md: replace the simulate table by\n"
+      << options_table(simulate_schema());
+  EXPECT_EQ(documented_table("structure"), options_table(structure_schema()))
+      << "docs/cli.md: replace the structure table by\n"
+      << options_table(structure_schema());
+}
+
+}  // namespace
+}  // namespace dodeca::api
