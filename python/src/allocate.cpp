@@ -1,22 +1,12 @@
 // dodeca.allocate: control allocation (api::allocate, as `dodeca allocate`).
 
 #include "common.hpp"
+#include "schema_arguments.hpp"
 #include "dodeca/api/allocate.hpp"
 
 namespace dodeca::python {
 
 using Allocation = Result<api::AllocateReport>;
-
-namespace {
-
-/// Σ from a 6 x 6 array or 6 variances (api::sigma_from_list after flattening row-major).
-Matrix6 sigma_of(const py::object& sigma) {
-  const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(sigma);
-  if (!a) throw InputError("--sigma: expected 6 variances (diagonal) or 36 entries (row-major 6x6) as numbers");
-  return api::sigma_from_list(std::vector<double>(a.data(), a.data() + a.size()));
-}
-
-}  // namespace
 
 void expose_allocate(py::module_& m) {
   py::class_<Allocation> cls(m, "Allocation", doc::allocate);
@@ -50,48 +40,34 @@ void expose_allocate(py::module_& m) {
     return "<dodeca.Allocation '" + r.report.name + "' " + r.report.request.method + ">";
   });
 
+  // Every computation option from api::allocate_schema(); the sweep's folder is this function's own.
+  static const std::vector<std::string> kPositional{"method", "s", "solver", "hover_input"};
+  static const std::vector<OwnArgument> kOwn{
+      {"sweep_dir", "write the data and pictures of Figs. 8-10 into this folder"}};
+  py::options options;
+  options.disable_function_signatures();  // the docstring's first line is the schema's signature
   m.def(
       "allocate",
-      [](const Configuration& c, const std::string& method, double s, std::optional<std::string> solver,
-         std::optional<VectorX> hover_input, py::object sigma, int max_iterations, bool global_authority,
-         double global_max_seconds, bool failures, std::optional<std::string> sweep_dir, int sweep_points) {
+      [](const Configuration& c, const py::args& args, const py::kwargs& kwargs) {
         api::AllocateRequest q;
-        q.method = method;
-        q.s = s;
-        if (solver) q.solver = *solver;
-        q.hover_input = std::move(hover_input);
-        if (!sigma.is_none()) q.sigma = sigma_of(sigma);
-        q.max_iterations = max_iterations;
-        q.global_authority = global_authority;
-        q.global_max_seconds = global_max_seconds;
-        q.failures = failures;
-        if (sweep_dir) q.sweep_dir = *sweep_dir;
-        q.sweep_points = sweep_points;
+        std::map<std::string, py::object> own;
+        read_arguments(q, api::allocate_schema(), "allocate", kPositional, args, kwargs, kOwn, own);
+        if (const auto it = own.find("sweep_dir"); it != own.end() && !it->second.is_none())
+          q.sweep_dir = py::str(it->second).cast<std::string>();
         api::AllocateReport r = [&] {
           py::gil_scoped_release release;
-          return api::allocate(c, q);
+          try {
+            return api::allocate(c, q);
+          } catch (const InputError& e) {
+            throw InputError(api::respelled(e.what(), api::FrontEnd::kPython));  // name the keyword
+          }
         }();
         nlohmann::json j = api::to_json(r);
         return Allocation{std::move(r), std::move(j)};
       },
-      py::arg("cfg"), py::arg("method") = "sphere", py::arg("s") = 1.0, py::arg("solver") = py::none(),
-      py::arg("hover_input") = py::none(), py::kw_only(), py::arg("sigma") = py::none(),
-      py::arg("max_iterations") = 1000, py::arg("global_authority") = true,
-      py::arg("global_max_seconds") = 0.0, py::arg("failures") = false,
-      py::arg("sweep_dir") = py::none(), py::arg("sweep_points") = 41,
-      paragraphs({"A proper control-allocation matrix of `cfg`, as `dodeca allocate`.", doc::allocate,
-                  parameters({{"method", doc::allocate__AllocateRequest__method},
-                              {"s", doc::allocate__AllocateRequest__s},
-                              {"solver", std::string(doc::allocate__AllocateRequest__solver) + "; None: the CLI's default"},
-                              {"hover_input", doc::allocate__AllocateRequest__hover_input},
-                              {"sigma", std::string(doc::allocate__AllocateRequest__sigma) +
-                                         "; a 6 x 6 array or 6 variances"},
-                              {"max_iterations", doc::allocate__AllocateRequest__max_iterations},
-                              {"global_authority", doc::allocate__AllocateRequest__global_authority},
-                              {"global_max_seconds", doc::allocate__AllocateRequest__global_max_seconds},
-                              {"failures", doc::allocate__AllocateRequest__failures},
-                              {"sweep_dir", doc::allocate__AllocateRequest__sweep_dir},
-                              {"sweep_points", doc::allocate__AllocateRequest__sweep_points}}),
+      py::arg("cfg"),
+      paragraphs({schema_docstring(api::allocate_schema(), "allocate", kPositional, kOwn),
+                  "A proper control-allocation matrix of `cfg`, as `dodeca allocate`.", doc::allocate,
                   doc::allocate__allocate})
           .c_str());
 }

@@ -46,6 +46,45 @@ void check_request(const AllocateRequest& q) {
 
 }  // namespace
 
+const Schema<AllocateRequest>& allocate_schema() {
+  using R = AllocateRequest;
+  static const Schema<R> kSchema{
+      "allocate",
+      {
+          {{"method", "", "pinv (Fact III.2), sphere (Program III.2), ellipse (Program III.3 with Q_s), power (Program III.4)",
+            {}, {"pinv", "sphere", "ellipse", "power"}, {}, ""},
+           &R::method},
+          {{"s", "", "ellipse parameter s of Q_s = diag(I/s, s I): thrust N against torque N m", limits::kEllipseS, {}, {}, ""},
+           &R::s},
+          {{"solver", "",
+            "back-end of Programs III.2-III.4: lawson (certified bracket; power uses ipopt), ipopt, or csdp (sphere and "
+            "ellipse only)",
+            {}, {"lawson", "ipopt", "csdp"}, {}, ""},
+           &R::solver},
+          {{"hover_input", "", "hover input u^h, one value per module, with M_tt u^h = t^h", limits::kHoverInput, {}, {},
+            "M_tt+ t^h"},
+           &R::hover_input},
+          {{"sigma", "variances", "command covariance of eq. (12), SI units squared", limits::kSigma, {}, {},
+            "std 10 % of the hover thrust on forces, times |M_to|/|M_th| on torques"},
+           &R::sigma},
+          {{"max_iterations", "", "iteration limit of Ipopt (also after a Lawson iteration that stopped short)",
+            limits::kMaxIter, {}, {"max_iter"}, ""},
+           &R::max_iterations},
+          {{"lawson_max_iterations", "", "iteration limit of the Lawson iteration, then Ipopt finishes the program",
+            limits::kLawsonMaxIter, {}, {"lawson_max_iter"}, ""},
+           &R::lawson_max_iterations},
+          {{"global_authority", "", "also the exact authority of the reachable set T", {}, {}, {}, ""}, &R::global_authority},
+          {{"global_max_seconds", "s", "time budget of the exact global authority (0: none); reached, a certified bracket",
+            limits::kGlobalSeconds, {}, {"global_seconds"}, ""},
+           &R::global_max_seconds},
+          {{"failures", "", "every single rotor failure (and pair when n >= 8), re-optimised by Program III.2", {}, {}, {}, ""},
+           &R::failures},
+          {{"sweep_points", "", "s values of the sweep of Figs. 8-10, log-spaced 0.01..100", limits::kSweepPoints, {}, {}, ""},
+           &R::sweep_points},
+      }};
+  return kSchema;
+}
+
 AllocateReport allocate(const Configuration& c, const AllocateRequest& q) {
   check_request(q);
   allocation::AllocateOptions ao;

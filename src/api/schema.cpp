@@ -118,7 +118,51 @@ std::string spelled(const FieldInfo& f, FrontEnd front_end) {
   return front_end == FrontEnd::kCli ? cli_flag(f.name) : f.name;
 }
 
+namespace {
+
+/// Numbers of a JSON list (nested lists flattened: a matrix's rows), each finite and in range.
+std::vector<double> json_numbers(const FieldInfo& f, const json& v, const std::string& spelling) {
+  std::vector<double> out;
+  if (!v.is_array()) throw InputError(spelling + ": expected a list of numbers, got " + v.dump());
+  for (const json& x : v) {
+    if (x.is_array()) {
+      for (double y : json_numbers(f, x, spelling)) out.push_back(y);
+      continue;
+    }
+    const double d = json_number(x, spelling);
+    check_range(f, d, plain(d), spelling);
+    out.push_back(d);
+  }
+  return out;
+}
+
+std::vector<double> text_numbers(const FieldInfo& f, const std::string& text, const std::string& spelling);
+
+Matrix6 matrix6(const FieldInfo& f, const std::vector<double>& v, const std::string& spelling) {
+  Matrix6 S = Matrix6::Zero();
+  if (v.size() == 6) {
+    for (int i = 0; i < 6; ++i) S(i, i) = v[static_cast<std::size_t>(i)];
+  } else if (v.size() == 36) {
+    for (int i = 0; i < 36; ++i) S(i / 6, i % 6) = v[static_cast<std::size_t>(i)];
+  } else {
+    throw InputError(spelling + ": expected 6 " + (f.unit.empty() ? "values" : f.unit) +
+                     " (diagonal) or 36 entries (row-major 6x6), got " + std::to_string(v.size()) + " numbers");
+  }
+  return S;
+}
+
+VectorX vector(const std::vector<double>& v) {
+  return Eigen::Map<const VectorX>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
+
+}  // namespace
+
 void set_from_json(const ValuePtr& value, const FieldInfo& f, const json& v, const std::string& spelling) {
+  const bool optional = std::holds_alternative<std::optional<double>*>(value) ||
+                        std::holds_alternative<std::optional<Vector3>*>(value) ||
+                        std::holds_alternative<std::optional<VectorX>*>(value) ||
+                        std::holds_alternative<std::optional<Matrix6>*>(value);
+  if (v.is_null() && !optional) return;  // absent: the default stays
   constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
   constexpr long double kLlMin = static_cast<long double>(std::numeric_limits<long long>::min());
   constexpr long double kLlMax = static_cast<long double>(std::numeric_limits<long long>::max());
@@ -159,9 +203,30 @@ void set_from_json(const ValuePtr& value, const FieldInfo& f, const json& v, con
                    }
                    *p = x;
                  },
+                 [&](std::optional<VectorX>* p) {
+                   if (v.is_null()) return p->reset();
+                   *p = vector(json_numbers(f, v, spelling));
+                 },
+                 [&](std::optional<Matrix6>* p) {
+                   if (v.is_null()) return p->reset();
+                   *p = matrix6(f, json_numbers(f, v, spelling), spelling);
+                 },
              },
              value);
 }
+
+namespace {
+std::vector<double> text_numbers(const FieldInfo& f, const std::string& text, const std::string& spelling) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  for (std::string part; std::getline(ss, part, ',');) {
+    const double d = text_number(f, part, spelling);
+    check_range(f, d, plain(d), spelling);
+    out.push_back(d);
+  }
+  return out;
+}
+}  // namespace
 
 void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string& text, const std::string& spelling) {
   constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
@@ -211,12 +276,27 @@ void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string&
                    }
                    *p = x;
                  },
+                 [&](std::optional<VectorX>* p) { *p = vector(text_numbers(f, text, spelling)); },
+                 [&](std::optional<Matrix6>* p) { *p = matrix6(f, text_numbers(f, text, spelling), spelling); },
              },
              value);
 }
 
 json value_json(const ValuePtr& value) {
   return std::visit(Overloaded{
+                        [](const std::optional<VectorX>* p) {
+                          if (!*p) return json(nullptr);
+                          json a = json::array();
+                          for (double x : **p) a.push_back(x);
+                          return a;
+                        },
+                        [](const std::optional<Matrix6>* p) {
+                          if (!*p) return json(nullptr);
+                          json a = json::array();
+                          for (int r = 0; r < 6; ++r)
+                            for (int c = 0; c < 6; ++c) a.push_back((**p)(r, c));
+                          return a;
+                        },
                         [](const std::optional<double>* p) { return *p ? json(**p) : json(nullptr); },
                         [](const std::optional<Vector3>* p) {
                           return *p ? json::array({(**p)(0), (**p)(1), (**p)(2)}) : json(nullptr);
@@ -234,6 +314,8 @@ std::string value_placeholder(const ValuePtr& value) {
                         [](std::uint64_t*) { return std::string("INT"); },
                         [](std::string*) { return std::string("NAME"); },
                         [](std::optional<Vector3>*) { return std::string("X,Y,Z"); },
+                        [](std::optional<VectorX>*) { return std::string("A,B,..."); },
+                        [](std::optional<Matrix6>*) { return std::string("A,B,..."); },
                         [](auto*) { return std::string("FLOAT"); },
                     },
                     value);

@@ -134,18 +134,8 @@ Configuration config_of(const json& body, const ServerOptions& o) {
 }
 
 api::AllocateRequest allocate_request(const json& body) {
-  const Fields f(body, {"config", "method", "s", "solver", "max_iterations", "hover_input", "global_authority", "failures"});
   api::AllocateRequest q;
-  f.get("method", q.method);
-  f.get("s", q.s);
-  f.get("solver", q.solver);
-  f.get("max_iterations", q.max_iterations);
-  if (f.has("hover_input")) {
-    const auto u = f.numbers("hover_input");
-    q.hover_input = Eigen::Map<const VectorX>(u.data(), static_cast<Eigen::Index>(u.size()));
-  }
-  f.get("global_authority", q.global_authority);
-  f.get("failures", q.failures);
+  api::read_json_object(q, api::allocate_schema(), body, api::FrontEnd::kHttp, {"config"});
   return q;
 }
 

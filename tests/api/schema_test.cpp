@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dodeca/api/allocate.hpp"
 #include "dodeca/api/simulate.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/status.hpp"
@@ -95,10 +96,34 @@ std::string documented_table(const std::string& verb) {
   return text.substr(a + begin.size(), b - a - begin.size());
 }
 
+TEST(Schema, MatricesAndVectorsReadAsLists) {
+  AllocateRequest q;
+  const auto& s = allocate_schema();
+  read_json_object(q, s, {{"sigma", {1, 2, 3, 4, 5, 6}}, {"hover_input", {0.3, 0.3}}, {"max_iter", 50}}, FrontEnd::kHttp);
+  EXPECT_EQ(q.sigma->diagonal(), (Wrench() << 1, 2, 3, 4, 5, 6).finished());
+  EXPECT_EQ(q.sigma->sum(), 21.0);  // the diagonal only
+  EXPECT_EQ(q.hover_input->size(), 2);
+  EXPECT_EQ(q.max_iterations, 50);  // through its older spelling
+  nlohmann::json rows = nlohmann::json::array();
+  for (int r = 0; r < 6; ++r) rows.push_back({r, 1, 1, 1, 1, 1});
+  read_json_object(q, s, {{"sigma", rows}}, FrontEnd::kHttp);  // nested rows, as numpy's tolist()
+  EXPECT_EQ((*q.sigma)(3, 0), 3.0);
+  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"sigma", {1, 2, 3}}}, FrontEnd::kHttp); }),
+            "sigma: expected 6 variances (diagonal) or 36 entries (row-major 6x6), got 3 numbers");
+  EXPECT_EQ(error_of([&] { set_from_text(s.find("sigma")->in(q), s.find("sigma")->info, "1,1,1,1,1,inf", "--sigma"); }),
+            "--sigma: inf is out of range (allowed -1000000000000 to 1000000000000 SI units squared)");
+  // null leaves a non-optional field at its default (Python's None, a null HTTP key).
+  read_json_object(q, s, {{"solver", nullptr}}, FrontEnd::kHttp);
+  EXPECT_EQ(q.solver, AllocateRequest{}.solver);
+}
+
 TEST(Schema, DocsTablesAreCurrent) {
   EXPECT_EQ(documented_table("simulate"), options_table(simulate_schema()))
       << "docs/cli.md: replace the simulate table by\n"
       << options_table(simulate_schema());
+  EXPECT_EQ(documented_table("allocate"), options_table(allocate_schema()))
+      << "docs/cli.md: replace the allocate table by\n"
+      << options_table(allocate_schema());
   EXPECT_EQ(documented_table("structure"), options_table(structure_schema()))
       << "docs/cli.md: replace the structure table by\n"
       << options_table(structure_schema());

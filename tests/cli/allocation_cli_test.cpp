@@ -93,10 +93,11 @@ TEST(AllocateCli, BadInputExitCodesAndMessages) {
   EXPECT_NE(r.err.find("Sigma: must be positive semidefinite, smallest eigenvalue -1"), std::string::npos) << r.err;
   r = run_cli("allocate omni-12 --method magic");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--method: expected pinv, sphere, ellipse or power, got 'magic'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--method: unknown method 'magic' (expected pinv, sphere, ellipse or power)"), std::string::npos)
+      << r.err;
   r = run_cli("allocate omni-12 --solver gurobi");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--solver: expected lawson, ipopt or csdp, got 'gurobi'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--solver: unknown solver 'gurobi' (expected lawson, ipopt or csdp)"), std::string::npos) << r.err;
   r = run_cli("allocate omni-12 --hover-input 0.5,0.5");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("hover_input: expected 12 entries (one per module), got 2"), std::string::npos) << r.err;

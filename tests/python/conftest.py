@@ -10,6 +10,7 @@ import math
 import os
 import pathlib
 import random
+import re
 import subprocess
 
 import numpy as np
@@ -129,3 +130,9 @@ def pytest_generate_tests(metafunc):
 def out_dir():
     OUT.mkdir(parents=True, exist_ok=True)
     return OUT
+
+
+def respelled(message):
+    """The CLI's error as Python gives it: a leading flag --x-y is named as the keyword x_y."""
+    m = re.match(r"^--([a-z0-9-]+):", message)
+    return message if not m else m.group(1).replace("-", "_") + message[m.end() - 1:]

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import dodeca
-from conftest import assert_same, cli_error, cli_json
+from conftest import respelled, assert_same, cli_error, cli_json
 
 METHODS = ["pinv", "sphere", "ellipse", "power"]
 AUTHORITY_KEYS = {"thrust_3d", "torque_3d", "fx", "fy", "fz", "tx", "ty", "tz"}
@@ -16,7 +16,7 @@ def compare(c, arg, method, *cli_options, **kwargs):
         a = dodeca.allocate(c, method, **kwargs)
     except dodeca.Error as e:
         code, message = cli_error("allocate", arg, "--method", method, *cli_options)
-        assert str(e) == message
+        assert str(e) == respelled(message)
         assert isinstance(e, {2: dodeca.InputError, 3: dodeca.Infeasible, 4: dodeca.SolverError}[code])
         return None
     ref = cli_json("allocate", arg, "--method", method, *cli_options)
@@ -67,7 +67,7 @@ def test_errors_are_the_clis():
     compare(quad, "quadrotor", "circle")  # unknown method
     compare(quad, "quadrotor", "ellipse", "--s", "-1", s=-1.0)
     compare(quad, "quadrotor", "sphere", "--hover-input", "0.3,0.3", hover_input=[0.3, 0.3])
-    with pytest.raises(dodeca.InputError, match=r"^--sigma: expected 6 variances"):
+    with pytest.raises(dodeca.InputError, match=r"^sigma: expected 6 variances"):
         dodeca.allocate(quad, sigma=[1.0, 2.0, 3.0])
     one = dodeca.Configuration(modules=[{"lattice": (0, 0, 0), "rotor": "up", "spin": "cw"}])
     with pytest.raises(dodeca.Infeasible):

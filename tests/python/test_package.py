@@ -34,14 +34,29 @@ def doc_comment(header, declaration):
 
 
 @pytest.mark.parametrize("function,header,declaration", [
-    (dodeca.allocate, "api/allocate.hpp", 'std::string method = "sphere";'),
-    (dodeca.allocate, "api/allocate.hpp", "double s = 1.0;"),
     (dodeca.optimize, "api/optimize.hpp", 'std::string objective = "torque";'),
     (dodeca.optimize, "api/optimize.hpp", "double max_hover_deflection = 0.0;"),
     (dodeca.export, "api/export.hpp", 'std::string allocation = "pinv";'),
 ])
 def test_docstrings_are_the_doc_comments(function, header, declaration):
     assert doc_comment(header, declaration) in function.__doc__
+
+
+@pytest.mark.parametrize("function", [dodeca.allocate, dodeca.simulate, dodeca.structure])
+def test_schema_docstrings_are_the_cli_tables(function):
+    # A function built from a request schema documents every keyword as docs/cli.md's table of the
+    # verb does (both come from the schema; a C++ test keeps the table current).
+    verb = function.__name__
+    table = (SOURCE_DIR / "docs" / "cli.md").read_text().split(f"<!-- options: {verb} -->", 1)[1]
+    rows = [r for r in table.split("<!-- end options -->", 1)[0].splitlines() if r.startswith("| `--")]
+    assert len(rows) >= 5
+    doc = function.__doc__
+    assert doc.startswith(f"{verb}(cfg, ")
+    for row in rows:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        keyword = cells[1].split("`")[1]
+        assert f"\n  {keyword}: " in doc, keyword
+        assert cells[-1] in doc, keyword
 
 
 def test_every_public_name_is_documented():

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import dodeca
-from conftest import assert_same, cli_error, cli_json, run_cli
+from conftest import respelled, assert_same, cli_error, cli_json, run_cli
 
 
 def vtu_arrays(path):
@@ -25,7 +25,7 @@ def test_structure_is_the_clis(case, load_case, out_dir):
         s = dodeca.structure(c, load_case=load_case)
     except dodeca.Error as e:  # e.g. a vehicle that cannot hover has no hover load case
         code, message = cli_error("structure", arg, "--load-case", load_case)
-        assert str(e) == message
+        assert str(e) == respelled(message)
         return
     ref = cli_json("structure", arg, "--load-case", load_case)
     assert_same(s.json, ref)

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "schema_options.hpp"
 #include "command_registry.hpp"
 #include "dodeca/api/allocate.hpp"
 #include "dodeca/status.hpp"
@@ -14,18 +15,9 @@ namespace {
 
 struct AllocateCli {
   ConfigArgs config;
-  std::string method = "sphere";
-  double s = 1.0;
-  std::string solver = "lawson";
-  double global_seconds = 0.0;
-  std::vector<double> hover_input;
-  std::vector<double> sigma;
-  int max_iter = 1000;
-  int lawson_max_iter = 5000;
+  SchemaOptions<api::AllocateRequest> options;  ///< every computation option (api::allocate_schema)
   bool json = false;
-  bool failures = false;
   std::string sweep_dir;
-  int sweep_points = 41;
 };
 
 void print_human(const api::AllocateReport& rep) {
@@ -62,7 +54,7 @@ void print_human(const api::AllocateReport& rep) {
     tg.add_row(g);
     std::cout << tg.str();
   }
-  if (o.failures) {
+  if (rep.request.failures) {
     std::cout << "\nrotor failures (re-optimised by Program III.2):\n";
     Table tf({"failed", "dof", "hover", "sphere radius", "global radius", "torque_3d", "fz"});
     for (const auto& f : rep.failures) {
@@ -79,21 +71,11 @@ void print_human(const api::AllocateReport& rep) {
 
 void run(const AllocateCli& o, ExitCode* code) {
   api::AllocateRequest q;
-  q.method = o.method;
-  q.s = o.s;
-  q.solver = o.solver;
-  q.max_iterations = o.max_iter;
-  q.lawson_max_iterations = o.lawson_max_iter;
-  q.global_max_seconds = o.global_seconds;
+  o.options.apply(q);
   q.global_progress = stderr_progress("global authority", "generator subsets");
   q.cancel = interrupt_token();
-  if (!o.sigma.empty()) q.sigma = api::sigma_from_list(o.sigma);
-  q.failures = o.failures;
   q.sweep_dir = o.sweep_dir;
-  q.sweep_points = o.sweep_points;
   const Configuration c = load_config_args(o.config);
-  if (!o.hover_input.empty())
-    q.hover_input = Eigen::Map<const VectorX>(o.hover_input.data(), static_cast<Eigen::Index>(o.hover_input.size()));
   const api::AllocateReport rep = api::allocate(c, q);
   if (o.json) {
     print_json(api::to_json(rep));
@@ -117,35 +99,10 @@ void setup(CLI::App& app, ExitCode* code) {
       "max_avg_power (E|u|^1.5, units of the power at u = 1). Exit 3 if the vehicle cannot hover or the "
       "program is infeasible, 4 on a solver failure or limit.");
   add_config_args(cmd, o->config);
-  cmd->add_option("--method", o->method, "pinv | sphere | ellipse | power (default sphere)");
-  cmd->add_option("--s", o->s, "ellipse parameter s > 0 of Q_s (default 1; thrust N vs torque N m weighting)");
-  cmd->add_option("--solver", o->solver,
-                  "lawson (default: certified bracket of the optimum, Programs III.2/III.3; power uses ipopt) | "
-                  "ipopt | csdp (conic back-end; sphere and ellipse only)");
-  cmd->add_option("--global-seconds", o->global_seconds,
-                  "time budget of the exact global authority (0 = none, the default; progress is shown on stderr "
-                  "after 1 s); when reached, a certified bracket is reported (global_authority = lower bound, "
-                  "global_authority_upper)");
-  cmd->add_option("--hover-input", o->hover_input,
-                  "hover input u^h, n comma-separated values with M_tt u^h = t^h (default M_tt+ t^h)")
-      ->delimiter(',');
-  cmd->add_option("--sigma", o->sigma,
-                  "command covariance (eq. 12): 6 variances or 36 entries row-major, SI units squared "
-                  "(default: std 10% of the hover thrust on forces, times the arm |M_to|/|M_th| on torques)")
-      ->delimiter(',');
-  cmd->add_option("--max-iter", o->max_iter,
-                  "iteration limit of Ipopt (default 1000; also the Ipopt stage after a Lawson iteration that stopped "
-                  "short; CSDP keeps its built-in limit)");
-  cmd->add_option("--lawson-max-iter", o->lawson_max_iter,
-                  "iteration limit of the Lawson iteration (default 5000); reached, Ipopt finishes the program "
-                  "(should Ipopt fail, the certified Lawson bracket is reported, status limit)");
-  cmd->add_flag("--failures", o->failures,
-                "analyse every single rotor failure (and every pair when n >= 8): DOF, hover feasibility, "
-                "authority after re-optimising Program III.2, exact global authority");
+  o->options.add(cmd, api::allocate_schema());
   cmd->add_option("--sweep", o->sweep_dir,
                   "write the data and pictures of Figs. 8-10 into this folder (s-sweep of C_s, power curve, "
                   "reachable sets for s = 0.1, 1, 10 and of T)");
-  cmd->add_option("--sweep-points", o->sweep_points, "number of s values of the sweep, log-spaced 0.01..100 (default 41)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, code] { run(*o, code); });
 }

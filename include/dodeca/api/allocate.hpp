@@ -14,6 +14,7 @@
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/failures.hpp"
 #include "dodeca/allocation/zonotope.hpp"
+#include "dodeca/api/schema.hpp"
 #include "dodeca/cancel.hpp"
 #include "dodeca/config/configuration.hpp"
 
@@ -37,6 +38,12 @@ struct AllocateRequest {
   std::string sweep_dir;                ///< non-empty: write the data and pictures of Figs. 8–10 here
   int sweep_points = 41;                ///< s values of the sweep
 };
+
+/// The computation options of AllocateRequest: method, s, solver, hover_input, sigma,
+/// max_iterations (alias max_iter), lawson_max_iterations (alias lawson_max_iter),
+/// global_authority, global_max_seconds (alias global_seconds), failures, sweep_points. The sweep's
+/// folder is a front end's own output option (sweep_dir).
+[[nodiscard]] const Schema<AllocateRequest>& allocate_schema();
 
 struct AllocateReport {
   std::string name;

@@ -27,7 +27,7 @@ enum class FrontEnd { kCli, kPython, kHttp };
 
 /// A pointer to one value of a request, of one of the kinds a field can hold.
 using ValuePtr = std::variant<bool*, int*, long long*, std::uint64_t*, double*, std::string*, std::optional<double>*,
-                              std::optional<Vector3>*>;
+                              std::optional<Vector3>*, std::optional<VectorX>*, std::optional<Matrix6>*>;
 
 /// What a field is, whatever request it belongs to.
 struct FieldInfo {
@@ -51,8 +51,9 @@ struct FieldInfo {
 [[nodiscard]] std::string respelled(const std::string& message, FrontEnd front_end);
 
 /// Sets the value from JSON (HTTP bodies, Python arguments). Type, finiteness, integrality,
-/// choice and range are checked; a null leaves an optional empty. @throws InputError naming
-/// `spelling`.
+/// choice and range are checked; a null empties an optional and leaves any other field at its
+/// default. A vector takes a list of numbers; a 6 × 6 matrix 36 entries (row-major, or nested rows)
+/// or its 6 diagonal entries. @throws InputError naming `spelling`.
 void set_from_json(const ValuePtr& value, const FieldInfo& f, const nlohmann::json& v, const std::string& spelling);
 /// Sets the value from command-line text ("3", "1,0.5,0", "step"), with the same checks.
 void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string& text, const std::string& spelling);
@@ -70,7 +71,8 @@ void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string&
 template <class R>
 struct Field {
   using Member = std::variant<bool R::*, int R::*, long long R::*, std::uint64_t R::*, double R::*, std::string R::*,
-                              std::optional<double> R::*, std::optional<Vector3> R::*>;
+                              std::optional<double> R::*, std::optional<Vector3> R::*, std::optional<VectorX> R::*,
+                              std::optional<Matrix6> R::*>;
   FieldInfo info;
   Member member;
   [[nodiscard]] ValuePtr in(R& r) const {
