@@ -17,7 +17,7 @@ set(doc_headers
     ${PROJECT_SOURCE_DIR}/include/dodeca/dynamics/vehicle_model.hpp
     ${PROJECT_SOURCE_DIR}/include/dodeca/structure/indicators.hpp
     ${PROJECT_SOURCE_DIR}/include/dodeca/sim/simulator.hpp
-    ${PROJECT_SOURCE_DIR}/include/dodeca/optimize/allocator.hpp)
+    ${PROJECT_SOURCE_DIR}/include/dodeca/optimize/malloc_tuning.hpp)
 file(GLOB api_headers CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/dodeca/api/*.hpp)
 list(APPEND doc_headers ${api_headers})
 set(doc_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -16,7 +16,7 @@
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "commands/optimize_hook.hpp"
-#include "dodeca/optimize/allocator.hpp"
+#include "dodeca/optimize/malloc_tuning.hpp"
 #include "dodeca/status.hpp"
 
 namespace {

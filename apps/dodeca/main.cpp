@@ -8,7 +8,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "dodeca/optimize/allocator.hpp"
+#include "dodeca/optimize/malloc_tuning.hpp"
 #include "dodeca/status.hpp"
 
 int main(int argc, char** argv) {

@@ -4,7 +4,7 @@
 #include "common.hpp"
 #include "dodeca/api/optimize.hpp"
 #include "dodeca/config/config_io.hpp"
-#include "dodeca/optimize/allocator.hpp"
+#include "dodeca/optimize/malloc_tuning.hpp"
 
 namespace dodeca::python {
 
@@ -100,7 +100,7 @@ Optimization run(const OptimizeArgs& a) {
 
 void expose_optimize(py::module_& m) {
   m.def("tune_allocator_for_solvers", &optimize::tune_allocator_for_solvers,
-        doc::allocator__tune_allocator_for_solvers);
+        doc::malloc_tuning__tune_allocator_for_solvers);
   py::class_<CancelToken>(m, "CancelToken", doc::cancel)
       .def(py::init<>())
       .def("request", &CancelToken::request, doc::cancel__CancelToken__request)

@@ -1,4 +1,4 @@
-#include "dodeca/optimize/allocator.hpp"
+#include "dodeca/optimize/malloc_tuning.hpp"
 
 #include <cstdlib>  // defines __GLIBC__ (on glibc), which the #if below tests
 

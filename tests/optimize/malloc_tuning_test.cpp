@@ -11,7 +11,7 @@
 #include <cstring>
 #include <thread>
 
-#include "dodeca/optimize/allocator.hpp"
+#include "dodeca/optimize/malloc_tuning.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -63,7 +63,7 @@ long faults_in_child(bool tuned, int rounds) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0 ? f : -1;
 }
 
-TEST(Allocator, FreedSolverWorkspacesStayMapped) {
+TEST(MallocTuning, FreedSolverWorkspacesStayMapped) {
   constexpr int kRounds = 200;
   const long tuned = faults_in_child(true, kRounds);
   if (tuned == -2) GTEST_SKIP() << "this C library (or a sanitizer's allocator) has no mallopt thresholds";
