@@ -78,7 +78,7 @@ AllocationProblem lattice_block(int n) {
 template <class Allocator>
 void BM_PinvAllocator(benchmark::State& state) {
   const PreparedProblem p = prepare(lattice_block(static_cast<int>(state.range(0))));
-  Allocator a(pseudo_inverse(p.M_tt), p.u_h, p.t_h, p.u_min, p.u_max);
+  Allocator a(dynamics::pseudo_inverse(p.M_tt), p.u_h, p.t_h, p.u_min, p.u_max);
   VectorX u(p.n());
   Wrench t = p.t_h;
   t(kTx) += 30;
@@ -201,7 +201,7 @@ CallStats time_calls(Alloc& a, const std::vector<Wrench>& ts, const PreparedProb
 /// part of the time (thrust to ±60 % of hover, torques and lateral forces to about the largest
 /// sphere of the pseudo-inverse times 3).
 std::vector<Wrench> trajectory(const PreparedProblem& p, int steps) {
-  const double rho = ball_radius(p, pseudo_inverse(p.M_tt), Matrix6::Identity());
+  const double rho = ball_radius(p, dynamics::pseudo_inverse(p.M_tt), Matrix6::Identity());
   std::vector<Wrench> ts(static_cast<std::size_t>(steps));
   const std::array<double, 6> f{0.37, 0.53, 0.29, 1.1, 0.83, 0.61};  // Hz
   for (int k = 0; k < steps; ++k) {

@@ -31,11 +31,11 @@ AllocationSummary allocate(const PreparedProblem& p, const AllocateOptions& o) {
   const Matrix6 Qs = (o.method == Method::kEllipse) ? ellipse_Qs(o.s) : Matrix6(Matrix6::Identity());
   switch (o.method) {
     case Method::kPinv:
-      out.result.C = pseudo_inverse(p.M_tt);
+      out.result.C = dynamics::pseudo_inverse(p.M_tt);
       out.result.status = SolveStatus::kOptimal;
       out.result.solver = "closed-form";
       out.result.solver_status = "Moore-Penrose inverse (SVD)";
-      out.result.proper = check_proper(p.M_tt, out.result.C);
+      out.result.proper = dynamics::check_proper(p.M_tt, out.result.C);
       out.result.radius = ellipse_radius(p, out.result.C, Qs);
       out.result.s = 1.0 / out.result.radius;
       break;

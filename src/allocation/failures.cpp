@@ -25,14 +25,14 @@ FailureCase analyse(const PreparedProblem& p, const std::vector<int>& failed, co
   q.t_h = p.t_h;
   q.u_min = p.u_min;
   q.u_max = p.u_max;
-  const auto K = range_basis(q.M_tt);
+  const auto K = dynamics::range_basis(q.M_tt);
   fc.dof = static_cast<int>(K.cols());
   if ((p.t_h - K * (K.transpose() * p.t_h)).norm() > tol::kLpFeasibility * std::max(1.0, p.t_h.norm())) {
     fc.message = "t^h not in range of the remaining actuation matrix";
     return fc;
   }
   // Hover input: M'⁺ t^h if strictly inside the box, else the most centred one (LP).
-  const VectorX u_pinv = pseudo_inverse(q.M_tt) * p.t_h;
+  const VectorX u_pinv = dynamics::pseudo_inverse(q.M_tt) * p.t_h;
   auto min_margin = [&](const VectorX& u) { return std::min((p.u_max - u.array()).minCoeff(), (u.array() - p.u_min).minCoeff()); };
   q.u_h = u_pinv;
   const double strictly_inside = min_hover_margin(p.u_min, p.u_max);

@@ -109,10 +109,10 @@ class CentredHoverLp final : public Ipopt::TNLP {
 }  // namespace
 
 CentredHover centred_hover_input(const ActuationMatrix& M_tt, const Wrench& t_h, double u_min, double u_max) {
-  const auto K = range_basis(M_tt);
+  const auto K = dynamics::range_basis(M_tt);
   const Eigen::MatrixXd P = K.transpose() * M_tt;
   const Eigen::VectorXd q = K.transpose() * t_h;
-  const Eigen::VectorXd u0 = pseudo_inverse(M_tt) * t_h;
+  const Eigen::VectorXd u0 = dynamics::pseudo_inverse(M_tt) * t_h;
   Ipopt::SmartPtr<CentredHoverLp> lp = new CentredHoverLp(P, q, u0, u_min, u_max);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetIntegerValue("print_level", 0);
@@ -129,7 +129,7 @@ CentredHover centred_hover_input(const ActuationMatrix& M_tt, const Wrench& t_h,
                                                                                        : SolveStatus::kFailure;
   if (lp->u_.size() == M_tt.cols()) {
     // Restore M_tt u = t^h exactly (minimum-norm correction), then measure the true margin.
-    out.u = lp->u_ + pseudo_inverse(M_tt) * (t_h - M_tt * lp->u_);
+    out.u = lp->u_ + dynamics::pseudo_inverse(M_tt) * (t_h - M_tt * lp->u_);
     out.margin = std::min((u_max - out.u.array()).minCoeff(), (out.u.array() - u_min).minCoeff());
   }
   return out;

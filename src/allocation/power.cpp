@@ -131,7 +131,7 @@ ProgramResult power_optimal(const PreparedProblem& p, const Matrix6& Sigma, cons
   detail::project_onto_equalities(P, sol.D);
   res.C = (sol.D / sigma) * p.K.transpose();
   detail::copy_outcome(sol, res);
-  res.proper = check_proper(p.M_tt, res.C);
+  res.proper = dynamics::check_proper(p.M_tt, res.C);
   res.radius = ellipse_radius(p, res.C, Matrix6::Identity());
   res.s = max_avg_power(p, res.C, Sigma);
   return res;

@@ -24,7 +24,8 @@ PreparedProblem prepare(const AllocationProblem& in) {
   p.t_h = in.t_h;
   p.u_min = in.u_min;
   p.u_max = in.u_max;
-  RangeDecomposition svd = range_decomposition(in.M_tt);  // one decomposition for K, σ_max and M_tt⁺
+  // One decomposition for K, σ_max and M_tt⁺.
+  dynamics::RangeDecomposition svd = dynamics::range_decomposition(in.M_tt);
   p.K = std::move(svd.K);
   p.rank = svd.rank;
   p.H = p.K.lazyProduct(p.K.transpose());

@@ -75,7 +75,7 @@ ProgramResult solve_lawson(const PreparedProblem& p, const Matrix6& Q, const Pro
         << " with the optimum radius in [" << m.radius << ", " << m.upper << "]";
     res.message = msg.str();
   }
-  res.proper = check_proper(p.M_tt, res.C);
+  res.proper = dynamics::check_proper(p.M_tt, res.C);
   res.radius = ellipse_radius(p, res.C, Q);
   res.s = 1.0 / res.radius;
   return res;
@@ -150,7 +150,7 @@ ProgramResult solve_program_iii3(const PreparedProblem& p, const Matrix6& Q, con
   const Eigen::MatrixXd D = sol.D / sigma;
   res.C = D * p.K.transpose();
   detail::copy_outcome(sol, res);
-  res.proper = check_proper(p.M_tt, res.C);
+  res.proper = dynamics::check_proper(p.M_tt, res.C);
   res.radius = ellipse_radius(p, res.C, Q);
   res.s = (n == r) ? 1.0 / res.radius : sol.tau / sigma;
   return res;

@@ -57,7 +57,7 @@ SweepData allocation_sweep(const PreparedProblem& p, const SweepOptions& o) {
     pt.radius = r.radius;
     d.points.push_back(pt);
   }
-  const AllocationMatrix Cp = pseudo_inverse(p.M_tt);
+  const AllocationMatrix Cp = dynamics::pseudo_inverse(p.M_tt);
   d.pinv_power = max_avg_power(p, Cp, Sigma);
   d.pinv_authority = authority(p, Cp);
   const ProgramResult pw = power_optimal(p, Sigma, o.program);

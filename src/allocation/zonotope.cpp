@@ -144,7 +144,7 @@ void finish(const PreparedProblem& p, const Setup& s, const Minima& mn, bool com
     out.sphere_radius = out.sphere_upper;
   } else {
     // T ⊇ T_C for the pseudo-inverse C (Fact III.2): its closed-form authority is a lower bound.
-    const AllocationMatrix C = pseudo_inverse(p.M_tt);
+    const AllocationMatrix C = dynamics::pseudo_inverse(p.M_tt);
     out.authority = authority(p, C);
     for (int k = 0; k < kNumSubspaces; ++k) {
       const auto kk = static_cast<std::size_t>(k);

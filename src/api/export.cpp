@@ -20,7 +20,7 @@ namespace {
 /// The allocation matrix for the ArduPilot factors: pinv, or a method of the allocation library.
 AllocationMatrix allocation_for(const Configuration& c, const std::string& method_name) {
   const allocation::Method method = allocation::method_from_string(method_name);
-  if (method == allocation::Method::kPinv) return allocation::pseudo_inverse(actuation_matrix(c));
+  if (method == allocation::Method::kPinv) return dynamics::pseudo_inverse(actuation_matrix(c));
   allocation::AllocateOptions ao;
   ao.method = method;
   const allocation::AllocationSummary s = allocation::allocate(allocation::prepare(allocation::make_problem(c)), ao);

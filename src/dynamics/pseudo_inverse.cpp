@@ -8,7 +8,7 @@
 #include <limits>
 #include <string>
 
-namespace dodeca::allocation {
+namespace dodeca::dynamics {
 namespace {
 
 /// M_tt = U diag(s) Vᵀ: U 6 × 6, s descending (min(6, n) values), V n × min(6, n).
@@ -109,10 +109,6 @@ Matrix6 range_projector(const ActuationMatrix& M_tt) {
   return K * K.transpose();
 }
 
-}  // namespace dodeca::allocation
-
-namespace dodeca::allocation {
-
 ProperCheck check_proper(const ActuationMatrix& M_tt, const AllocationMatrix& C) {
   if (C.rows() != M_tt.cols()) {
     throw InputError("allocation matrix: expected " + std::to_string(M_tt.cols()) + " rows (one per module), got " +
@@ -127,4 +123,4 @@ ProperCheck check_proper(const ActuationMatrix& M_tt, const AllocationMatrix& C)
   return r;
 }
 
-}  // namespace dodeca::allocation
+}  // namespace dodeca::dynamics

@@ -60,7 +60,7 @@ int degrees_of_freedom(const ActuationMatrix& M_tt) {
   // (tol::kGramFullRankRatio: the SVD's decision at a fraction of its cost), else the SVD.
   if (M_tt.cols() >= 6 && M_tt.allFinite()) {
     const Eigen::SelfAdjointEigenSolver<Matrix6> es(M_tt.lazyProduct(M_tt.transpose()), Eigen::EigenvaluesOnly);
-    if (es.info() == Eigen::Success && allocation::gram_proves_full_rank(es.eigenvalues())) return 6;
+    if (es.info() == Eigen::Success && dynamics::gram_proves_full_rank(es.eigenvalues())) return 6;
   }
   const Eigen::VectorXd s = actuation_singular_values(M_tt);
   if (s.size() == 0 || s(0) == 0.0) return 0;
@@ -172,7 +172,7 @@ VehicleSummary summarize(const Configuration& c) {
   s.rotor_tilts_deg.resize(c.size());
   for (int i = 0; i < c.size(); ++i)
     s.rotor_tilts_deg(i) = std::acos(std::clamp(c.rotor(i).z(), -1.0, 1.0)) * 180.0 / M_PI;
-  s.hover_input_pinv = allocation::pseudo_inverse(s.actuation_matrix) * hover_wrench(c);
+  s.hover_input_pinv = dynamics::pseudo_inverse(s.actuation_matrix) * hover_wrench(c);
   return s;
 }
 

@@ -48,7 +48,7 @@ void rotor_elements(std::ostringstream& s, const Configuration& c, int i, const 
 
 VectorX export_hover_input(const Configuration& c, std::string* warning) {
   const ModuleParams& p = c.params();
-  const VectorX u = allocation::pseudo_inverse(actuation_matrix(c)) * hover_wrench(c);
+  const VectorX u = dynamics::pseudo_inverse(actuation_matrix(c)) * hover_wrench(c);
   if (u.minCoeff() >= p.u_min && u.maxCoeff() <= p.u_max) return u;
   const HoverFeasibility h = hover_feasibility(c);
   if (h.feasible) return h.u;

@@ -162,7 +162,7 @@ bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& p
     return false;
   }
   if (!constraints.min_authority.empty()) {
-    const AllocationMatrix C = allocation::pseudo_inverse(prepared.M_tt);
+    const AllocationMatrix C = dynamics::pseudo_inverse(prepared.M_tt);
     for (const auto& ma : constraints.min_authority) {
       const double r = allocation::ball_radius(prepared, C, allocation::subspace_projector(ma.axis));
       if (r < ma.value) {
@@ -227,7 +227,7 @@ Score evaluate_objective(const std::vector<ModuleSpec>& modules, const ModulePar
       if (objective != Objective::kEllipse && !subspace_in_range(p, Q))
         return infeasible(std::string(to_string(objective)) + " subspace not in range(M_tt)", p.rank);
       if (surrogate) {
-        const double r = allocation::ellipse_radius(p, allocation::pseudo_inverse(p.M_tt), Q);
+        const double r = allocation::ellipse_radius(p, dynamics::pseudo_inverse(p.M_tt), Q);
         return finish(objective, r, 0.0, p.rank, false);
       }
       const MinimaxResult m = minimax_ellipse(p, Q, options, hint);
@@ -535,7 +535,7 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
       v += std::isfinite(d) ? std::max(0.0, 1.0 - c.max_hover_deflection_m / d) : kMechanismViolation;
     }
     if (!c.min_authority.empty()) {
-      const AllocationMatrix C = allocation::pseudo_inverse(p.M_tt);
+      const AllocationMatrix C = dynamics::pseudo_inverse(p.M_tt);
       for (const auto& ma : c.min_authority) {
         const double r = allocation::ball_radius(p, C, allocation::subspace_projector(ma.axis));
         if (r < ma.value && ma.value > 0.0) v += (ma.value - r) / ma.value;
@@ -550,7 +550,7 @@ double violation_measure(const std::vector<ModuleSpec>& modules, const ModulePar
 double hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params, HoverMode hover) {
   const Configuration config = Configuration::create("hover-deflection", modules, params);
   const allocation::AllocationProblem ap = candidate_problem(modules, params);
-  if (hover == HoverMode::kMinNorm) return hover_deflection(config, allocation::pseudo_inverse(ap.M_tt) * ap.t_h);
+  if (hover == HoverMode::kMinNorm) return hover_deflection(config, dynamics::pseudo_inverse(ap.M_tt) * ap.t_h);
   const UniformHover h = uniform_hover(ap);
   return h.u.size() > 0 ? hover_deflection(config, h.u) : std::nan("");
 }

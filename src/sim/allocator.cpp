@@ -59,7 +59,7 @@ AllocationFlags MatrixAllocator::allocate(const Wrench& t, VectorX& u) {
 
 std::unique_ptr<Allocator> make_pinv_allocator(const ActuationMatrix& M_tt, const Wrench& t_h, double u_min,
                                                double u_max, VectorX u_h) {
-  AllocationMatrix C = allocation::pseudo_inverse(M_tt);
+  AllocationMatrix C = dynamics::pseudo_inverse(M_tt);
   if (u_h.size() == 0) u_h = C * t_h;
   return std::make_unique<MatrixAllocator>(std::move(C), std::move(u_h), t_h, u_min, u_max);
 }
@@ -93,7 +93,7 @@ bool dykstra(const ActuationMatrix& M, const AllocationMatrix& P, const Wrench& 
 
 bool find_feasible_hover(const ActuationMatrix& M, const Wrench& t_h, double u_min, double u_max, VectorX& u,
                          const HoverSearchOptions& opt) {
-  const AllocationMatrix P = allocation::pseudo_inverse(M);
+  const AllocationMatrix P = dynamics::pseudo_inverse(M);
   const double range = u_max - u_min;
   const VectorX u0 = P * t_h;
   // Largest common margin (Chebyshev-like centre of the hover set), by bisection over the

@@ -28,7 +28,7 @@ std::unique_ptr<Allocator> default_factory(const ActuationMatrix& M, const Wrenc
 
 /// Can a vehicle with actuation M hover under the controller's mode? Returns "" or why not.
 std::string flight_capability(const ActuationMatrix& M, ControlMode mode) {
-  const Matrix6 H = allocation::range_projector(M);
+  const Matrix6 H = dynamics::range_projector(M);
   Wrench e = Wrench::Zero();
   for (int a = (mode == ControlMode::kFullyActuated ? 0 : 2); a < 6; ++a) {
     if (mode == ControlMode::kUnderactuated && (a == 0 || a == 1)) continue;
@@ -48,7 +48,7 @@ bool hover_input(const ActuationMatrix& M, const Wrench& t_h, double u_min, doub
                  const std::vector<bool>& unused) {
   const HoverSearchOptions search;
   const double margin = search.margin_fraction * (u_max - u_min);
-  u_h = allocation::pseudo_inverse(M) * t_h;
+  u_h = dynamics::pseudo_inverse(M) * t_h;
   bool inside = true;
   for (Eigen::Index i = 0; i < u_h.size(); ++i) {
     if (unused[static_cast<std::size_t>(i)]) continue;

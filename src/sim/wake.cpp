@@ -62,8 +62,8 @@ WakeHoverEstimate wake_hover_estimate(const PlantModel& plant, const WakeOptions
   const VectorX w = wake_effectiveness(plant, on);
   const ActuationMatrix M_w = plant.M_tt * w.asDiagonal();
   WakeHoverEstimate e;
-  e.mean_input_nominal = (allocation::pseudo_inverse(plant.M_tt) * t_h).mean();
-  e.mean_input_wake = (allocation::pseudo_inverse(M_w) * t_h).mean();
+  e.mean_input_nominal = (dynamics::pseudo_inverse(plant.M_tt) * t_h).mean();
+  e.mean_input_wake = (dynamics::pseudo_inverse(M_w) * t_h).mean();
   return e;
 }
 

@@ -19,8 +19,8 @@ TEST(Eq45, TetraQuadUniqueAllocationMatchesThePaper) {
   const Configuration c = builtin("tetra-quad");
   const ActuationMatrix M = actuation_matrix(c);
   ASSERT_EQ(degrees_of_freedom(M), 4);
-  const AllocationMatrix C = pseudo_inverse(M);  // unique: n = rank (Section III.B)
-  EXPECT_TRUE(check_proper(M, C).ok(1e-12));
+  const AllocationMatrix C = dynamics::pseudo_inverse(M);  // unique: n = rank (Section III.B)
+  EXPECT_TRUE(dynamics::check_proper(M, C).ok(1e-12));
   // f_x, f_y are outside range(M_tt): a proper C maps them to 0 (Definition III.5).
   EXPECT_LT(C.leftCols(2).cwiseAbs().maxCoeff(), 1e-12 * C.cwiseAbs().maxCoeff());
   for (int k = 0; k < 4; ++k) {

@@ -66,7 +66,7 @@ TEST(ProgramIII4, ImprovesOnPinvAndSphereAndIsLocallyOptimal) {
   ASSERT_EQ(r.status, SolveStatus::kOptimal) << r.solver_status;
   EXPECT_TRUE(r.proper.ok(1e-9));
   EXPECT_NEAR(r.s, max_avg_power(p, r.C, Sigma), 1e-12);
-  EXPECT_LE(r.s, max_avg_power(p, pseudo_inverse(p.M_tt), Sigma) * (1 + 1e-9));
+  EXPECT_LE(r.s, max_avg_power(p, dynamics::pseudo_inverse(p.M_tt), Sigma) * (1 + 1e-9));
   EXPECT_LE(r.s, max_avg_power(p, largest_sphere(p).C, Sigma) * (1 + 1e-9));
   // Perturbations within the proper matrices never lower the maximum (convex program).
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(p.M_tt, Eigen::ComputeFullV);

@@ -39,7 +39,8 @@ TEST(ProgramIII2, IpoptAndCsdpAgreeOnSyntheticVehicles) {
     EXPECT_TRUE(a.proper.ok(kFactTol)) << a.proper.allocation_residual << " " << a.proper.proper_residual;
     EXPECT_TRUE(b.proper.ok(kFactTol)) << b.proper.allocation_residual << " " << b.proper.proper_residual;
     // The optimum is at least as good as the Moore–Penrose inverse.
-    EXPECT_GE(a.radius, ellipse_radius(p, pseudo_inverse(p.M_tt), Matrix6::Identity()) * (1 - kSolverAgreement));
+    EXPECT_GE(a.radius,
+              ellipse_radius(p, dynamics::pseudo_inverse(p.M_tt), Matrix6::Identity()) * (1 - kSolverAgreement));
   }
 }
 
@@ -147,7 +148,7 @@ TEST(ProgramIII3, TorqueProjectorMaximisesTorqueAuthority) {
   EXPECT_NEAR(a.radius, ball_radius(p, a.C, S), 1e-9 * a.radius);
   const ProgramResult sph = largest_sphere(p);
   EXPECT_GE(a.radius, ball_radius(p, sph.C, S) * (1 - kSolverAgreement));
-  EXPECT_GE(a.radius, ball_radius(p, pseudo_inverse(p.M_tt), S));
+  EXPECT_GE(a.radius, ball_radius(p, dynamics::pseudo_inverse(p.M_tt), S));
 }
 
 // A module whose hover input is close to a bound has a margin ~1e-3 of the others: Ipopt's

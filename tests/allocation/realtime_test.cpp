@@ -58,7 +58,7 @@ TEST(MatrixAllocator, ExactInsideScaledOutside) {
 
 TEST(SequentialAllocator, HigherPriorityGroupsSurviveSaturation) {
   const PreparedProblem p = prepare(testing::synthetic_problem(10, 2));
-  const AllocationMatrix C = pseudo_inverse(p.M_tt);
+  const AllocationMatrix C = dynamics::pseudo_inverse(p.M_tt);
   SequentialAllocator a(C, p.u_h, p.t_h, p.u_min, p.u_max);
   VectorX u(p.n());
   Wrench t = p.t_h;
@@ -192,7 +192,7 @@ TEST(WlsAllocator, NonFiniteCommandGivesHover) {
 
 TEST(RealtimeAllocators, NoHeapAllocationPerCall) {
   const PreparedProblem p = prepare(testing::synthetic_problem(16, 4));
-  const AllocationMatrix C = pseudo_inverse(p.M_tt);
+  const AllocationMatrix C = dynamics::pseudo_inverse(p.M_tt);
   MatrixAllocator m(C, p.u_h, p.t_h, p.u_min, p.u_max);
   SequentialAllocator s(C, p.u_h, p.t_h, p.u_min, p.u_max);
   WlsAllocator w(p.M_tt, p.u_h, p.u_min, p.u_max);

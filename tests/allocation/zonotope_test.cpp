@@ -32,7 +32,7 @@ TEST(GlobalAuthority, MatchesQhullOfAllCorners) {
     ASSERT_EQ(g.status, SolveStatus::kOptimal);
     EXPECT_NEAR(g.sphere_radius, hull_sphere_radius(p), 1e-9 * g.sphere_radius);
     // T contains every T_C: the global ball is never smaller than that of a fixed matrix.
-    const Authority a = authority(p, pseudo_inverse(p.M_tt));
+    const Authority a = authority(p, dynamics::pseudo_inverse(p.M_tt));
     for (int k = 0; k < kNumSubspaces; ++k) EXPECT_GE(g.authority.radius[k], a.radius[k] * (1 - 1e-12));
   }
 }
@@ -44,7 +44,7 @@ TEST(GlobalAuthority, QuadrotorAgainstQhullAndUniqueAllocation) {
   ASSERT_EQ(p.rank, 4);
   const GlobalAuthority g = global_authority(p);
   EXPECT_NEAR(g.sphere_radius, hull_sphere_radius(p), 1e-9 * g.sphere_radius);
-  const Authority a = authority(p, pseudo_inverse(p.M_tt));
+  const Authority a = authority(p, dynamics::pseudo_inverse(p.M_tt));
   for (int k = 0; k < kNumSubspaces; ++k) EXPECT_NEAR(g.authority.radius[k], a.radius[k], 1e-9 * (1 + a.radius[k]));
   EXPECT_EQ(g.authority[Subspace::kFx], 0.0);  // a flat quadrotor cannot push sideways
 }

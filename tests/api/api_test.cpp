@@ -95,7 +95,7 @@ TEST(ApiAllocate, SphereBeatsPinvAndStaysInsideTheGlobalSet) {
   q.method = "sphere";
   const AllocateReport sphere = allocate(c, q);
   EXPECT_GE(sphere.summary.radius, pinv.summary.radius * (1.0 - 1e-9));
-  EXPECT_NEAR((pinv.summary.result.C - allocation::pseudo_inverse(actuation_matrix(c))).cwiseAbs().maxCoeff(), 0.0,
+  EXPECT_NEAR((pinv.summary.result.C - dynamics::pseudo_inverse(actuation_matrix(c))).cwiseAbs().maxCoeff(), 0.0,
               1e-12);
   const auto j = to_json(sphere);
   ASSERT_TRUE(j["authority_ratio"].is_object());

@@ -134,7 +134,7 @@ INSTANTIATE_TEST_SUITE_P(All, EveryBuiltin,
 TEST(VehicleModel, QuadrotorHoversNearTableTwoInput) {
   // Table II: the quadrotor hovers near u = 0.30; all rotors vertical so u^h = m g / (n k_th).
   const Configuration c = builtin("quadrotor");
-  const auto C = allocation::pseudo_inverse(actuation_matrix(c));
+  const auto C = dynamics::pseudo_inverse(actuation_matrix(c));
   const Eigen::VectorXd u = C * hover_wrench(c);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(u(i), 1.7 * kGravity / 55.6, 1e-12);
   EXPECT_NEAR(u(0), 0.30, 0.005);
@@ -145,7 +145,7 @@ TEST(VehicleModel, QuadrotorHoversNearTableTwoInput) {
 TEST(VehicleModel, SixDofHexarotorNeedsTableTwoInput) {
   // Table II: the 6DOF hexarotor hovers at 0.58 on average.
   const Configuration c = builtin("hexarotor-6dof");
-  const Eigen::VectorXd u = allocation::pseudo_inverse(actuation_matrix(c)) * hover_wrench(c);
+  const Eigen::VectorXd u = dynamics::pseudo_inverse(actuation_matrix(c)) * hover_wrench(c);
   EXPECT_NEAR(u.mean(), 0.58, 0.01);
 }
 
@@ -172,8 +172,8 @@ TEST(VehicleModel, RankThresholdDocumented) {
 TEST(Projector, FactIII1) {
   for (const char* name : {"quadrotor", "tetra-quad", "omni-12"}) {
     const auto M = actuation_matrix(builtin(name));
-    const auto C = allocation::pseudo_inverse(M);
-    const Matrix6 H = allocation::range_projector(M);
+    const auto C = dynamics::pseudo_inverse(M);
+    const Matrix6 H = dynamics::range_projector(M);
     EXPECT_LT((M * C - H).norm(), 1e-9);
     EXPECT_LT((C * H - C).norm(), 1e-9);
     EXPECT_LT((H * H - H).norm(), 1e-12);
@@ -186,15 +186,15 @@ TEST(Projector, OneDecompositionEqualsTheSeparateOnes) {
   // of the vehicle model, on a 4DOF, a 5DOF-free 6DOF and an over-actuated vehicle.
   for (const char* name : {"quadrotor", "hexarotor-6dof", "omni-12"}) {
     const auto M = actuation_matrix(builtin(name));
-    const auto d = allocation::range_decomposition(M);
+    const auto d = dynamics::range_decomposition(M);
     EXPECT_EQ(d.rank, degrees_of_freedom(M)) << name;
-    EXPECT_LT((d.pinv - allocation::pseudo_inverse(M)).norm(), 1e-12) << name;
-    const auto K = allocation::range_basis(M);
+    EXPECT_LT((d.pinv - dynamics::pseudo_inverse(M)).norm(), 1e-12) << name;
+    const auto K = dynamics::range_basis(M);
     ASSERT_EQ(d.K.cols(), K.cols());
     EXPECT_LT((d.K * d.K.transpose() - K * K.transpose()).norm(), 1e-12) << name;
     EXPECT_LT((d.singular_values - actuation_singular_values(M)).norm(), 1e-9 * d.singular_values(0)) << name;
   }
-  EXPECT_THROW((void)allocation::range_decomposition(ActuationMatrix(6, 0)), InputError);
+  EXPECT_THROW((void)dynamics::range_decomposition(ActuationMatrix(6, 0)), InputError);
 }
 
 TEST(Projector, DecompositionAgreesWithAnIndependentOneAtEveryWidth) {
@@ -206,7 +206,7 @@ TEST(Projector, DecompositionAgreesWithAnIndependentOneAtEveryWidth) {
     for (int rank : {6, 5, 3}) {
       const int k = std::min({rank, n, 6});
       const ActuationMatrix M = Eigen::MatrixXd::Random(6, k) * Eigen::MatrixXd::Random(k, n);
-      const auto d = allocation::range_decomposition(M);
+      const auto d = dynamics::range_decomposition(M);
       EXPECT_EQ(d.rank, k) << n << " columns, rank " << rank;
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(M);
       EXPECT_LT((d.singular_values - svd.singularValues()).norm(), 1e-12 * svd.singularValues()(0));
@@ -236,7 +236,7 @@ TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
       Eigen::VectorXd s(6);
       s << 40.0, 30.0, 22.0, 15.0, 9.0, 40.0 * ratio;
       const ActuationMatrix M = U * s.asDiagonal() * V.transpose();
-      const auto d = allocation::range_decomposition(M);
+      const auto d = dynamics::range_decomposition(M);
       const int expected_rank = ratio > tol::kRankRelative ? 6 : 5;
       EXPECT_EQ(d.rank, expected_rank) << n << " columns, ratio " << ratio;
       EXPECT_EQ(degrees_of_freedom(M), expected_rank) << n << " columns, ratio " << ratio;

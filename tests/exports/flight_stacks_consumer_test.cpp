@@ -79,7 +79,7 @@ TEST(ArduPilotLua, TheFactorsAreTheAllocationMatrixInFrd) {
     SCOPED_TRACE(c.name());
     const ActuationMatrix M = actuation_matrix(c);
     const int dof = degrees_of_freedom(M);
-    const AllocationMatrix C = allocation::pseudo_inverse(M);
+    const AllocationMatrix C = dynamics::pseudo_inverse(M);
     std::string script;
     try {
       script = io::ardupilot_lua(c, C, dof, "pinv");
@@ -111,7 +111,7 @@ TEST(ArduPilotLua, TheFactorsAreTheAllocationMatrixInFrd) {
       C_rebuilt.col(axis_of[k]) = frd_sign[k] * s * f;
     }
     // M C is the projector on the range of M_tt on the axes the frame drives.
-    const Eigen::MatrixXd H = allocation::range_projector(M);
+    const Eigen::MatrixXd H = dynamics::range_projector(M);
     for (int k = 0; k < used; ++k)
       EXPECT_LT((M * C_rebuilt.col(axis_of[k]) - H.col(axis_of[k])).norm(), 1e-4) << "axis " << k;
     ++checked;

@@ -55,7 +55,7 @@ std::string run_lua(const std::string& script, int& status) {
 void expect_lua_runs(const char* name, const std::string& motors_class, int frame_class) {
   const Configuration c = builtin(name);
   const ActuationMatrix M = actuation_matrix(c);
-  const std::string lua = ardupilot_lua(c, allocation::pseudo_inverse(M), degrees_of_freedom(M), "pinv");
+  const std::string lua = ardupilot_lua(c, dynamics::pseudo_inverse(M), degrees_of_freedom(M), "pinv");
   int st = 0;
   const std::string out = run_lua(lua, st);
   EXPECT_EQ(st, 0) << name << ": " << out;
@@ -88,7 +88,7 @@ TEST(ArduPilot, QuadrotorFactorsMatchTheXFrameSigns) {
   // negative roll factor, a motor in front a positive pitch factor, a CCW motor a positive yaw factor.
   const Configuration c = builtin("quadrotor");
   const ActuationMatrix M = actuation_matrix(c);
-  const std::string lua = ardupilot_lua(c, allocation::pseudo_inverse(M), 4, "pinv");
+  const std::string lua = ardupilot_lua(c, dynamics::pseudo_inverse(M), 4, "pinv");
   const std::regex re(R"(add_motor_raw\((\d+), ([-0-9.]+), ([-0-9.]+), ([-0-9.]+), (\d+)\))");
   int count = 0;
   for (auto it = std::sregex_iterator(lua.begin(), lua.end(), re); it != std::sregex_iterator(); ++it) {

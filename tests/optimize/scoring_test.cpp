@@ -53,7 +53,7 @@ TEST(Scoring, LawsonMatchesIpoptProgramIII3) {
       // The bracket is certified: Ipopt's feasible C cannot beat the upper bound.
       EXPECT_LE(ip.radius, m.upper * (1.0 + kProgramAgreement)) << name;
       // The returned C is proper (Fact III.1) and achieves the radius.
-      EXPECT_TRUE(allocation::check_proper(p.M_tt, m.C).ok(1e-9)) << name;
+      EXPECT_TRUE(dynamics::check_proper(p.M_tt, m.C).ok(1e-9)) << name;
       EXPECT_NEAR(allocation::ellipse_radius(p, m.C, Q), m.radius, 1e-12 * m.radius) << name;
     }
   }
@@ -68,7 +68,7 @@ TEST(Scoring, UniqueAllocationIsClosedForm) {
   const Matrix6 S = objective_Q(Objective::kTorque, {});
   const MinimaxResult m = minimax_ellipse(p, S);
   EXPECT_EQ(m.iterations, 1);
-  EXPECT_NEAR(m.radius, allocation::ball_radius(p, allocation::pseudo_inverse(p.M_tt), S), 1e-12 * m.radius);
+  EXPECT_NEAR(m.radius, allocation::ball_radius(p, dynamics::pseudo_inverse(p.M_tt), S), 1e-12 * m.radius);
 }
 
 TEST(Scoring, ScoreIsInvariantUnderTranslationAndRotation) {

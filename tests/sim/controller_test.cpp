@@ -31,7 +31,7 @@ TEST(Allocator, UnsaturatedCommandIsThePseudoInverse) {
   VectorX u(p.rotors());
   const AllocationFlags f = a->allocate(t, u);
   EXPECT_FALSE(f.saturated);
-  EXPECT_LT((u - allocation::pseudo_inverse(p.M_tt) * t).norm(), 1e-12);
+  EXPECT_LT((u - dynamics::pseudo_inverse(p.M_tt) * t).norm(), 1e-12);
   EXPECT_LT((p.M_tt * u - t).norm(), 1e-9);
 }
 

@@ -62,7 +62,7 @@ struct ProgramResult {
   int iterations = 0;
   double gap = 0.0;                ///< CSDP relative duality gap; Ipopt final dual infeasibility; Lawson (upper − radius)/upper
   double upper = 0.0;              ///< Lawson: certified upper bound on the optimal radius (0 for the others)
-  ProperCheck proper;              ///< Fact III.1 residuals of C
+  dynamics::ProperCheck proper;    ///< Fact III.1 residuals of C
 };
 
 /// Program III.2: the proper C maximising the radius of the sphere around t^h inside T_C.

@@ -1,13 +1,12 @@
 #pragma once
 /// @file Moore–Penrose allocation and the projector on range(M_tt) (Section III.A–B, Fact III.1).
-/// Part of the dynamics library (src/dynamics/pseudo_inverse.cpp): the vehicle summary reports the
-/// minimum-norm hover input, and allocation depends on dynamics, not the reverse. The functions
-/// keep the namespace `allocation` of the programs of Section III that are built on them.
+/// Part of the dynamics library: the vehicle summary reports the minimum-norm hover input, and the
+/// allocation programs of Section III, built on these functions, depend on dynamics.
 
 #include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
 
-namespace dodeca::allocation {
+namespace dodeca::dynamics {
 
 /// Moore–Penrose inverse M_tt⁺ (n × 6) by SVD, singular values below
 /// tol::kRankRelative · σ_max treated as zero (Fact III.2: a proper allocation matrix); a matrix
@@ -54,4 +53,4 @@ struct ProperCheck {
 /// @throws InputError if C is not n × 6 with n = M_tt.cols() or has a non-finite entry.
 [[nodiscard]] ProperCheck check_proper(const ActuationMatrix& M_tt, const AllocationMatrix& C);
 
-}  // namespace dodeca::allocation
+}  // namespace dodeca::dynamics

@@ -31,7 +31,7 @@ namespace dodeca {
 [[nodiscard]] Eigen::VectorXd actuation_singular_values(const ActuationMatrix& M_tt);
 
 /// DOF = rank M_tt (Definition III.1), by SVD: σ_i > tol::kRankRelative · σ_max (rank 6 without it
-/// when allocation::gram_proves_full_rank, the same decision).
+/// when dynamics::gram_proves_full_rank, the same decision).
 [[nodiscard]] int degrees_of_freedom(const ActuationMatrix& M_tt);
 
 /// Result of the hover-feasibility LP.

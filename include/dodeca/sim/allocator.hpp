@@ -57,7 +57,7 @@ class MatrixAllocator final : public Allocator {
   VectorX base_, delta_;
 };
 
-/// Builds the pseudo-inverse allocator (C = M_tt⁺, dodeca::allocation::pseudo_inverse, Fact III.2)
+/// Builds the pseudo-inverse allocator (C = M_tt⁺, dynamics::pseudo_inverse, Fact III.2)
 /// around the hover input u^h. If `u_h` is empty, u^h = C t^h.
 [[nodiscard]] std::unique_ptr<Allocator> make_pinv_allocator(const ActuationMatrix& M_tt, const Wrench& t_h,
                                                              double u_min, double u_max, VectorX u_h = {});
