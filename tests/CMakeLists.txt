@@ -25,6 +25,8 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli exports)
     target_link_libraries(${t} PRIVATE mujoco::mujoco sdformat12::sdformat12 PkgConfig::DODECA_URDFDOM)
   endif()
   target_link_libraries(${t} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock dodeca_warnings)
+  # White-box tests include a module's private headers from src/, e.g. "optimize/mip/model.hpp".
+  target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_compile_definitions(${t} PRIVATE DODECA_TEST_DATA="${DODECA_TEST_DATA}"
                                           DODECA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                           DODECA_CLI="$<TARGET_FILE:dodeca_cli>")

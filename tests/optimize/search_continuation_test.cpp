@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "dodeca/geometry/lattice.hpp"
-#include "dodeca/optimize/search/continuation_pool.hpp"
+#include "optimize/annealing/continuation_pool.hpp"
 
 namespace dodeca::optimize {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/search/chain.hpp"
-#include "dodeca/optimize/search/polish.hpp"
+#include "optimize/annealing/chain.hpp"
+#include "optimize/annealing/polish.hpp"
 
 namespace dodeca::optimize {
 namespace {

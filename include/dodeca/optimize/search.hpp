@@ -69,10 +69,10 @@ struct SearchOptions {
   long long iterations = 200000;
   /// Rounds (the anytime search): each round runs `threads` chains of `iterations`; from round 1
   /// on, chain t of round r continues an earlier result when t + r is odd (re-heated restarts from
-  /// the best result within 8 % of the incumbent not yet continued; search/continuation_pool.hpp)
-  /// and starts fresh otherwise; in the last round of a time limit every chain continues one.
-  /// Every chain has its own seed. 0: rounds until `time_limit` (> 0 then), which is the normal
-  /// end (status kLimit). Same seed, threads, iterations and rounds ⇒ same result.
+  /// the best result within 8 % of the incumbent not yet continued) and starts fresh otherwise;
+  /// in the last round of a time limit every chain continues one. Every chain has its own seed.
+  /// 0: rounds until `time_limit` (> 0 then), which is the normal end (status kLimit). Same seed,
+  /// threads, iterations and rounds ⇒ same result.
   int rounds = 1;
   /// Island exchange after every round (multi-process search, dodeca-mpi); empty: none.
   IslandExchange exchange;

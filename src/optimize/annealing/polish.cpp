@@ -1,5 +1,5 @@
 // The deterministic polish of the search's best configuration.
-#include "dodeca/optimize/search/polish.hpp"
+#include "polish.hpp"
 
 #include <cmath>
 

@@ -7,9 +7,9 @@
 #include <thread>
 
 #include "dodeca/geometry/lattice.hpp"
-#include "dodeca/optimize/search/chain.hpp"
-#include "dodeca/optimize/search/continuation_pool.hpp"
-#include "dodeca/optimize/search/polish.hpp"
+#include "annealing/chain.hpp"
+#include "annealing/continuation_pool.hpp"
+#include "annealing/polish.hpp"
 
 namespace dodeca::optimize {
 

@@ -1,6 +1,6 @@
 #pragma once
 /// @file The moves of the annealing search (search.hpp): each keeps a configuration a connected
-/// set of distinct lattice points. Internal: used by src/optimize/search/ and its tests.
+/// set of distinct lattice points. Internal: used by src/optimize/ and its tests.
 
 #include <optional>
 #include <random>

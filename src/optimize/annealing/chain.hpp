@@ -1,6 +1,6 @@
 #pragma once
 /// @file One annealing chain of the search (search.hpp) and the state the chains of a search
-/// share. Internal: used by src/optimize/search/ and its tests.
+/// share. Internal: used by src/optimize/ and its tests.
 
 #include <atomic>
 #include <chrono>
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "dodeca/optimize/search.hpp"
-#include "dodeca/optimize/search/moves.hpp"
+#include "moves.hpp"
 
 namespace dodeca::optimize::annealing {
 

@@ -1,10 +1,10 @@
 // The results a chain of the anytime search may continue, each at most once.
-#include "dodeca/optimize/search/continuation_pool.hpp"
+#include "continuation_pool.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "dodeca/optimize/search/moves.hpp"
+#include "moves.hpp"
 
 namespace dodeca::optimize::annealing {
 

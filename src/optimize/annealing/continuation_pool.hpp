@@ -1,6 +1,6 @@
 #pragma once
 /// @file Which result a chain of the anytime search continues (search.hpp, rounds). Internal:
-/// used by src/optimize/search/ and its tests.
+/// used by src/optimize/ and its tests.
 
 #include <optional>
 #include <vector>

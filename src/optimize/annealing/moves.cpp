@@ -1,5 +1,5 @@
 // The moves of the annealing search.
-#include "dodeca/optimize/search/moves.hpp"
+#include "moves.hpp"
 
 #include <algorithm>
 #include <iterator>

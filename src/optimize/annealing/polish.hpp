@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "dodeca/optimize/search/chain.hpp"
+#include "chain.hpp"
 
 namespace dodeca::optimize::annealing {
 

@@ -1,11 +1,11 @@
 // One annealing chain of the search: start, repair walk, exploration and annealing.
-#include "dodeca/optimize/search/chain.hpp"
+#include "chain.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/search/polish.hpp"
+#include "polish.hpp"
 
 namespace dodeca::optimize::annealing {
 
