@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dodeca/optimize/mip/cbc_run.hpp"
+#include "optimize/mip/cbc_run.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

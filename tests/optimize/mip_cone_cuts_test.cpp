@@ -5,7 +5,7 @@
 
 #include <OsiRowCut.hpp>
 
-#include "dodeca/optimize/mip/cone_cuts.hpp"
+#include "optimize/mip/cone_cuts.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

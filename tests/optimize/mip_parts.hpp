@@ -12,8 +12,8 @@
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
-#include "dodeca/optimize/mip/build.hpp"
-#include "dodeca/optimize/mip/model.hpp"
+#include "optimize/mip/build.hpp"
+#include "optimize/mip/model.hpp"
 
 namespace dodeca::optimize::mip_test {
 

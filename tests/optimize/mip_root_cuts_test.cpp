@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "dodeca/optimize/mip.hpp"
-#include "dodeca/optimize/mip/root_cuts.hpp"
+#include "optimize/mip/root_cuts.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

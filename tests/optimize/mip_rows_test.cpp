@@ -8,7 +8,7 @@
 #include <cmath>
 #include <set>
 
-#include "dodeca/optimize/mip/rows.hpp"
+#include "optimize/mip/rows.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

@@ -8,7 +8,7 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/mip/sites.hpp"
+#include "optimize/mip/sites.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "dodeca/optimize/mip/structural.hpp"
+#include "optimize/mip/structural.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "dodeca/optimize/mip/cone_cuts.hpp"
-#include "dodeca/optimize/mip/rows.hpp"
-#include "dodeca/optimize/mip/warm_start.hpp"
+#include "optimize/mip/cone_cuts.hpp"
+#include "optimize/mip/rows.hpp"
+#include "optimize/mip/warm_start.hpp"
 #include "mip_parts.hpp"
 
 namespace dodeca::optimize {

@@ -1,5 +1,5 @@
 // Fact V.2: M_tt C = H made linear, for the torque columns (scaled by r) and the force columns.
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

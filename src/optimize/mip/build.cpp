@@ -1,9 +1,9 @@
 // The mixed-integer model of Section V assembled from its parts (Program V.1 with eqs. 32-38,
 // Fact V.2 and, optionally, eqs. 40-44).
-#include "dodeca/optimize/mip/build.hpp"
+#include "build.hpp"
 
-#include "dodeca/optimize/mip/rows.hpp"
-#include "dodeca/optimize/mip/structural.hpp"
+#include "rows.hpp"
+#include "structural.hpp"
 
 namespace dodeca::optimize::mip {
 

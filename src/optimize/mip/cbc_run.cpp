@@ -1,5 +1,5 @@
 // One branch and bound over the outer approximation (Section V.F), and what its result means.
-#include "dodeca/optimize/mip/cbc_run.hpp"
+#include "cbc_run.hpp"
 
 // CbcModel.hpp first: CbcCutGenerator.hpp uses CbcNode without declaring it.
 #include <CbcModel.hpp>
@@ -13,8 +13,8 @@
 #include <map>
 #include <optional>
 
-#include "dodeca/optimize/mip/root_cuts.hpp"
-#include "dodeca/optimize/mip/structural.hpp"
+#include "root_cuts.hpp"
+#include "structural.hpp"
 
 namespace dodeca::optimize::mip {
 

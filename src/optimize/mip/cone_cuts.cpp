@@ -1,13 +1,13 @@
 // Tangent cuts of the cones of Program V.1 and of the structural cone (eq. 44): the outer
 // approximation is refined where the LP point leaves a cone.
-#include "dodeca/optimize/mip/cone_cuts.hpp"
+#include "cone_cuts.hpp"
 
 #include <OsiClpSolverInterface.hpp>
 #include <OsiRowCut.hpp>
 
 #include <algorithm>
 
-#include "dodeca/optimize/mip/structural.hpp"
+#include "structural.hpp"
 
 namespace dodeca::optimize::mip {
 

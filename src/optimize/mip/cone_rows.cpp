@@ -1,7 +1,7 @@
 // The initial polyhedral outer approximation of the cones of Program V.1.
 #include <algorithm>
 
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

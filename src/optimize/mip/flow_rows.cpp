@@ -1,5 +1,5 @@
 // Eqs. (35)-(37) of Section V.C: the contiguity flow of the placed sites to the root.
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,5 +1,5 @@
 // Hover with a uniform input ū in the mixed-integer model (Program V.1's u^h = ū 1).
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

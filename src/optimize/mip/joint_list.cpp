@@ -8,7 +8,7 @@
 #include "dodeca/geometry/dodecahedron.hpp"
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/mip/structural.hpp"
+#include "structural.hpp"
 #include "dodeca/structure/beam_element.hpp"
 #include "dodeca/structure/compliance_solver.hpp"
 #include "dodeca/structure/frame.hpp"

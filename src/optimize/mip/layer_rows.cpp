@@ -1,6 +1,6 @@
 // The layer-count constraint (Constraints::max_layers) as binaries per layer.
 #include "dodeca/geometry/lattice.hpp"
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

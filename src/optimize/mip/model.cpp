@@ -1,4 +1,4 @@
-#include "dodeca/optimize/mip/model.hpp"
+#include "model.hpp"
 
 #include <CoinPackedVector.hpp>
 

@@ -1,5 +1,5 @@
 // Eqs. (32)-(33) of Section V.B: one option per placed site, n modules.
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

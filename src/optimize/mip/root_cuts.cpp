@@ -1,5 +1,5 @@
 // The root cut loop (Section V.F's outer approximation, refined before the branch and bound).
-#include "dodeca/optimize/mip/root_cuts.hpp"
+#include "root_cuts.hpp"
 
 #include <CoinTime.hpp>
 

@@ -1,4 +1,4 @@
-#include "dodeca/optimize/mip/sites.hpp"
+#include "sites.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/mip/model.hpp"
+#include "model.hpp"
 
 namespace dodeca::optimize {
 

@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "dodeca/optimize/mip.hpp"
-#include "dodeca/optimize/mip/build.hpp"
-#include "dodeca/optimize/mip/cbc_run.hpp"
-#include "dodeca/optimize/mip/sites.hpp"
-#include "dodeca/optimize/mip/warm_start.hpp"
+#include "build.hpp"
+#include "cbc_run.hpp"
+#include "sites.hpp"
+#include "warm_start.hpp"
 
 namespace dodeca::optimize {
 

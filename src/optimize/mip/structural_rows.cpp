@@ -4,7 +4,7 @@
 // (ConeCuts::structural_cut). Scaled: ŵ = w/λ, loads / c_ref (see Structural).
 #include <algorithm>
 
-#include "dodeca/optimize/mip/structural.hpp"
+#include "structural.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,5 +1,5 @@
 // A warm start with a uniform hover input by symmetry (configurations invariant under C3v).
-#include "dodeca/optimize/mip/symmetric_start.hpp"
+#include "symmetric_start.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -10,8 +10,8 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/mip/model.hpp"
-#include "dodeca/optimize/mip/sites.hpp"
+#include "model.hpp"
+#include "sites.hpp"
 
 namespace dodeca::optimize {
 

@@ -3,7 +3,7 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

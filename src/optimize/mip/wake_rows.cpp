@@ -1,5 +1,5 @@
 // Eq. (38) of Section V.D: no module in the wake of another.
-#include "dodeca/optimize/mip/rows.hpp"
+#include "rows.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,6 +1,6 @@
 // The warm start of the mixed-integer model: a configuration placed in the sites, its LP point
 // cut into the cones; its cuts and basis then start Cbc's root LP.
-#include "dodeca/optimize/mip/warm_start.hpp"
+#include "warm_start.hpp"
 
 #include <CoinTime.hpp>
 #include <OsiCuts.hpp>
@@ -13,8 +13,8 @@
 
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
-#include "dodeca/optimize/mip/cone_cuts.hpp"
-#include "dodeca/optimize/mip/structural.hpp"
+#include "cone_cuts.hpp"
+#include "structural.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file Candidate sites and rotor options of the mixed-integer model (Section V.A): the graph
 /// G_k of Definition V.2 (Fact V.1: k = ⌊n/2⌋ suffices), restricted to the allowed layers and
-/// extended by a warm start that does not fit it. Internal (see dodeca/optimize/mip/model.hpp).
+/// extended by a warm start that does not fit it. Internal (see model.hpp).
 
 #include <string>
 #include <vector>

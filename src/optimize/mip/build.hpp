@@ -1,14 +1,14 @@
 #pragma once
 /// @file The whole mixed-integer model: its data, layout and rows in the order solve_mip has
 /// always added them (the row order is part of the behaviour: Cbc's search depends on it).
-/// Internal (see dodeca/optimize/mip/model.hpp).
+/// Internal (see model.hpp).
 
 #include <OsiClpSolverInterface.hpp>
 
 #include <map>
 
-#include "dodeca/optimize/mip/model.hpp"
-#include "dodeca/optimize/mip/sites.hpp"
+#include "model.hpp"
+#include "sites.hpp"
 
 namespace dodeca::optimize::mip {
 

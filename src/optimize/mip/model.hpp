@@ -1,8 +1,8 @@
 #pragma once
 /// @file Internal parts of the mixed-integer model of Section V: the column layout, the linear
-/// model under construction and the data every row group reads. Not API: solve_mip
-/// (src/optimize/mip/solve_mip.cpp) composes the parts declared under dodeca/optimize/mip/, and
-/// their unit tests call them one by one.
+/// model under construction and the data every row group reads. Not installed: solve_mip
+/// (solve_mip.cpp) composes the parts declared in this folder, and their unit tests call them one
+/// by one.
 ///
 /// Columns (Layout): b_{s,k} binaries (site s, option k = rotor and spin), χ_s placement, w_{s,k}
 /// = ū b_{s,k} and its per-site sum ws_s, d_s = r C_τ row of site s and its per-option parts
@@ -39,7 +39,7 @@ struct Option {
   Spin spin;
 };
 
-struct Structural;  // dodeca/optimize/mip/structural.hpp
+struct Structural;  // structural.hpp
 
 /// Column indices of the model.
 struct Layout {

@@ -1,6 +1,5 @@
 #pragma once
-/// @file Helpers of symmetric_start (the C3v-symmetric warm start of mip.hpp). Internal (see
-/// dodeca/optimize/mip/model.hpp).
+/// @file Helpers of symmetric_start (the C3v-symmetric warm start of mip.hpp). Internal (see model.hpp).
 
 #include <array>
 #include <vector>

@@ -1,7 +1,7 @@
 #pragma once
 /// @file The warm start of the mixed-integer model: a given configuration placed in the site set
 /// (a module at the root, rotated so the symmetry rows hold), its binaries fixed and the LP for
-/// the continuous variables cut into the cones. Internal (see dodeca/optimize/mip/model.hpp).
+/// the continuous variables cut into the cones. Internal (see model.hpp).
 
 #include <OsiClpSolverInterface.hpp>
 #include <OsiRowCut.hpp>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "dodeca/optimize/mip/build.hpp"
+#include "build.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,13 +1,12 @@
 #pragma once
 /// @file The structural constraint eqs. (40)–(44) in the mixed-integer model: K w = c over the
 /// extended joint list J_V (eq. 41) with K = Σ χ_x k_x (eq. 42), the products χ_x (k_x w)
-/// linearised by big-M, ‖w‖ ≤ λ by tangent cuts (cone_cuts.hpp). Internal (see
-/// dodeca/optimize/mip/model.hpp).
+/// linearised by big-M, ‖w‖ ≤ λ by tangent cuts (cone_cuts.hpp). Internal (see model.hpp).
 
 #include <optional>
 #include <vector>
 
-#include "dodeca/optimize/mip/model.hpp"
+#include "model.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,15 +1,14 @@
 #pragma once
 /// @file The Cbc run of the mixed-integer model (one branch and bound over the outer
-/// approximation, Section V.F) and the status of its result. Internal (see
-/// dodeca/optimize/mip/model.hpp).
+/// approximation, Section V.F) and the status of its result. Internal (see model.hpp).
 
 #include <OsiClpSolverInterface.hpp>
 
 #include <string>
 #include <vector>
 
-#include "dodeca/optimize/mip/build.hpp"
-#include "dodeca/optimize/mip/cone_cuts.hpp"
+#include "build.hpp"
+#include "cone_cuts.hpp"
 
 namespace dodeca::optimize::mip {
 

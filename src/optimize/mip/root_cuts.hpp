@@ -1,13 +1,12 @@
 #pragma once
 /// @file The root cut loop of the mixed-integer model, run before Cbc: the outer approximation
-/// of the cones refined at the root LP's point until it converges. Internal (see
-/// dodeca/optimize/mip/model.hpp).
+/// of the cones refined at the root LP's point until it converges. Internal (see model.hpp).
 
 #include <OsiClpSolverInterface.hpp>
 
 #include <functional>
 
-#include "dodeca/optimize/mip/cone_cuts.hpp"
+#include "cone_cuts.hpp"
 
 namespace dodeca::optimize::mip {
 

@@ -1,12 +1,12 @@
 #pragma once
 /// @file The row groups of the mixed-integer model (Program V.1 and eqs. 32–38, Fact V.2), each
-/// appended to a LinearModel in the order solve_mip calls them. Internal (see
-/// dodeca/optimize/mip/model.hpp); the structural rows of eqs. (40)–(44) are in structural.hpp.
+/// appended to a LinearModel in the order solve_mip calls them. Internal (see model.hpp); the
+/// structural rows of eqs. (40)–(44) are in structural.hpp.
 
 #include <map>
 #include <vector>
 
-#include "dodeca/optimize/mip/model.hpp"
+#include "model.hpp"
 
 namespace dodeca::optimize::mip {
 

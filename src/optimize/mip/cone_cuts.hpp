@@ -2,14 +2,14 @@
 /// @file The cut generator of the mixed-integer model: tangent cuts of the second-order cones of
 /// Program V.1 (site cones ‖d_s‖ ≤ ū − u_min, ‖d_s‖ ≤ u_max − ū and, with the perspective
 /// formulation, the option cones) and of the structural cone ‖ŵ‖ ≤ 1 (eq. 44, scaled). Every cut
-/// is a tangent plane of a convex cone, so globally valid. Internal (see dodeca/optimize/mip/model.hpp).
+/// is a tangent plane of a convex cone, so globally valid. Internal (see model.hpp).
 
 #include <CglCutGenerator.hpp>
 #include <OsiCuts.hpp>
 
 #include <chrono>
 
-#include "dodeca/optimize/mip/model.hpp"
+#include "model.hpp"
 
 namespace dodeca::optimize::mip {
 
