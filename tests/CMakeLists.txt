@@ -49,13 +49,15 @@ if(TARGET dodeca_mpi)
   gtest_discover_tests(dodeca_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
-# Packaging: install this build into a prefix inside the build tree, configure and build the
-# consumer project tests/packaging against it, run it and compare with the installed tool
-# (check_consumer.py); and configure a parent project that adds this tree as a subproject.
+# Packaging: install this build into an emptied prefix inside the build tree, configure and build
+# the consumer project tests/packaging against it, run it and compare with the installed tool
+# (check_consumer.py); compile every installed header alone against it (tests/packaging/headers);
+# and configure a parent project that adds this tree as a subproject.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(pkg_dir ${CMAKE_CURRENT_BINARY_DIR}/packaging)
 set(pkg_prefix ${pkg_dir}/prefix)
 set(pkg_consumer ${pkg_dir}/consumer)
+set(pkg_headers ${pkg_dir}/headers)
 set(pkg_cmake_args -G ${CMAKE_GENERATOR} -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
                    -DCMAKE_C_COMPILER=${CMAKE_C_COMPILER})
 if(CMAKE_CXX_COMPILER_LAUNCHER)
@@ -70,6 +72,8 @@ if(DODECA_SANITIZE)
   list(JOIN DODECA_SANITIZE_LINK_FLAGS " " consumer_link_flags)
   list(APPEND pkg_cmake_args "-DCMAKE_CXX_FLAGS=${consumer_cxx_flags}" "-DCMAKE_EXE_LINKER_FLAGS=${consumer_link_flags}")
 endif()
+# Emptied first: `cmake --install` never removes a header the tree no longer has.
+add_test(NAME packaging_clean_prefix COMMAND ${CMAKE_COMMAND} -E rm -rf ${pkg_prefix})
 add_test(NAME packaging_install COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${pkg_prefix})
 add_test(NAME packaging_consumer_configure
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/packaging -B ${pkg_consumer} ${pkg_cmake_args}
@@ -80,17 +84,29 @@ add_test(NAME packaging_consumer_run
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_consumer.py
                  --consumer ${pkg_consumer}/dodeca_consumer --cli ${pkg_prefix}/${CMAKE_INSTALL_BINDIR}/dodeca
                  --cache ${pkg_consumer}/CMakeCache.txt --prefix ${pkg_prefix} --workdir ${pkg_dir})
-set_tests_properties(packaging_install PROPERTIES FIXTURES_SETUP dodeca_prefix)
+set_tests_properties(packaging_clean_prefix PROPERTIES FIXTURES_SETUP empty_prefix)
+set_tests_properties(packaging_install PROPERTIES FIXTURES_REQUIRED empty_prefix FIXTURES_SETUP dodeca_prefix)
 set_tests_properties(packaging_consumer_configure PROPERTIES FIXTURES_REQUIRED dodeca_prefix
                                                              FIXTURES_SETUP consumer_configured)
 set_tests_properties(packaging_consumer_build PROPERTIES FIXTURES_REQUIRED consumer_configured
                                                          FIXTURES_SETUP consumer_built)
 set_tests_properties(packaging_consumer_run PROPERTIES FIXTURES_REQUIRED "dodeca_prefix;consumer_built")
+add_test(NAME packaging_headers_configure
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/packaging/headers -B ${pkg_headers} ${pkg_cmake_args}
+                 -DCMAKE_PREFIX_PATH=${pkg_prefix}
+                 -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_FIND_USE_SYSTEM_PACKAGE_REGISTRY=OFF)
+add_test(NAME packaging_headers_build COMMAND ${CMAKE_COMMAND} --build ${pkg_headers})
+set_tests_properties(packaging_headers_configure PROPERTIES FIXTURES_REQUIRED dodeca_prefix
+                                                            FIXTURES_SETUP headers_configured)
+set_tests_properties(packaging_headers_build PROPERTIES FIXTURES_REQUIRED "dodeca_prefix;headers_configured")
 add_test(NAME packaging_subproject
          COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/packaging/subproject -B ${pkg_dir}/subproject
                  ${pkg_cmake_args} -DCMAKE_BUILD_TYPE=Debug -DDODECA_SOURCE_DIR=${PROJECT_SOURCE_DIR})
-set_tests_properties(packaging_install packaging_consumer_configure packaging_consumer_build
-                     packaging_consumer_run packaging_subproject PROPERTIES LABELS packaging TIMEOUT 600)
+set_tests_properties(packaging_clean_prefix packaging_install packaging_consumer_configure packaging_consumer_build
+                     packaging_consumer_run packaging_headers_configure packaging_subproject
+                     PROPERTIES LABELS packaging TIMEOUT 600)
+# About 80 translation units, each parsing Eigen, compiled one at a time beside the other tests.
+set_tests_properties(packaging_headers_build PROPERTIES LABELS packaging TIMEOUT 1800)
 
 # The server's tests talk HTTP with cpp-httplib's client and start the CLI (`dodeca serve`).
 if(TARGET dodeca_server_tests)
