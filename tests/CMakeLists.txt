@@ -108,14 +108,16 @@ set_tests_properties(packaging_clean_prefix packaging_install packaging_consumer
 # About 80 translation units, each parsing Eigen, compiled one at a time beside the other tests.
 set_tests_properties(packaging_headers_build PROPERTIES LABELS packaging TIMEOUT 1800)
 
-# The module graph: every include of src/, include/, tests/, python/, apps/, bench/ and examples/
-# is one the DEPS of the dodeca_module() calls allow (docs/architecture.md); and the checker finds
-# the violations planted in a generated tree.
-set(graph_check ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_module_graph.py)
-add_test(NAME architecture_module_graph COMMAND ${Python3_EXECUTABLE} ${graph_check} --source ${PROJECT_SOURCE_DIR})
-add_test(NAME architecture_module_graph_self_test COMMAND ${Python3_EXECUTABLE} ${graph_check} --self-test)
-set_tests_properties(architecture_module_graph architecture_module_graph_self_test
-                     PROPERTIES LABELS architecture TIMEOUT 60)
+# The architecture (docs/architecture.md): every include of src/, include/, tests/, python/, apps/,
+# bench/ and examples/ is one the DEPS of the dodeca_module() calls allow, and the library's
+# namespaces follow its folders; each checker also finds the violations planted in a generated tree.
+foreach(check module_graph namespaces)
+  set(script ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_${check}.py)
+  add_test(NAME architecture_${check} COMMAND ${Python3_EXECUTABLE} ${script} --source ${PROJECT_SOURCE_DIR})
+  add_test(NAME architecture_${check}_self_test COMMAND ${Python3_EXECUTABLE} ${script} --self-test)
+  set_tests_properties(architecture_${check} architecture_${check}_self_test
+                       PROPERTIES LABELS architecture TIMEOUT 60)
+endforeach()
 
 # The server's tests talk HTTP with cpp-httplib's client and start the CLI (`dodeca serve`).
 if(TARGET dodeca_server_tests)
