@@ -314,90 +314,102 @@ void run_norms_workers(const std::function<void(int)>& worker, int threads, int 
   run_workers(threads, worker, poll);
 }
 
-}  // namespace
+/// What both routes of translation_norms2 read: the loads, the index maps of the pinned
+/// factorisation and the rigid modes of step 3. Rigid modes on the reduced DOFs and on the pinned
+/// joint's translations: v = u − B Bᵀu with u = 0 on the pinned joint (step 3), so
+/// ‖M^tr v‖² = Σ_tr,r (x − B_r c)² + ‖B_pin,tr c‖², c = B_rᵀ x.
+struct NormsRequest {
+  const SparseMatrix& loads;
+  const std::vector<int>& ids;
+  const std::vector<int>& reduced_of;  ///< global DOF -> reduced index, -1 if pinned
+  const std::vector<int>& global_of;   ///< reduced index -> global DOF
+  MatrixX Br;                          ///< B_r: the rigid modes on the reduced DOFs (nr × 6)
+  MatrixX Bpin;                        ///< B_pin,tr: on the pinned joint's translations (3 × 6)
+  int nr;                              ///< reduced DOFs
+  int block;                           ///< right-hand sides solved at a time
+  int nblocks;
+  int threads;                         ///< at most nblocks
+  const std::function<void(std::uint64_t, std::uint64_t)>& progress;
+  const CancelToken& cancel;
+};
 
-VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
-                                                    int threads,
-                                                    const std::function<void(std::uint64_t, std::uint64_t)>& progress,
-                                                    const CancelToken& cancel) const {
-  if (!ok()) throw std::logic_error("CompliancePseudoInverse::translation_norms2: " + message_);
-  if (loads.rows() != n_)
-    throw InputError("loads: expected " + std::to_string(n_) + " rows, got " + std::to_string(loads.rows()));
-  if (block < 1) throw InputError("block: must be >= 1, got " + std::to_string(block));
-  const int nr = n_ - 6;
-  const auto m = static_cast<int>(ids.size());
+/// The route of a supernodal factor (every frame big enough to matter): the sparse-right-hand-
+/// side solver. The members are taken in the order of their first permuted row, so a block's
+/// loads lie in neighbouring subtrees and share most of their forward paths.
+VectorX supernodal_norms2(const NormsRequest& req, const cholmod_factor& L) {
+  const int nr = req.nr;
+  const auto m = static_cast<int>(req.ids.size());
   VectorX out = VectorX::Constant(m, -1.0);  // −1: not solved (cancelled)
-  if (m == 0) return out;
-  // Rigid modes on the reduced DOFs and on the pinned joint's translations: v = u − B Bᵀu with
-  // u = 0 on the pinned joint (step 3), so ‖M^tr v‖² = Σ_tr,r (x − B_r c)² + ‖B_pin,tr c‖², c = B_rᵀ x.
-  MatrixX Br(nr, 6);
-  for (int r = 0; r < nr; ++r) Br.row(r) = B_.row(global_of_[static_cast<std::size_t>(r)]);
-  const MatrixX Bpin = B_.middleRows(6 * pin_, 3);
-  const int nblocks = (m + block - 1) / block;
-  const int nthreads = std::max(1, std::min(threads, nblocks));
+  const detail::SupernodalSolver sn(L);
+  std::vector<int> first(static_cast<std::size_t>(m), nr), order(static_cast<std::size_t>(m));
+  for (int q = 0; q < m; ++q)
+    for (SparseMatrix::InnerIterator it(req.loads, req.ids[static_cast<std::size_t>(q)]); it; ++it) {
+      const int r = req.reduced_of[static_cast<std::size_t>(it.row())];
+      if (r >= 0) first[static_cast<std::size_t>(q)] = std::min(first[static_cast<std::size_t>(q)], sn.permuted_row(r));
+    }
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return first[static_cast<std::size_t>(a)] < first[static_cast<std::size_t>(b)];
+  });
+  // The rigid-mode correction in permuted rows: c = Brᵀ x, v = x − Br c on the reduced DOFs.
+  MatrixX Brp(nr, 6);
+  std::vector<int> trp;  // permuted rows of translational DOFs
+  for (int p = 0; p < nr; ++p) {
+    const int r = sn.original_row(p);
+    Brp.row(p) = req.Br.row(r);
+    if (req.global_of[static_cast<std::size_t>(r)] % 6 < 3) trp.push_back(p);
+  }
   std::atomic<int> next{0};
   std::atomic<std::uint64_t> done{0};
-  std::function<void(int)> worker;
-  const bool chol = impl_->backend == SparseBackend::kCholmod;
-  if (supernodal()) {
-    // Supernodal factor (every frame big enough to matter): the sparse-right-hand-side solver. The
-    // members are taken in the order of their first permuted row, so a block's loads lie in
-    // neighbouring subtrees and share most of their forward paths.
-    const detail::SupernodalSolver sn(*impl_->L);
-    std::vector<int> first(static_cast<std::size_t>(m), nr), order(static_cast<std::size_t>(m));
-    for (int q = 0; q < m; ++q)
-      for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(q)]); it; ++it) {
-        const int r = reduced_of_[static_cast<std::size_t>(it.row())];
-        if (r >= 0) first[static_cast<std::size_t>(q)] = std::min(first[static_cast<std::size_t>(q)], sn.permuted_row(r));
-      }
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return first[static_cast<std::size_t>(a)] < first[static_cast<std::size_t>(b)];
-    });
-    // The rigid-mode correction in permuted rows: c = Brᵀ x, v = x − Br c on the reduced DOFs.
-    MatrixX Brp(nr, 6);
-    std::vector<int> trp;  // permuted rows of translational DOFs
-    for (int p = 0; p < nr; ++p) {
-      const int r = sn.original_row(p);
-      Brp.row(p) = Br.row(r);
-      if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) trp.push_back(p);
-    }
-    worker = [&](int) {
-      detail::SupernodalSolver::Workspace w;
-      MatrixX C, BpinC;
-      VectorX s2, resid;
-      for (int b = next++; b < nblocks && !cancel.requested(); b = next++) {
-        const int q0 = b * block, k = std::min(block, m - q0);
-        sn.begin(w, k);
-        for (int q = 0; q < k; ++q)
-          for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(order[static_cast<std::size_t>(q0 + q)])]);
-               it; ++it) {
-            const int r = reduced_of_[static_cast<std::size_t>(it.row())];
-            if (r >= 0 && it.value() != 0.0) sn.set(w, q, sn.permuted_row(r), it.value());
-          }
-        sn.solve(w);
-        const Eigen::Map<const MatrixX> X(w.y.data(), k, nr);  // row q = solution q, permuted
-        C.noalias() = X * Brp;                                  // k × 6
-        BpinC.noalias() = C * Bpin.transpose();                 // k × 3
-        s2 = BpinC.rowwise().squaredNorm();
-        for (int p : trp) {
-          resid.noalias() = X.col(p) - C * Brp.row(p).transpose();
-          s2 += resid.cwiseAbs2();
+  const std::function<void(int)> worker = [&](int) {
+    detail::SupernodalSolver::Workspace w;
+    MatrixX C, BpinC;
+    VectorX s2, resid;
+    for (int b = next++; b < req.nblocks && !req.cancel.requested(); b = next++) {
+      const int q0 = b * req.block, k = std::min(req.block, m - q0);
+      sn.begin(w, k);
+      for (int q = 0; q < k; ++q)
+        for (SparseMatrix::InnerIterator it(req.loads,
+                                            req.ids[static_cast<std::size_t>(order[static_cast<std::size_t>(q0 + q)])]);
+             it; ++it) {
+          const int r = req.reduced_of[static_cast<std::size_t>(it.row())];
+          if (r >= 0 && it.value() != 0.0) sn.set(w, q, sn.permuted_row(r), it.value());
         }
-        for (int q = 0; q < k; ++q) out(order[static_cast<std::size_t>(q0 + q)]) = s2(q);
-        done += static_cast<std::uint64_t>(k);
+      sn.solve(w);
+      const Eigen::Map<const MatrixX> X(w.y.data(), k, nr);  // row q = solution q, permuted
+      C.noalias() = X * Brp;                                  // k × 6
+      BpinC.noalias() = C * req.Bpin.transpose();             // k × 3
+      s2 = BpinC.rowwise().squaredNorm();
+      for (int p : trp) {
+        resid.noalias() = X.col(p) - C * Brp.row(p).transpose();
+        s2 += resid.cwiseAbs2();
       }
-    };
-    run_norms_workers(worker, nthreads, m, done, progress);
-    return out;
-  }
+      for (int q = 0; q < k; ++q) out(order[static_cast<std::size_t>(q0 + q)]) = s2(q);
+      done += static_cast<std::uint64_t>(k);
+    }
+  };
+  run_norms_workers(worker, req.threads, m, done, req.progress);
+  return out;
+}
+
+/// The route of a simplicial factor: dense blocks of right-hand sides, solved by cholmod_solve2
+/// with CHOLMOD's factor `L`, or by Eigen's LDLᵀ `ldlt` when `L` is null (one thread: Eigen's
+/// solve is not documented as thread-safe).
+VectorX factor_norms2(const NormsRequest& req, cholmod_factor* L,
+                      const Eigen::SimplicialLDLT<SparseMatrix, Eigen::Lower>& ldlt) {
+  const int nr = req.nr, block = req.block;
+  const auto m = static_cast<int>(req.ids.size());
+  VectorX out = VectorX::Constant(m, -1.0);  // −1: not solved (cancelled)
+  const bool chol = L != nullptr;
+  std::atomic<int> next{0};
+  std::atomic<std::uint64_t> done{0};
   std::atomic<bool> failed{false};
   std::string failure;
   std::mutex mu;  // guards `failure`
   std::vector<int> tr;  // reduced indices of translational DOFs
   for (int r = 0; r < nr; ++r)
-    if (global_of_[static_cast<std::size_t>(r)] % 6 < 3) tr.push_back(r);
-  worker = [&](int) {
+    if (req.global_of[static_cast<std::size_t>(r)] % 6 < 3) tr.push_back(r);
+  const std::function<void(int)> worker = [&](int) {
     cholmod_common common{};
     if (chol) {
       cholmod_start(&common);
@@ -406,17 +418,17 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
     }
     MatrixX rhs(nr, block), x(nr, block), c(6, block);
     cholmod_dense *X = nullptr, *Y = nullptr, *E = nullptr;
-    for (int b = next++; b < nblocks && !failed && !cancel.requested(); b = next++) {
+    for (int b = next++; b < req.nblocks && !failed && !req.cancel.requested(); b = next++) {
       const int q0 = b * block, k = std::min(block, m - q0);
       rhs.leftCols(k).setZero();
       for (int q = 0; q < k; ++q)
-        for (SparseMatrix::InnerIterator it(loads, ids[static_cast<std::size_t>(q0 + q)]); it; ++it) {
-          const int r = reduced_of_[static_cast<std::size_t>(it.row())];
+        for (SparseMatrix::InnerIterator it(req.loads, req.ids[static_cast<std::size_t>(q0 + q)]); it; ++it) {
+          const int r = req.reduced_of[static_cast<std::size_t>(it.row())];
           if (r >= 0) rhs(r, q) = it.value();
         }
       if (chol) {
         cholmod_dense bd = dense_view(rhs, nr, k);
-        if (!cholmod_solve2(CHOLMOD_A, impl_->L, &bd, nullptr, &X, nullptr, &Y, &E, &common)) {
+        if (!cholmod_solve2(CHOLMOD_A, L, &bd, nullptr, &X, nullptr, &Y, &E, &common)) {
           std::lock_guard<std::mutex> lock(mu);
           failure = "structure: CHOLMOD solve failed (status " + std::to_string(common.status) + ")";
           failed = true;
@@ -424,12 +436,12 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
         }
         x.leftCols(k) = Eigen::Map<const MatrixX>(static_cast<const double*>(X->x), nr, k);
       } else {
-        x.leftCols(k) = impl_->ldlt.solve(rhs.leftCols(k));
+        x.leftCols(k) = ldlt.solve(rhs.leftCols(k));
       }
-      c.leftCols(k).noalias() = Br.transpose() * x.leftCols(k);
-      x.leftCols(k).noalias() -= Br * c.leftCols(k);
+      c.leftCols(k).noalias() = req.Br.transpose() * x.leftCols(k);
+      x.leftCols(k).noalias() -= req.Br * c.leftCols(k);
       for (int q = 0; q < k; ++q) {
-        double s2 = (Bpin * c.col(q)).squaredNorm();
+        double s2 = (req.Bpin * c.col(q)).squaredNorm();
         for (int r : tr) s2 += x(r, q) * x(r, q);
         out(q0 + q) = s2;
       }
@@ -442,10 +454,40 @@ VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, c
       cholmod_finish(&common);
     }
   };
-  // The Eigen back-end's solve is not documented as thread-safe: it runs on one thread.
-  run_norms_workers(worker, chol ? nthreads : 1, m, done, progress);
+  run_norms_workers(worker, chol ? req.threads : 1, m, done, req.progress);
   if (failed) throw SolverError(failure);
   return out;
+}
+
+}  // namespace
+
+VectorX CompliancePseudoInverse::translation_norms2(const SparseMatrix& loads, const std::vector<int>& ids, int block,
+                                                    int threads,
+                                                    const std::function<void(std::uint64_t, std::uint64_t)>& progress,
+                                                    const CancelToken& cancel) const {
+  if (!ok()) throw std::logic_error("CompliancePseudoInverse::translation_norms2: " + message_);
+  if (loads.rows() != n_)
+    throw InputError("loads: expected " + std::to_string(n_) + " rows, got " + std::to_string(loads.rows()));
+  if (block < 1) throw InputError("block: must be >= 1, got " + std::to_string(block));
+  const int nr = n_ - 6;
+  const auto m = static_cast<int>(ids.size());
+  if (m == 0) return VectorX(0);
+  const int nblocks = (m + block - 1) / block;
+  NormsRequest req{.loads = loads,
+                   .ids = ids,
+                   .reduced_of = reduced_of_,
+                   .global_of = global_of_,
+                   .Br = MatrixX(nr, 6),
+                   .Bpin = B_.middleRows(6 * pin_, 3),
+                   .nr = nr,
+                   .block = block,
+                   .nblocks = nblocks,
+                   .threads = std::max(1, std::min(threads, nblocks)),
+                   .progress = progress,
+                   .cancel = cancel};
+  for (int r = 0; r < nr; ++r) req.Br.row(r) = B_.row(global_of_[static_cast<std::size_t>(r)]);
+  if (supernodal()) return supernodal_norms2(req, *impl_->L);
+  return factor_norms2(req, impl_->backend == SparseBackend::kCholmod ? impl_->L : nullptr, impl_->ldlt);
 }
 
 }  // namespace dodeca::structure
