@@ -1,9 +1,11 @@
-// ‖K⁺c‖₂ of a configuration's hover load (eqs. 40-44), with a per-thread cache of frame
-// factorisations for the search.
+// ‖K⁺c‖₂ of the hover load of a configuration or a candidate (eqs. 40-44), with a per-thread
+// cache of frame factorisations for the search.
 #include <cmath>
 #include <memory>
 #include <vector>
 
+#include "candidate_model.hpp"
+#include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/optimize/scoring.hpp"
 #include "dodeca/structure/indicators.hpp"
 #include "dodeca/structure/load_cases.hpp"
@@ -61,6 +63,14 @@ double hover_deflection(const Configuration& config, const VectorX& u) {
   const auto fa = cached_frame_analysis(config);
   if (!fa->ok()) return std::nan("");
   return fa->displacements(structure::module_joint_loads(config, fa->frame(), u)).norm();
+}
+
+double hover_deflection(const std::vector<ModuleSpec>& modules, const ModuleParams& params, HoverMode hover) {
+  const Configuration config = Configuration::create("hover-deflection", modules, params);
+  const allocation::AllocationProblem ap = detail::candidate_problem(modules, params);
+  if (hover == HoverMode::kMinNorm) return hover_deflection(config, dynamics::pseudo_inverse(ap.M_tt) * ap.t_h);
+  const detail::UniformHover h = detail::uniform_hover(ap);
+  return h.u.size() > 0 ? hover_deflection(config, h.u) : std::nan("");
 }
 
 }  // namespace dodeca::optimize
