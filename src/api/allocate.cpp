@@ -16,17 +16,11 @@ nlohmann::json authority_json(const allocation::Authority& a) {
 }
 
 Matrix6 sigma_from_list(const std::vector<double>& v) {
-  Matrix6 S = Matrix6::Zero();
-  if (v.size() == 6) {
-    for (int i = 0; i < 6; ++i) S(i, i) = v[static_cast<std::size_t>(i)];
-  } else if (v.size() == 36) {
-    for (int i = 0; i < 36; ++i) S(i / 6, i % 6) = v[static_cast<std::size_t>(i)];
-  } else {
-    throw InputError("--sigma: expected 6 variances (diagonal) or 36 entries (row-major 6x6), got " +
-                     std::to_string(v.size()) + " numbers");
-  }
-  for (double x : v) check(limits::kSigma, x);
-  return S;
+  // The schema's reader of the field: the same sizes, range and messages as every front end's.
+  std::optional<Matrix6> sigma;
+  const Field<AllocateRequest>* f = allocate_schema().find("sigma");
+  set_from_json(&sigma, f->info, nlohmann::json(v), "--sigma");
+  return *sigma;
 }
 
 namespace {

@@ -13,6 +13,12 @@ namespace {
 
 using nlohmann::json;
 
+/// The integer kinds' ranges, for the checks of both readers.
+constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
+constexpr long double kLlMin = static_cast<long double>(std::numeric_limits<long long>::min());
+constexpr long double kLlMax = static_cast<long double>(std::numeric_limits<long long>::max());
+constexpr long double kU64Max = static_cast<long double>(std::numeric_limits<std::uint64_t>::max());
+
 template <class... F>
 struct Overloaded : F... {
   using F::operator()...;
@@ -163,10 +169,6 @@ void set_from_json(const ValuePtr& value, const FieldInfo& f, const json& v, con
                         std::holds_alternative<std::optional<VectorX>*>(value) ||
                         std::holds_alternative<std::optional<Matrix6>*>(value);
   if (v.is_null() && !optional) return;  // absent: the default stays
-  constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
-  constexpr long double kLlMin = static_cast<long double>(std::numeric_limits<long long>::min());
-  constexpr long double kLlMax = static_cast<long double>(std::numeric_limits<long long>::max());
-  constexpr long double kU64Max = static_cast<long double>(std::numeric_limits<std::uint64_t>::max());
   std::visit(Overloaded{
                  [&](bool* p) {
                    if (!v.is_boolean()) throw InputError(spelling + ": expected true or false, got " + v.dump());
@@ -229,10 +231,6 @@ std::vector<double> text_numbers(const FieldInfo& f, const std::string& text, co
 }  // namespace
 
 void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string& text, const std::string& spelling) {
-  constexpr long double kIntMin = std::numeric_limits<int>::min(), kIntMax = std::numeric_limits<int>::max();
-  constexpr long double kLlMin = static_cast<long double>(std::numeric_limits<long long>::min());
-  constexpr long double kLlMax = static_cast<long double>(std::numeric_limits<long long>::max());
-  constexpr long double kU64Max = static_cast<long double>(std::numeric_limits<std::uint64_t>::max());
   std::visit(Overloaded{
                  [&](bool* p) {
                    if (text != "true" && text != "false")
