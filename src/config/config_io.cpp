@@ -283,8 +283,10 @@ Configuration load_config_file(const std::string& path, double rotor_tol_deg) {
   }
 }
 
+std::string config_file_text(const Configuration& c) { return config_to_json(c).dump(2) + "\n"; }
+
 void save_config_file(const Configuration& c, const std::string& path) {
-  if (!write_file_atomically(path, config_to_json(c).dump(2) + "\n"))
+  if (!write_file_atomically(path, config_file_text(c)))
     throw InputError(path + ": cannot write configuration file");
 }
 

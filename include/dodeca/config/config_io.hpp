@@ -36,7 +36,10 @@ inline constexpr int kConfigVersion = 1;
 
 /// Reads a file. @throws InputError naming the file (missing, not JSON with line/column, invalid).
 [[nodiscard]] Configuration load_config_file(const std::string& path, double rotor_tol_deg = tol::kRotorMatchDeg);
-/// Writes a file (pretty JSON). @throws InputError if it cannot be written.
+/// The text of the configuration file save_config_file writes: config_to_json(c) as pretty JSON
+/// (2-space indent) and a final newline.
+[[nodiscard]] std::string config_file_text(const Configuration& c);
+/// Writes a file (config_file_text). @throws InputError if it cannot be written.
 void save_config_file(const Configuration& c, const std::string& path);
 
 /// CONFIG argument of the CLI: a built-in name or a file path. @throws InputError.
