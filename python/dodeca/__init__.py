@@ -22,6 +22,7 @@ from ._dodeca import (  # noqa: F401  (the public surface)
     allocate,
     builtins,
     builtins_info,
+    directory_export_formats,
     export,
     export_formats,
     model,
@@ -35,7 +36,7 @@ from ._dodeca import (  # noqa: F401  (the public surface)
 
 __all__ = [
     "Allocation", "CancelToken", "Configuration", "Error", "Export", "Infeasible", "InputError", "Model",
-    "Optimization", "Simulation", "SolverError", "Structure", "allocate", "builtins", "builtins_info", "export",
-    "export_formats", "model", "optimize", "rotor_directions", "simulate", "structure",
+    "Optimization", "Simulation", "SolverError", "Structure", "allocate", "builtins", "builtins_info",
+    "directory_export_formats", "export", "export_formats", "model", "optimize", "rotor_directions", "simulate", "structure",
     "tune_allocator_for_solvers",
 ]

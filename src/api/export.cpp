@@ -1,12 +1,16 @@
 #include "dodeca/api/export.hpp"
 
+#include <filesystem>
 #include <fstream>
+#include <system_error>
 
 #include "dodeca/atomic_file.hpp"
 #include "dodeca/allocation/allocate.hpp"
 #include "dodeca/allocation/problem.hpp"
+#include "dodeca/allocation/realtime.hpp"
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
+#include "dodeca/io/c_allocator.hpp"
 #include "dodeca/io/exports.hpp"
 #include "dodeca/io/mjcf.hpp"
 #include "dodeca/io/sdf.hpp"
@@ -46,11 +50,54 @@ std::string mujoco_version(int v) {
   return std::to_string(v / 100) + "." + std::to_string(v / 10 % 10) + "." + std::to_string(v % 10);
 }
 
+
+/// The C allocator: its files, around the hover input of the other exports, with the allocation
+/// matrix of `q.allocation` and the WLS problem of the library's WlsAllocator.
+void c_export(const Configuration& c, const ExportRequest& q, ExportReport& r) {
+  if (q.precision != "float" && q.precision != "double")
+    throw InputError("--precision: expected float or double, got '" + q.precision + "'");
+  if (c.size() > io::kCAllocatorMaxRotors)  // before the allocation program, which could take long
+    throw InputError("--format c: the configuration has " + std::to_string(c.size()) +
+                     " rotors; the generated allocator supports at most " + std::to_string(io::kCAllocatorMaxRotors));
+  const allocation::WlsOptions wls;
+  io::CAllocatorOptions o;
+  o.allocation_name = q.allocation;
+  o.double_precision = q.precision == "double";
+  o.wls.axis_weights = wls.axis_weights;
+  o.wls.gamma = wls.gamma;
+  o.wls.max_iterations = wls.max_iterations;
+  o.wls.dual_tolerance = wls.dual_tolerance;
+  std::string warning;
+  const VectorX u_h = io::export_hover_input(c, &warning);
+  if (!warning.empty()) r.warnings.push_back(warning);
+  const io::CAllocatorFiles f = io::c_allocator(c, allocation_for(c, q.allocation), u_h, o);
+  r.files = {{io::kCAllocatorHeaderName, f.header}, {io::kCAllocatorSourceName, f.source}};
+  r.text = f.source;
+  r.filename = io::kCAllocatorSourceName;
+  r.allocation = q.allocation;
+  r.precision = q.precision;
+  r.config_hash = f.config_hash;
+  r.iteration_bound = o.wls.max_iterations;
+  r.validation = "C99, " + q.precision + ", " + std::to_string(c.size()) + " rotors, " + std::to_string(f.dof) +
+                 "DOF WLS, at most " + std::to_string(o.wls.max_iterations) + " iterations";
+}
+
 }  // namespace
 
 const std::vector<std::string>& export_formats() {
   static const std::vector<std::string> kFormats{"ardupilot-lua", "px4-params", "urdf", "gltf", "mjcf", "sdf"};
   return kFormats;
+}
+
+const std::vector<std::string>& directory_export_formats() {
+  static const std::vector<std::string> kFormats{"c"};
+  return kFormats;
+}
+
+bool is_directory_format(const std::string& format) {
+  for (const std::string& f : directory_export_formats())
+    if (f == format) return true;
+  return false;
 }
 
 ExportReport export_config(const Configuration& c, const ExportRequest& q) {
@@ -95,9 +142,13 @@ ExportReport export_config(const Configuration& c, const ExportRequest& q) {
       r.warnings.push_back("the configuration has " + std::to_string(c.size()) + " rotors; PX4's gz SITL drives at most " +
                            std::to_string(io::kPx4MaxRotors) + " (CA_ROTOR_COUNT), Gazebo itself any number");
     ext = ".sdf";
+  } else if (q.format == "c") {
+    c_export(c, q, r);
+    return r;
   } else {
     std::string list;
     for (const std::string& f : export_formats()) list += (list.empty() ? "" : ", ") + f;
+    for (const std::string& f : directory_export_formats()) list += ", " + f;
     throw InputError("--format: unknown format '" + q.format + "' (expected one of " + list + ")");
   }
   r.filename = file_stem(c.name()) + ext;
@@ -105,13 +156,43 @@ ExportReport export_config(const Configuration& c, const ExportRequest& q) {
 }
 
 void write_export(const ExportReport& r, const std::string& path) {
-  if (!write_file_atomically(path, r.text)) throw InputError("-o: cannot write '" + path + "'");
+  if (!is_directory_format(r.format)) {
+    if (!write_file_atomically(path, r.text)) throw InputError("-o: cannot write '" + path + "'");
+    return;
+  }
+  std::error_code ec;
+  const std::filesystem::path dir(path);
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    throw InputError("-o: '" + path + "' exists and is not a directory (format " + r.format +
+                     " writes its files into a directory)");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("-o: cannot create the directory '" + path + "' (" + ec.message() + ")");
+  for (const ExportFile& f : r.files)
+    if (!write_file_atomically(dir / f.filename, f.text))
+      throw InputError("-o: cannot write '" + (dir / f.filename).string() + "'");
 }
 
 nlohmann::json to_json(const ExportReport& r, const std::string& file) {
-  return {{"name", r.name},         {"format", r.format},   {"file", file},         {"bytes", r.text.size()},
-          {"dof", r.dof},           {"modules", r.modules}, {"validation", r.validation},
-          {"warnings", r.warnings}};
+  std::size_t bytes = r.text.size();
+  if (!r.files.empty()) {
+    bytes = 0;
+    for (const ExportFile& f : r.files) bytes += f.text.size();
+  }
+  nlohmann::json j = {{"name", r.name},         {"format", r.format},   {"file", file},         {"bytes", bytes},
+                      {"dof", r.dof},           {"modules", r.modules}, {"validation", r.validation},
+                      {"warnings", r.warnings}};
+  if (!r.files.empty()) {
+    nlohmann::json files = nlohmann::json::array();
+    for (const ExportFile& f : r.files)
+      files.push_back({{"file", file.empty() ? f.filename : (std::filesystem::path(file) / f.filename).string()},
+                       {"bytes", f.text.size()}});
+    j["files"] = files;
+    j["allocation"] = r.allocation;
+    j["precision"] = r.precision;
+    j["config_hash"] = r.config_hash;
+    j["iteration_bound"] = r.iteration_bound;
+  }
+  return j;
 }
 
 }  // namespace dodeca::api

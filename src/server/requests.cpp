@@ -199,6 +199,10 @@ api::ExportRequest export_request(const json& body, const std::string& format) {
   const Fields f(body, {"config", "allocation"});
   api::ExportRequest q;
   q.format = format;
+  // One response holds one file; the C allocator is two (dodeca_allocator.h and .c).
+  if (api::is_directory_format(format))
+    throw InputError("format " + format + ": writes several files into a directory; use `dodeca export CONFIG --format " +
+                     format + " -o DIR` or dodeca.export(cfg, \"" + format + "\", DIR) in Python");
   f.get("allocation", q.allocation);
   return q;
 }

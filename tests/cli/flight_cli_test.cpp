@@ -156,6 +156,37 @@ TEST(ExportCli, EveryFormatWritesAValidatedFile) {
   }
 }
 
+TEST(ExportCli, CAllocatorIsTwoFilesInADirectory) {
+  const fs::path dir = tmp("c_allocator") / "nested";
+  fs::remove_all(dir.parent_path());
+  auto r = run_cli("export omni-12 --format c --allocation ellipse -o " + dir.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["file"], dir.string());
+  ASSERT_EQ(j["files"].size(), 2u);
+  std::size_t bytes = 0;
+  for (const auto& f : j["files"]) bytes += read_file(f["file"].get<std::string>()).size();
+  EXPECT_EQ(j["bytes"].get<std::size_t>(), bytes);
+  EXPECT_EQ(j["files"][0]["file"], (dir / "dodeca_allocator.h").string());
+  EXPECT_EQ(j["allocation"], "ellipse");
+  EXPECT_EQ(j["precision"], "float");
+  EXPECT_NE(read_file(dir / "dodeca_allocator.h").find("allocation matrix C: ellipse; precision: float"), std::string::npos);
+  r = run_cli("export quadrotor --format c --precision double -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("to " + dir.string() + ": dodeca_allocator.h dodeca_allocator.c [C99, double"), std::string::npos)
+      << r.out;
+  r = run_cli("export quadrotor --format c --precision half -o " + dir.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--precision: expected float or double, got 'half'"), std::string::npos) << r.err;
+  r = run_cli("export quadrotor --format urdf --precision double -o " + tmp("q.urdf").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--precision: only for --format c"), std::string::npos) << r.err;
+  r = run_cli("export quadrotor --format c -o " + (dir / "dodeca_allocator.h").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is not a directory"), std::string::npos) << r.err;
+  fs::remove_all(dir.parent_path());
+}
+
 TEST(ExportCli, ArduPilotScriptRunsUnderLua) {
   const fs::path out = tmp("frame.lua");
   ASSERT_EQ(run_cli("export tetra-hexadeca --format ardupilot-lua -o " + out.string()).exit_code, 0);
@@ -191,7 +222,7 @@ TEST(ExportCli, Px4WarningAndBadFormat) {
   fs::remove(out);
   const auto b = run_cli("export quadrotor --format stl -o " + out.string());
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected one of ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf)"),
+  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected one of ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf, c)"),
             std::string::npos)
       << b.err;
 }

@@ -45,3 +45,17 @@ def test_errors_are_the_clis(out_dir):
     with pytest.raises(dodeca.InputError) as e:
         dodeca.export(c, "urdf", "/no/such/dir/x.urdf")
     assert str(e.value) == message
+
+
+def test_the_c_allocator_is_the_clis_directory(out_dir):
+    assert dodeca.directory_export_formats() == ["c"]
+    c = dodeca.Configuration.builtin("omni-12")
+    cli_dir, py_dir = out_dir / "c.cli", out_dir / "c.py"
+    ref = cli_json("export", "omni-12", "--format", "c", "--precision", "double", "-o", cli_dir)
+    e = dodeca.export(c, "c", str(py_dir), precision="double")
+    assert sorted(e.files) == ["dodeca_allocator.c", "dodeca_allocator.h"]
+    for name, text in e.files.items():
+        assert (py_dir / name).read_text() == text == (cli_dir / name).read_text()
+    assert e.text == e.files["dodeca_allocator.c"]
+    assert e.json["config_hash"] == ref["config_hash"] and e.json["precision"] == "double"
+    assert e.bytes == ref["bytes"]

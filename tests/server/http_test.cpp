@@ -104,6 +104,10 @@ TEST(ServerApi, AllocateStructureSimulateExport) {
   EXPECT_EQ(r->body, api::export_config(builtin("tetra-quad"), {"urdf"}).text);
   const json bad = post_json(*c, "/api/export/stl", {{"config", "tetra-quad"}}, 400);
   EXPECT_NE(bad["error"]["message"].get<std::string>().find("unknown format 'stl'"), std::string::npos);
+  // One response holds one file: the C allocator's two are the CLI's and Python's.
+  const json two = post_json(*c, "/api/export/c", {{"config", "tetra-quad"}}, 400);
+  EXPECT_NE(two["error"]["message"].get<std::string>().find("format c: writes several files into a directory"),
+            std::string::npos);
 }
 
 TEST(ServerApi, OptimiseJobRunsToTheEndAndStreamsEvents) {

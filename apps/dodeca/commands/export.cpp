@@ -1,4 +1,5 @@
-// `dodeca export CONFIG --format F -o FILE`: flight-stack and tool exports (docs/cli.md).
+// `dodeca export CONFIG --format F -o FILE`: flight-stack and tool exports; `--format c -o DIR`:
+// the C allocator, two files into a directory (docs/cli.md).
 
 #include <iostream>
 #include <memory>
@@ -16,6 +17,7 @@ struct ExportCli {
   std::string format;
   std::string output;
   std::string allocation = "pinv";
+  std::string precision;  ///< empty: not given (float for c)
   bool json = false;
 };
 
@@ -23,13 +25,21 @@ void run(const ExportCli& o, ExitCode* code) {
   if (o.output.empty()) throw InputError("-o: an output file is required");
   api::refuse_input_as_output(o.config, "-o", o.output);
   const Configuration c = load_config_args(o.config);
-  const api::ExportReport r = api::export_config(c, {o.format, o.allocation});
+  const bool directory = api::is_directory_format(o.format);
+  if (!o.precision.empty() && !directory)
+    throw InputError("--precision: only for --format c (the generated C allocator), not " + o.format);
+  const api::ExportReport r = api::export_config(c, {o.format, o.allocation, o.precision.empty() ? "float" : o.precision});
   api::write_export(r, o.output);
   if (o.json) {
     print_json(api::to_json(r, o.output));
   } else {
     std::cout << "wrote " << o.format << " export of " << c.name() << " (" << c.size() << " modules, " << r.dof
-              << "DOF) to " << o.output << " [" << r.validation << "]\n";
+              << "DOF) to " << o.output;
+    if (directory) {
+      std::cout << ":";
+      for (const api::ExportFile& f : r.files) std::cout << " " << f.filename;
+    }
+    std::cout << " [" << r.validation << "]\n";
     for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
   }
   *code = ExitCode::kOk;
@@ -48,11 +58,15 @@ void setup(CLI::App& app, ExitCode* code) {
       "of the frames and rotor discs (validated with tinygltf). mjcf: MuJoCo model, one free body with an "
       "actuator per rotor whose force for ctrl = u is the wrench M_tt u, keyframe hover (loaded by MuJoCo). sdf: "
       "SDFormat 1.9 for Gazebo / PX4 gz SITL with a multicopter motor plugin per rotor (loaded by libsdformat). "
+      "c: the vehicle's allocator for a flight controller, C99 without heap or global state, written as "
+      "DIR/dodeca_allocator.h and DIR/dodeca_allocator.c (-o is a directory): the matrix method (C from "
+      "--allocation) and the box-constrained WLS of the library, float unless --precision double. "
       "docs/exports.md says how to open each in its tool.");
   add_config_args(cmd, o->config);
-  cmd->add_option("--format", o->format, "ardupilot-lua | px4-params | urdf | gltf | mjcf | sdf")->required();
-  cmd->add_option("-o,--output", o->output, "output file")->required();
-  cmd->add_option("--allocation", o->allocation, "ardupilot-lua: pinv (default) | sphere | ellipse | power");
+  cmd->add_option("--format", o->format, "ardupilot-lua | px4-params | urdf | gltf | mjcf | sdf | c")->required();
+  cmd->add_option("-o,--output", o->output, "output file (c: output directory, created if missing)")->required();
+  cmd->add_option("--allocation", o->allocation, "ardupilot-lua and c: pinv (default) | sphere | ellipse | power");
+  cmd->add_option("--precision", o->precision, "c: float (default) | double");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, code] { run(*o, code); });
 }

@@ -11,34 +11,59 @@
 
 namespace dodeca::api {
 
-/// ardupilot-lua, px4-params, urdf, gltf.
+/// The single-file formats: ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf.
 [[nodiscard]] const std::vector<std::string>& export_formats();
 
+/// The formats that write several files into a directory (`-o DIR`): c (the C allocator,
+/// dodeca_allocator.h and dodeca_allocator.c).
+[[nodiscard]] const std::vector<std::string>& directory_export_formats();
+
+/// True for a format of directory_export_formats().
+[[nodiscard]] bool is_directory_format(const std::string& format);
+
 struct ExportRequest {
-  std::string format;                 ///< one of export_formats()
-  std::string allocation = "pinv";    ///< ardupilot-lua: pinv | sphere | ellipse | power
+  std::string format;                 ///< one of export_formats() or directory_export_formats()
+  std::string allocation = "pinv";    ///< ardupilot-lua and c: pinv | sphere | ellipse | power
+  std::string precision = "float";    ///< c: float | double
+};
+
+/// One file of an export.
+struct ExportFile {
+  std::string filename;
+  std::string text;
 };
 
 struct ExportReport {
   std::string name;
   std::string format;
-  std::string text;                   ///< the file's content
-  std::string filename;               ///< a download name: <configuration name>.<extension>
+  std::string text;                   ///< the file's content (c: the source dodeca_allocator.c)
+  std::string filename;               ///< a download name: <configuration name>.<extension> (c: dodeca_allocator.c)
   std::string validation;             ///< what the format's parser found, or the key parameter
   std::vector<std::string> warnings;
   int dof = 0;
   int modules = 0;
+  /// Directory formats: every file written into the -o directory, in order (c: the header, then
+  /// the source); empty for a single-file format.
+  std::vector<ExportFile> files;
+  std::string allocation;             ///< c: the method of the allocation matrix C
+  std::string precision;              ///< c: float | double
+  std::string config_hash;            ///< c: FNV-1a of the configuration file's text, as in the header
+  int iteration_bound = 0;            ///< c: DODECA_WLS_MAX_ITERATIONS
 };
 
-/// Generates the export. @throws InputError for an unknown format or allocation method;
+/// Generates the export. @throws InputError for an unknown format, allocation method or
+/// precision, or a vehicle the format cannot hold (c: more than io::kCAllocatorMaxRotors rotors);
 /// InfeasibleError / SolverError when the chosen allocation program has no solution.
 [[nodiscard]] ExportReport export_config(const Configuration& c, const ExportRequest& request);
 
-/// Writes the export's text to `path`. @throws InputError naming `-o` and the file if it cannot
-/// be written.
+/// Writes the export's text to `path`; for a directory format, every file of `files` into the
+/// directory `path`, created if missing, each file atomically. @throws InputError naming `-o`
+/// and the file or directory if it cannot be written.
 void write_export(const ExportReport& r, const std::string& path);
 
-/// The `dodeca export --json` object: name, format, file, bytes, dof, modules, validation, warnings.
+/// The `dodeca export --json` object: name, format, file, bytes, dof, modules, validation,
+/// warnings; for a directory format (file = the directory, bytes = all files together) also
+/// files (path and bytes of each), allocation, precision, config_hash and iteration_bound.
 [[nodiscard]] nlohmann::json to_json(const ExportReport& r, const std::string& file);
 
 }  // namespace dodeca::api
