@@ -35,6 +35,9 @@ PACKAGES=(
   libopenmpi-dev openmpi-bin
   # the designer's browser tests: Chromium and a font for readable screenshots
   chromium fonts-liberation
+  # the generated C allocator (`dodeca export --format c`) on a Cortex-M7: the bare-metal cross
+  # compiler, its C library (newlib, semihosting), and the board model it runs on
+  gcc-arm-none-eabi libnewlib-arm-none-eabi qemu-system-arm
 )
 # node and npm build the designer page (web/); Debian's only when the machine has none.
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then

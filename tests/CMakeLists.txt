@@ -4,6 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 set(DODECA_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+include(${PROJECT_SOURCE_DIR}/cmake/DodecaCAllocatorTools.cmake)
 foreach(m IN LISTS DODECA_MODULES ITEMS cli exports)
   file(GLOB tsrcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${m}/*_test.cpp)
   if(NOT tsrcs)
@@ -23,6 +24,9 @@ foreach(m IN LISTS DODECA_MODULES ITEMS cli exports)
   endif()
   if(m STREQUAL "exports")
     target_link_libraries(${t} PRIVATE mujoco::mujoco sdformat12::sdformat12 PkgConfig::DODECA_URDFDOM)
+    # The C allocator's consumers: the host C compiler, and the Cortex-M7 cross tools and board
+    # model (scripts/install-deps.sh installs them).
+    target_compile_definitions(${t} PRIVATE ${DODECA_C_ALLOCATOR_TOOLS})
   endif()
   target_link_libraries(${t} PRIVATE GTest::gtest GTest::gtest_main GTest::gmock dodeca_warnings)
   target_compile_definitions(${t} PRIVATE DODECA_TEST_DATA="${DODECA_TEST_DATA}"
