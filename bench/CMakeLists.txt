@@ -13,3 +13,10 @@ endforeach()
 if(TARGET designer_bench)
   target_link_libraries(designer_bench PRIVATE PkgConfig::DODECA_HTTPLIB)
 endif()
+# The C allocator export's benchmark builds the generated code (host gcc, dlopen) and runs it on the
+# Cortex-M7 board model, with the tests' harness (tests/exports/c_allocator/).
+if(TARGET c_allocator_bench)
+  include(${PROJECT_SOURCE_DIR}/cmake/DodecaCAllocatorTools.cmake)
+  target_compile_definitions(c_allocator_bench PRIVATE ${DODECA_C_ALLOCATOR_TOOLS} DODECA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(c_allocator_bench PRIVATE ${CMAKE_DL_LIBS})
+endif()
