@@ -215,9 +215,10 @@ TEST_P(CAllocatorHost, FloatBuildAgreesWithTheLibrary) {
   const allocation::WlsAllocator w(k.M, k.u_h, k.u_min, k.u_max);
 
   double worst = 0.0, worst_objective = 0.0;
-  int ill = 0, ties = 0;
+  int ill = 0, ties = 0, iterations = 0;
   for (std::size_t j = 0; j < demands.size(); ++j) {
     ASSERT_GE(gen.result[j], 1) << "demand " << j;
+    iterations = std::max(iterations, gen.result[j]);
     const double e = (gen.wls[j] - lib.wls[j]).cwiseAbs().maxCoeff();
     const double jl = objective(w, k, demands[j], lib.wls[j]);
     worst_objective = std::max(worst_objective, std::abs(objective(w, k, demands[j], gen.wls[j]) - jl) / std::max(jl, 1.0));
@@ -243,7 +244,8 @@ TEST_P(CAllocatorHost, FloatBuildAgreesWithTheLibrary) {
   EXPECT_LE(matrix, kMatrixBound);
   std::cout << c.name() << " (" << c.size() << " rotors, " << k.report.dof << "DOF): WLS within " << worst << " on "
             << kHostDemands - ill << " well-conditioned demands (" << ties << " ties), objective within "
-            << worst_objective << " on all; matrix method within " << matrix << "\n";
+            << worst_objective << " on all, at most " << iterations << " iterations; matrix method within " << matrix
+            << "\n";
 }
 
 TEST_P(CAllocatorHost, DoubleBuildIsTheLibrarysAlgorithm) {
