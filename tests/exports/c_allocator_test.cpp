@@ -248,9 +248,11 @@ TEST_P(CAllocatorHost, FloatBuildAgreesWithTheLibrary) {
             << "\n";
 }
 
-TEST_P(CAllocatorHost, DoubleBuildIsTheLibrarysAlgorithm) {
+/// The double build, on every third case.
+class CAllocatorHostDouble : public CAllocatorHost {};
+
+TEST_P(CAllocatorHostDouble, IsTheLibrarysAlgorithm) {
   const Configuration& c = config();
-  if (GetParam() % 3 != 0) GTEST_SKIP() << "the double build is checked on every third case";
   const ct::Case k = ct::make_case(c, "double");
   const ct::ScratchDir dir("double");
   ct::write_case(k, dir.path());
@@ -265,13 +267,15 @@ TEST_P(CAllocatorHost, DoubleBuildIsTheLibrarysAlgorithm) {
             << ct::max_difference(gen.matrix, lib.matrix) << " (matrix)\n";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryCase, CAllocatorHost, ::testing::Range(0, static_cast<int>(host_cases().size())),
-                         [](const ::testing::TestParamInfo<int>& i) {
-                           std::string n = host_cases()[static_cast<std::size_t>(i.param)].name();
-                           for (char& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+std::string case_name(const ::testing::TestParamInfo<int>& i) {
+  std::string n = host_cases()[static_cast<std::size_t>(i.param)].name();
+  for (char& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+}
+INSTANTIATE_TEST_SUITE_P(EveryCase, CAllocatorHost, ::testing::Range(0, static_cast<int>(host_cases().size())), case_name);
+INSTANTIATE_TEST_SUITE_P(EveryThirdCase, CAllocatorHostDouble,
+                         ::testing::Range(0, static_cast<int>(host_cases().size()), 3), case_name);
 
 TEST(CAllocatorHostLimits, IterationBoundFallsBackToTheMatrixMethod) {
   const ct::Case k = ct::make_case(builtin("omni-12"));
