@@ -7,7 +7,9 @@
  * `mark` (the entry of the harness's dodeca_count_mark()) records the counter; at exit the
  * differences between consecutive marks go to the file `out`, one a line. Arguments:
  *   -plugin file=libcount_plugin.so,mark=0xADDRESS,out=PATH
- * The count is of instructions, not cycles: QEMU models no pipeline, caches or FPU latencies. */
+ * The count is of instructions, not cycles: QEMU models no pipeline, caches or FPU latencies. (The
+ * board's own cycle counter is no alternative: QEMU 7.2's MPS2 boards model neither DEMCR nor the
+ * DWT, whose CYCCNT reads 0.) */
 #include <inttypes.h>
 #include <stdbool.h>
 #include <stddef.h>
