@@ -18,11 +18,10 @@ int main(int argc, char** argv) {
   if (!in || !out) return 3;
   dodeca_wls_init(&s);
   while (fread(t, sizeof t, 1, in) == 1) {
-    const long r = dodeca_allocate_wls(t, u, &s);
-    const int r32 = (int)r;
+    const int r = dodeca_allocate_wls(t, u, &s); /* int is 32 bits on the hosts dodeca builds on */
     dodeca_allocate_matrix(t, um);
     if (fwrite(u, sizeof u, 1, out) != 1 || fwrite(s.working_set, sizeof s.working_set, 1, out) != 1 ||
-        fwrite(&r32, sizeof r32, 1, out) != 1 || fwrite(um, sizeof um, 1, out) != 1)
+        fwrite(&r, sizeof r, 1, out) != 1 || fwrite(um, sizeof um, 1, out) != 1)
       return 4;
   }
   fclose(in);
