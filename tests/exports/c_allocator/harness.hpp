@@ -99,7 +99,7 @@ struct Case {
 
 inline Case make_case(const Configuration& c, const std::string& precision = "float") {
   Case k{c, actuation_matrix(c), {}, io::export_hover_input(c), hover_wrench(c), c.params().u_min, c.params().u_max, {}};
-  k.C = allocation::pseudo_inverse(k.M);
+  k.C = dynamics::pseudo_inverse(k.M);
   k.report = api::export_config(c, {"c", "pinv", precision});
   return k;
 }
