@@ -189,8 +189,8 @@ inline std::string demand_bytes(const std::vector<Wrench>& demands, bool double_
   return s;
 }
 
-/// Flags the host build of the generated code must pass (the issue's, and no double arithmetic
-/// sneaking into the float build).
+/// Flags the host build of the generated code must pass (C99, pedantic, warnings as errors, and no
+/// double arithmetic sneaking into the float build).
 inline const char* kHostFlags = "-std=c99 -Wall -Wextra -Werror -pedantic -Wdouble-promotion -Wshadow -O2";
 
 /// Compiles dir/dodeca_allocator.c with the host compiler into dir/dodeca_allocator.o and links the
@@ -311,8 +311,9 @@ inline std::string trajectory_header(const std::vector<Wrench>& demands, const s
   return s.str();
 }
 
-/// Cross-compiles dir/dodeca_allocator.c (the flags, C99 pedantic, -fstack-usage) and links
-/// the Cortex-M7 harness with the recorded `demands` into dir/arm_harness.elf.
+/// Cross-compiles dir/dodeca_allocator.c (-mcpu=cortex-m7 -mthumb -mfpu=fpv5-sp-d16 -mfloat-abi=hard
+/// -O2, C99 pedantic, -fstack-usage) and links the Cortex-M7 harness with the recorded `demands` into
+/// dir/arm_harness.elf.
 inline ArmBuild build_arm(const std::filesystem::path& dir, const std::vector<Wrench>& demands) {
   ArmBuild b;
   const std::string d = dir.string(), cm = source("cortex_m");
