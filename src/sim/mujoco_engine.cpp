@@ -136,6 +136,8 @@ void MujocoEngine::set_effectiveness(const VectorX& w) {
   for (int i = 0; i < m->nu; ++i) m->actuator_gainprm[i * mjNGAIN] = w(i);
 }
 
+// Eqs. (7)–(9) integrated by MuJoCo: its free joint carries m_κ and J_κ, its actuators the columns
+// of M_tt (Fact II.6); dodeca's state goes in and comes back out each step.
 void MujocoEngine::step(RigidBodyState& s, const VectorX& u_cmd, const ExternalLoads& loads, double dt) {
   Impl& e = *impl_;
   mjModel* m = e.model.get();
