@@ -19,6 +19,7 @@ class SchemaOptions {
  public:
   /// Adds the schema's options to `cmd`: one per spelling, so that errors name the one typed.
   void add(CLI::App* cmd, const api::Schema<R>& schema) {
+    schema_ = &schema;
     R defaults{};
     const nlohmann::json d = schema.defaults();
     for (const api::Field<R>& f : schema.fields) {
@@ -46,6 +47,9 @@ class SchemaOptions {
           // --x-y sets it, --no-x-y clears it (the only form of a field that is on by default).
           const std::string names = spelling == flag ? spelling + ",!--no-" + flag.substr(2) : spelling;
           slot->option = cmd->add_flag(names, slot->flag, text);
+        } else if (api::is_list(f.in(defaults))) {
+          // Repeatable, and each value may itself be a comma-separated list.
+          slot->option = cmd->add_option(spelling, slot->items, text)->type_name(api::value_placeholder(f.in(defaults)));
         } else {
           slot->option = cmd->add_option(spelling, slot->text, text)->type_name(api::value_placeholder(f.in(defaults)));
         }
@@ -54,16 +58,24 @@ class SchemaOptions {
     }
   }
 
-  /// Writes the options given on the command line into `r` (the others keep r's values).
-  /// @throws InputError naming the flag as it was typed.
+  /// Writes the options given on the command line into `r` (the others keep r's values), then
+  /// runs the schema's finish step. @throws InputError naming the flag as it was typed.
   void apply(R& r) const {
+    std::vector<std::string> given;
     for (const auto& s : slots_) {
       if (s->option->count() == 0) continue;
-      if (api::is_flag(s->field->in(r)))
+      given.push_back(s->field->info.name);
+      if (api::is_flag(s->field->in(r))) {
         api::set_from_json(s->field->in(r), s->field->info, nlohmann::json(s->flag), s->spelling);
-      else
+      } else if (api::is_list(s->field->in(r))) {
+        std::string joined;
+        for (const std::string& item : s->items) joined += (joined.empty() ? "" : ",") + item;
+        api::set_from_text(s->field->in(r), s->field->info, joined, s->spelling);
+      } else {
         api::set_from_text(s->field->in(r), s->field->info, s->text, s->spelling);
+      }
     }
+    if (schema_) schema_->finished(r, given);
   }
 
  private:
@@ -72,8 +84,10 @@ class SchemaOptions {
     std::string spelling;  ///< the flag of this option: the field's, or an older alias
     CLI::Option* option = nullptr;
     std::string text;
+    std::vector<std::string> items;  ///< a list field: every value given
     bool flag = false;
   };
+  const api::Schema<R>* schema_ = nullptr;
   std::vector<std::unique_ptr<Slot>> slots_;
 };
 

@@ -75,7 +75,8 @@ const Schema<AllocateRequest>& allocate_schema() {
            &R::failures},
           {{"sweep_points", "", "s values of the sweep of Figs. 8-10, log-spaced 0.01..100", limits::kSweepPoints, {}, {}, ""},
            &R::sweep_points},
-      }};
+      },
+      {}};
   return kSchema;
 }
 

@@ -6,6 +6,7 @@
 #include <limits>
 #include <sstream>
 
+#include "dodeca/allocation/authority.hpp"
 #include "dodeca/api/json.hpp"
 
 namespace dodeca::api {
@@ -161,6 +162,32 @@ VectorX vector(const std::vector<double>& v) {
   return Eigen::Map<const VectorX>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
+/// "AXIS=VALUE" items of JSON: a list of such strings, or an {axis: value} object.
+std::vector<std::string> json_items(const json& v, const std::string& spelling) {
+  std::vector<std::string> items;
+  if (v.is_object()) {
+    for (const auto& [axis, value] : v.items())
+      items.push_back(axis + "=" + (value.is_number() ? plain(value.get<double>()) : value.dump()));
+  } else if (v.is_array()) {
+    for (const json& x : v) {
+      if (!x.is_string()) throw InputError(spelling + ": expected \"AXIS=VALUE\" strings, got " + x.dump());
+      items.push_back(x.get<std::string>());
+    }
+  } else {
+    throw InputError(spelling + ": expected a list of \"AXIS=VALUE\" or an {axis: value} object, got " + v.dump());
+  }
+  return items;
+}
+
+AuthorityBounds authority_bounds(const FieldInfo& f, const std::vector<std::string>& items, const std::string& spelling) {
+  AuthorityBounds out;
+  for (const std::string& kv : items) {
+    out.push_back(parse_authority_bound(kv, spelling));
+    check_range(f, out.back().value, plain(out.back().value), spelling);
+  }
+  return out;
+}
+
 }  // namespace
 
 void set_from_json(const ValuePtr& value, const FieldInfo& f, const json& v, const std::string& spelling) {
@@ -213,6 +240,7 @@ void set_from_json(const ValuePtr& value, const FieldInfo& f, const json& v, con
                    if (v.is_null()) return p->reset();
                    *p = matrix6(f, json_numbers(f, v, spelling), spelling);
                  },
+                 [&](AuthorityBounds* p) { *p = authority_bounds(f, json_items(v, spelling), spelling); },
              },
              value);
 }
@@ -276,6 +304,12 @@ void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string&
                  },
                  [&](std::optional<VectorX>* p) { *p = vector(text_numbers(f, text, spelling)); },
                  [&](std::optional<Matrix6>* p) { *p = matrix6(f, text_numbers(f, text, spelling), spelling); },
+                 [&](AuthorityBounds* p) {
+                   std::vector<std::string> items;
+                   std::stringstream ss(text);
+                   for (std::string item; std::getline(ss, item, ',');) items.push_back(item);
+                   *p = authority_bounds(f, items, spelling);
+                 },
              },
              value);
 }
@@ -299,6 +333,12 @@ json value_json(const ValuePtr& value) {
                         [](const std::optional<Vector3>* p) {
                           return *p ? json::array({(**p)(0), (**p)(1), (**p)(2)}) : json(nullptr);
                         },
+                        [](const AuthorityBounds* p) {
+                          json a = json::array();
+                          for (const optimize::MinAuthority& m : *p)
+                            a.push_back(std::string(allocation::subspace_names()[static_cast<std::size_t>(m.axis)]) + "=" + plain(m.value));
+                          return a;
+                        },
                         [](const auto* p) { return json(*p); },
                     },
                     value);
@@ -314,6 +354,7 @@ std::string value_placeholder(const ValuePtr& value) {
                         [](std::optional<Vector3>*) { return std::string("X,Y,Z"); },
                         [](std::optional<VectorX>*) { return std::string("A,B,..."); },
                         [](std::optional<Matrix6>*) { return std::string("A,B,..."); },
+                        [](AuthorityBounds*) { return std::string("AXIS=VALUE"); },
                         [](auto*) { return std::string("FLOAT"); },
                     },
                     value);
@@ -328,5 +369,29 @@ std::string default_text(const FieldInfo& f, const json& v) {
 }
 
 bool is_flag(const ValuePtr& value) { return std::holds_alternative<bool*>(value); }
+
+bool is_list(const ValuePtr& value) { return std::holds_alternative<AuthorityBounds*>(value); }
+
+optimize::MinAuthority parse_authority_bound(const std::string& kv, const std::string& spelling) {
+  const std::string at = spelling + ": " + kv + ": ";
+  const auto eq = kv.find('=');
+  if (eq == std::string::npos) throw InputError(at + "expected AXIS=VALUE (e.g. tz=2.5)");
+  const std::string axis = kv.substr(0, eq), value = kv.substr(eq + 1);
+  optimize::MinAuthority m;
+  bool found = false;
+  for (int k = 0; k < allocation::kNumSubspaces; ++k)
+    if (axis == allocation::subspace_names()[static_cast<std::size_t>(k)]) {
+      m.axis = static_cast<allocation::Subspace>(k);
+      found = true;
+    }
+  if (!found)
+    throw InputError(at + "unknown axis '" + axis + "' (expected thrust_3d, torque_3d, fx, fy, fz, tx, ty or tz)");
+  const char* b = value.c_str();
+  char* end = nullptr;
+  m.value = std::strtod(b, &end);
+  if (value.empty() || end != b + value.size()) throw InputError(at + "'" + value + "' is not a number");
+  if (!std::isfinite(m.value) || m.value < 0.0) throw InputError(at + "must be finite and >= 0");
+  return m;
+}
 
 }  // namespace dodeca::api

@@ -70,7 +70,8 @@ const Schema<SimulateRequest>& simulate_schema() {
             {}, {"payload"}, ""},
            &R::payload_kg},
           {{"payload_time", "s", "time of the payload change", limits::kPayloadTime, {}, {}, ""}, &R::payload_time},
-      }};
+      },
+      {}};
   return kSchema;
 }
 

@@ -82,7 +82,8 @@ const Schema<StructureRequest>& structure_schema() {
            &R::relative},
           {{"modal", "", "also the 6 lowest elastic natural frequencies and the rotor frequency at hover", {}, {}, {}, ""},
            &R::modal},
-      }};
+      },
+      {}};
   return kSchema;
 }
 

@@ -10,6 +10,7 @@
 /// the flag in the CLI, the keyword in Python, the key over HTTP.
 
 #include <cstdint>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "dodeca/api/limits.hpp"
+#include "dodeca/optimize/scoring.hpp"
 #include "dodeca/status.hpp"
 #include "dodeca/types.hpp"
 
@@ -26,8 +28,12 @@ namespace dodeca::api {
 enum class FrontEnd { kCli, kPython, kHttp };
 
 /// A pointer to one value of a request, of one of the kinds a field can hold.
+/// Authority bounds are "AXIS=VALUE" items: a list on every front end, a repeatable or
+/// comma-separated option in the CLI, and an {axis: value} object in JSON as well.
+using AuthorityBounds = std::vector<optimize::MinAuthority>;
 using ValuePtr = std::variant<bool*, int*, long long*, std::uint64_t*, double*, std::string*, std::optional<double>*,
-                              std::optional<Vector3>*, std::optional<VectorX>*, std::optional<Matrix6>*>;
+                              std::optional<Vector3>*, std::optional<VectorX>*, std::optional<Matrix6>*,
+                              AuthorityBounds*>;
 
 /// What a field is, whatever request it belongs to.
 struct FieldInfo {
@@ -66,13 +72,18 @@ void set_from_text(const ValuePtr& value, const FieldInfo& f, const std::string&
 [[nodiscard]] std::string default_text(const FieldInfo& f, const nlohmann::json& value);
 /// True for a yes/no field (a CLI flag).
 [[nodiscard]] bool is_flag(const ValuePtr& value);
+/// True for a list of items (a repeatable CLI option).
+[[nodiscard]] bool is_list(const ValuePtr& value);
+/// "AXIS=VALUE" (axis thrust_3d, torque_3d, fx … tz; value ≥ 0 in N or N m) of the field spelled
+/// `spelling`. @throws InputError naming `spelling` and the item.
+[[nodiscard]] optimize::MinAuthority parse_authority_bound(const std::string& kv, const std::string& spelling);
 
 /// A field of request R: what it is, and which member of R holds it.
 template <class R>
 struct Field {
   using Member = std::variant<bool R::*, int R::*, long long R::*, std::uint64_t R::*, double R::*, std::string R::*,
                               std::optional<double> R::*, std::optional<Vector3> R::*, std::optional<VectorX> R::*,
-                              std::optional<Matrix6> R::*>;
+                              std::optional<Matrix6> R::*, AuthorityBounds R::*>;
   FieldInfo info;
   Member member;
   [[nodiscard]] ValuePtr in(R& r) const {
@@ -85,6 +96,15 @@ template <class R>
 struct Schema {
   std::string verb;
   std::vector<Field<R>> fields;
+  /// Run by every front end after its fields are read, with the names of those given (a null or
+  /// None is not given): for a default that depends on whether another field was given, and for
+  /// checks across fields. Messages name fields as the CLI spells them (respelled() by the others).
+  std::function<void(R&, const std::vector<std::string>& given)> finish;
+
+  /// finish(r, given) if the schema has one.
+  void finished(R& r, const std::vector<std::string>& given) const {
+    if (finish) finish(r, given);
+  }
 
   /// The field named `name` or one of its aliases, or nullptr.
   [[nodiscard]] const Field<R>* find(const std::string& name) const {
@@ -111,9 +131,11 @@ template <class R>
 void read_json_object(R& r, const Schema<R>& schema, const nlohmann::json& body, FrontEnd front_end,
                       const std::vector<std::string>& other_keys = {}) {
   if (!body.is_object()) throw InputError(schema.verb + ": expected a JSON object, got " + std::string(body.type_name()));
+  std::vector<std::string> given;
   for (const auto& [key, value] : body.items()) {
     if (const Field<R>* f = schema.find(key)) {
       set_from_json(f->in(r), f->info, value, front_end == FrontEnd::kCli ? cli_flag(key) : key);
+      if (!value.is_null()) given.push_back(f->info.name);
       continue;
     }
     bool other = false;
@@ -124,6 +146,7 @@ void read_json_object(R& r, const Schema<R>& schema, const nlohmann::json& body,
     for (const Field<R>& f : schema.fields) list += (list.empty() ? "" : ", ") + f.info.name;
     throw InputError(key + ": unknown key (expected " + list + ")");
   }
+  schema.finished(r, given);  // its messages are respelled where the front end reports errors
 }
 
 /// The markdown table of a schema for docs/cli.md: option, Python / HTTP name, default, range, meaning.
