@@ -1,6 +1,7 @@
 // dodeca.export: flight-stack and tool files (api::export_config, as `dodeca export`).
 
 #include "common.hpp"
+#include "schema_arguments.hpp"
 #include "dodeca/api/export.hpp"
 
 namespace dodeca::python {
@@ -32,29 +33,41 @@ void expose_export(py::module_& m) {
            " bytes>";
   });
 
+  // Every option from api::export_schema(); the file to write is this function's own.
+  static const std::vector<std::string> kPositional{"format", "path"};
+  static const std::vector<OwnArgument> kOwn{
+      {"path", "write the file there (a directory format such as c: its files into that directory)"}};
+  py::options options;
+  options.disable_function_signatures();  // the docstring's first line is the schema's signature
   m.def(
       "export",
-      [](const Configuration& c, const std::string& format, std::optional<std::string> path,
-         const std::string& allocation, const std::string& precision) {
+      [](const Configuration& c, const py::args& args, const py::kwargs& kwargs) {
+        api::ExportRequest q;
+        std::map<std::string, py::object> own;
+        read_arguments(q, api::export_schema(), "export", kPositional, args, kwargs, kOwn, own);
+        if (q.format.empty()) throw py::type_error("export() missing required argument: 'format'");
+        const auto it = own.find("path");
+        const std::optional<std::string> path =
+            it == own.end() || it->second.is_none() ? std::nullopt : std::optional<std::string>(py::str(it->second));
         api::ExportReport r = [&] {
           py::gil_scoped_release release;
-          api::ExportReport out = api::export_config(c, {format, allocation, precision});
-          if (path) api::write_export(out, *path);
-          return out;
+          try {
+            api::ExportReport out = api::export_config(c, q);
+            if (path) api::write_export(out, *path);
+            return out;
+          } catch (const InputError& e) {
+            throw InputError(api::respelled(e.what(), api::FrontEnd::kPython));  // name the keyword
+          }
         }();
         nlohmann::json j = api::to_json(r, path.value_or(""));
         return Export{std::move(r), std::move(j)};
       },
-      py::arg("cfg"), py::arg("format"), py::arg("path") = py::none(), py::kw_only(), py::arg("allocation") = "pinv",
-      py::arg("precision") = "float",
-      paragraphs({"Exports `cfg` as `dodeca export` does, writing the file to `path` when given (the text is in "
+      py::arg("cfg"),
+      paragraphs({schema_docstring(api::export_schema(), "export", kPositional, kOwn),
+                  "Exports `cfg` as `dodeca export` does, writing the file to `path` when given (the text is in "
                   "the result either way; a directory format such as c writes its files into the directory "
                   "`path`, and `files` holds them).",
-                  doc::export_,
-                  parameters({{"format", doc::export__ExportRequest__format},
-                              {"allocation", doc::export__ExportRequest__allocation},
-                              {"precision", doc::export__ExportRequest__precision}}),
-                  doc::export__export_config, doc::export__write_export})
+                  doc::export_, doc::export__export_config, doc::export__write_export})
           .c_str());
 }
 

@@ -1,5 +1,6 @@
 #include "dodeca/api/export.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
@@ -98,6 +99,31 @@ bool is_directory_format(const std::string& format) {
   for (const std::string& f : directory_export_formats())
     if (f == format) return true;
   return false;
+}
+
+const Schema<ExportRequest>& export_schema() {
+  using R = ExportRequest;
+  static const Schema<R> kSchema{
+      "export",
+      {
+          {{"format", "", "what to write (docs/exports.md)", {}, [] {
+              std::vector<std::string> all = export_formats();
+              for (const std::string& f : directory_export_formats()) all.push_back(f);
+              return all;
+            }(), {}, "none (required)"},
+           &R::format},
+          {{"allocation", "", "ardupilot-lua and c: the allocation matrix C, from the allocation library", {},
+            {"pinv", "sphere", "ellipse", "power"}, {}, ""},
+           &R::allocation},
+          {{"precision", "", "c: the floating-point type of the generated allocator", {}, {"float", "double"}, {}, ""},
+           &R::precision},
+      },
+      [](R& r, const std::vector<std::string>& given) {
+        const bool precision = std::find(given.begin(), given.end(), "precision") != given.end();
+        if (precision && !is_directory_format(r.format))
+          throw InputError("--precision: only for --format c (the generated C allocator), not " + r.format);
+      }};
+  return kSchema;
 }
 
 ExportReport export_config(const Configuration& c, const ExportRequest& q) {

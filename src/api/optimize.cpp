@@ -271,29 +271,79 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
 
 }  // namespace
 
-optimize::MinAuthority parse_min_authority(const std::string& kv) {
-  const auto eq = kv.find('=');
-  if (eq == std::string::npos) throw InputError("--min-authority " + kv + ": expected AXIS=VALUE (e.g. tz=2.5)");
-  const std::string axis = kv.substr(0, eq), value = kv.substr(eq + 1);
-  optimize::MinAuthority m;
-  bool found = false;
-  for (int k = 0; k < allocation::kNumSubspaces; ++k)
-    if (axis == allocation::subspace_names()[static_cast<std::size_t>(k)]) {
-      m.axis = static_cast<allocation::Subspace>(k);
-      found = true;
-    }
-  if (!found)
-    throw InputError("--min-authority " + kv + ": unknown axis '" + axis +
-                     "' (expected thrust_3d, torque_3d, fx, fy, fz, tx, ty or tz)");
-  try {
-    std::size_t used = 0;
-    m.value = std::stod(value, &used);
-    if (used != value.size()) throw std::invalid_argument("trailing");
-  } catch (const std::exception&) {
-    throw InputError("--min-authority " + kv + ": '" + value + "' is not a number");
-  }
-  if (!std::isfinite(m.value) || m.value < 0.0) throw InputError("--min-authority " + kv + ": must be finite and >= 0");
-  return m;
+optimize::MinAuthority parse_min_authority(const std::string& kv) { return parse_authority_bound(kv, "--min-authority"); }
+
+const Schema<OptimizeRequest>& optimize_schema() {
+  using R = OptimizeRequest;
+  auto given = [](const std::vector<std::string>& names, const char* name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+  };
+  static const Schema<R> kSchema{
+      "optimize",
+      {
+          {{"modules", "", "number of modules N", limits::kModules, {}, {}, ""}, &R::modules},
+          {{"dof", "", "required DOF = rank of M_tt", limits::kDof, {}, {}, ""}, &R::dof},
+          {{"objective", "",
+            "torque (Program V.1, N m), thrust (N), ellipse (Q_s with s), sigma1 and sigma2 (structure, minimised), power "
+            "(hover power sum (u^h)^1.5, minimised)",
+            {}, {"torque", "thrust", "ellipse", "sigma1", "sigma2", "power"}, {}, ""},
+           &R::objective},
+          {{"method", "",
+            "search (simulated annealing, every candidate scored exactly), mip (Program V.1 with Cbc) or certify (branch "
+            "and bound over every animal and rotor/spin choice: proves the optimum)",
+            {}, {"search", "mip", "certify"}, {}, ""},
+           &R::method},
+          {{"time_limit", "s", "wall-clock limit of the whole run, warm start included", limits::kTimeLimit, {}, {}, ""},
+           &R::time_limit},
+          {{"threads", "", "worker threads of the search and the warm start, certify's explorers (Cbc runs on one)",
+            limits::kThreads, {}, {}, ""},
+           &R::threads},
+          {{"seed", "", "random seed of the search (the result depends on seed, threads and iterations, not the machine)",
+            {}, {}, {}, ""},
+           &R::seed},
+          {{"iterations", "", "annealing iterations per thread and round; given, the run is reproducible",
+            limits::kIterations, {}, {}, ""},
+           &R::iterations},
+          {{"rounds", "", "search rounds of iterations per thread, each restarting the chains (0: until time_limit)",
+            limits::kRounds, {}, {}, "0, or 1 when iterations is given"},
+           &R::rounds},
+          {{"min_authority", "N or N m",
+            "lower bounds on the Moore-Penrose authority, AXIS=VALUE with axis thrust_3d, torque_3d, fx ... tz (repeatable)",
+            limits::kMinAuthority, {}, {}, "none"},
+           &R::min_authority},
+          {{"layers", "", "at most this many layers (0: no limit)", limits::kLayers, {}, {}, ""}, &R::layers},
+          {{"wake", "", "wake exclusion (eq. 38): no module in the wake of another", {}, {}, {}, ""}, &R::wake},
+          {{"hover", "", "the hover input of the programs: min-norm (u^h = M_tt+ t^h) or uniform (u^h = u 1)", {},
+            {"min-norm", "uniform"}, {"hover_input"}, ""},
+           &R::hover},
+          {{"s", "", "s of the ellipse objective Q_s", limits::kOptimizeS, {}, {}, ""}, &R::s},
+          {{"graph_radius", "", "MIP: candidate sites within this many hops of a root module, plus the warm start's",
+            limits::kGraphRadius, {}, {}, ""},
+           &R::graph_radius},
+          {{"node_limit", "", "MIP: Cbc stops after this many branch-and-bound nodes (0: none)", limits::kNodeLimit, {},
+            {}, ""},
+           &R::node_limit},
+          {{"start_samples", "", "MIP: the symmetric fallback start stops after this many samples (0: its time share only)",
+            limits::kStartSamples, {}, {}, ""},
+           &R::start_samples},
+          {{"root_cut_passes", "", "MIP: passes of cone tangent cuts refining the root LP before Cbc (0: off)",
+            limits::kRootCutPasses, {}, {}, ""},
+           &R::root_cut_passes},
+          {{"warm_start", "s",
+            "MIP, certify: seconds of search first, its best the first incumbent; counted in time_limit (0: off)",
+            limits::kWarmStart, {}, {}, "25% of time_limit"},
+           &R::warm_start},
+          {{"max_hover_deflection", "m",
+            "eqs. (40)-(44): the frame deflection under the hover load, norm of K^+ c, at most this; recomputed by the "
+            "structure library (0: off)",
+            limits::kMaxHoverDeflection, {}, {}, ""},
+           &R::max_hover_deflection},
+      },
+      [given](R& r, const std::vector<std::string>& names) {
+        r.rounds = rounds_or_default(given(names, "rounds") ? std::optional<int>(r.rounds) : std::nullopt,
+                                     given(names, "iterations"));
+      }};
+  return kSchema;
 }
 
 OptimizeReport optimize(const OptimizeRequest& q, const optimize::ProgressCallback& progress) {

@@ -7,6 +7,9 @@
 #include <sstream>
 
 #include "dodeca/api/allocate.hpp"
+#include "dodeca/api/export.hpp"
+#include "dodeca/api/optimize.hpp"
+#include "dodeca/api/render.hpp"
 #include "dodeca/api/simulate.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/status.hpp"
@@ -117,6 +120,60 @@ TEST(Schema, MatricesAndVectorsReadAsLists) {
   EXPECT_EQ(q.solver, AllocateRequest{}.solver);
 }
 
+TEST(Schema, RoundsFollowTheIterationsRuleOnEveryReader) {
+  const auto& s = optimize_schema();
+  auto http = [&s](const nlohmann::json& body) {
+    OptimizeRequest q;
+    read_json_object(q, s, body, FrontEnd::kHttp);
+    return q;
+  };
+  EXPECT_EQ(http(nlohmann::json::object()).rounds, 0);  // the anytime search
+  EXPECT_EQ(http({{"iterations", 500}}).rounds, 1);      // a reproducible run
+  EXPECT_EQ(http({{"iterations", 500}, {"rounds", 3}}).rounds, 3);
+  EXPECT_EQ(http({{"rounds", nullptr}, {"iterations", nullptr}}).rounds, 0);  // null is not given
+  EXPECT_EQ(http({{"rounds", 0}, {"iterations", 500}}).rounds, 0);
+}
+
+TEST(Schema, AuthorityBoundsReadAsListsObjectsAndText) {
+  const auto& s = optimize_schema();
+  const Field<OptimizeRequest>& f = *s.find("min_authority");
+  OptimizeRequest a, b, c;
+  set_from_json(f.in(a), f.info, {"tz=0.5", "fz=10"}, "min_authority");
+  set_from_json(f.in(b), f.info, {{"fz", 10}, {"tz", 0.5}}, "min_authority");
+  set_from_text(f.in(c), f.info, "tz=0.5,fz=10", "--min-authority");
+  ASSERT_EQ(a.min_authority.size(), 2u);
+  ASSERT_EQ(b.min_authority.size(), 2u);
+  ASSERT_EQ(c.min_authority.size(), 2u);
+  EXPECT_EQ(a.min_authority[0].axis, allocation::Subspace::kTz);
+  EXPECT_EQ(a.min_authority[1].value, 10.0);
+  EXPECT_EQ(c.min_authority[0].axis, a.min_authority[0].axis);
+  EXPECT_EQ(b.min_authority[0].axis, allocation::Subspace::kFz);  // an object's keys in their sorted order
+  EXPECT_EQ(value_json(f.in(a)), nlohmann::json({"tz=0.5", "fz=10"}));
+  EXPECT_EQ(error_of([&] { set_from_text(f.in(a), f.info, "spin=3", "--min-authority"); }),
+            "--min-authority: spin=3: unknown axis 'spin' (expected thrust_3d, torque_3d, fx, fy, fz, tx, ty or tz)");
+  EXPECT_EQ(error_of([&] { set_from_json(f.in(a), f.info, {{"tz", 2e6}}, "min_authority"); }),
+            "min_authority: 2e+06 is out of range (allowed 0 to 1000000 N or N m)");
+  EXPECT_EQ(error_of([&] { set_from_json(f.in(a), f.info, 3, "min_authority"); }),
+            "min_authority: expected a list of \"AXIS=VALUE\" or an {axis: value} object, got 3");
+}
+
+TEST(Schema, CrossFieldChecksAndOlderSpellings) {
+  ExportRequest q;
+  EXPECT_EQ(error_of([&] {
+              read_json_object(q, export_schema(), {{"format", "urdf"}, {"precision", "double"}}, FrontEnd::kHttp);
+            }),
+            "--precision: only for --format c (the generated C allocator), not urdf");
+  EXPECT_EQ(respelled("--precision: only for --format c", FrontEnd::kHttp), "precision: only for --format c");
+  ExportRequest c;
+  read_json_object(c, export_schema(), {{"format", "c"}, {"precision", "double"}}, FrontEnd::kHttp);
+  EXPECT_EQ(c.precision, "double");
+  OptimizeRequest o;
+  read_json_object(o, optimize_schema(), {{"hover_input", "uniform"}}, FrontEnd::kHttp);  // the CLI's older --hover-input
+  EXPECT_EQ(o.hover, "uniform");
+  EXPECT_EQ(error_of([&] { read_json_object(o, optimize_schema(), {{"hover", "max"}}, FrontEnd::kHttp); }),
+            "hover: unknown hover 'max' (expected min-norm or uniform)");
+}
+
 TEST(Schema, DocsTablesAreCurrent) {
   EXPECT_EQ(documented_table("simulate"), options_table(simulate_schema()))
       << "docs/cli.md: replace the simulate table by\n"
@@ -127,6 +184,15 @@ TEST(Schema, DocsTablesAreCurrent) {
   EXPECT_EQ(documented_table("structure"), options_table(structure_schema()))
       << "docs/cli.md: replace the structure table by\n"
       << options_table(structure_schema());
+  EXPECT_EQ(documented_table("optimize"), options_table(optimize_schema()))
+      << "docs/cli.md: replace the optimize table by\n"
+      << options_table(optimize_schema());
+  EXPECT_EQ(documented_table("export"), options_table(export_schema()))
+      << "docs/cli.md: replace the export table by\n"
+      << options_table(export_schema());
+  EXPECT_EQ(documented_table("render"), options_table(render_schema()))
+      << "docs/cli.md: replace the render table by\n"
+      << options_table(render_schema());
 }
 
 }  // namespace

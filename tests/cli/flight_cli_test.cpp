@@ -177,7 +177,7 @@ TEST(ExportCli, CAllocatorIsTwoFilesInADirectory) {
       << r.out;
   r = run_cli("export quadrotor --format c --precision half -o " + dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--precision: expected float or double, got 'half'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--precision: unknown precision 'half' (expected float or double)"), std::string::npos) << r.err;
   r = run_cli("export quadrotor --format urdf --precision double -o " + tmp("q.urdf").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--precision: only for --format c"), std::string::npos) << r.err;
@@ -222,7 +222,7 @@ TEST(ExportCli, Px4WarningAndBadFormat) {
   fs::remove(out);
   const auto b = run_cli("export quadrotor --format stl -o " + out.string());
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected one of ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf, c)"),
+  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf or c)"),
             std::string::npos)
       << b.err;
 }

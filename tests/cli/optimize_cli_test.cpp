@@ -308,7 +308,7 @@ TEST(OptimizeCli, BadInputExitTwo) {
   EXPECT_NE(r.err.find("--objective: unknown objective 'yaw'"), std::string::npos) << r.err;
   r = run_cli("optimize --modules 6 --min-authority spin=3");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--min-authority spin=3: unknown axis 'spin'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--min-authority: spin=3: unknown axis 'spin'"), std::string::npos) << r.err;
   r = run_cli("optimize --modules 6 --method mip --objective power");
   EXPECT_EQ(r.exit_code, 2);
 }

@@ -62,7 +62,7 @@ TEST(RenderCli, BadExtensionIsExit2WithMessage) {
 TEST(RenderCli, BadViewIsExit2WithMessage) {
   const auto r = run_cli("render quadrotor -o " + scratch("v.svg").string() + " --view side");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "dodeca: error: view: unknown view 'side' (expected iso, top or front)\n");
+  EXPECT_EQ(r.err, "dodeca: error: --view: unknown view 'side' (expected iso, top or front)\n");
 }
 
 TEST(RenderCli, BadWidthIsExit2WithMessage) {

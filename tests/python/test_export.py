@@ -2,7 +2,7 @@
 import pytest
 
 import dodeca
-from conftest import assert_same, cli_error, cli_json
+from conftest import assert_same, cli_error, cli_json, respelled
 
 
 def test_every_format_is_the_clis_file(case, out_dir):
@@ -40,11 +40,11 @@ def test_errors_are_the_clis(out_dir):
     assert code == 2
     with pytest.raises(dodeca.InputError) as e:
         dodeca.export(c, "obj")
-    assert str(e.value) == message
+    assert str(e.value) == respelled(message)
     code, message = cli_error("export", "quadrotor", "--format", "urdf", "-o", "/no/such/dir/x.urdf")
     with pytest.raises(dodeca.InputError) as e:
         dodeca.export(c, "urdf", "/no/such/dir/x.urdf")
-    assert str(e.value) == message
+    assert str(e.value) == respelled(message)
 
 
 def test_the_c_allocator_is_the_clis_directory(out_dir):

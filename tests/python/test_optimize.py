@@ -8,7 +8,7 @@ import sys
 import pytest
 
 import dodeca
-from conftest import assert_same, cli_error, cli_json
+from conftest import assert_same, cli_error, cli_json, respelled
 
 
 def cli_optimize(*args):
@@ -122,7 +122,7 @@ def test_errors_are_the_clis():
         assert code == 2, args
         with pytest.raises(dodeca.InputError) as e:
             dodeca.optimize(6, 6, **kwargs)
-        assert str(e.value) == message
+        assert str(e.value) == respelled(message)
     code, message = cli_error("optimize", "--modules", 3, "--dof", 6)
     assert code == 3
     with pytest.raises(dodeca.Infeasible) as e:

@@ -33,25 +33,25 @@ def doc_comment(header, declaration):
     raise AssertionError(f"{declaration} not in {header}")
 
 
-@pytest.mark.parametrize("function,header,declaration", [
-    (dodeca.optimize, "api/optimize.hpp", 'std::string objective = "torque";'),
-    (dodeca.optimize, "api/optimize.hpp", "double max_hover_deflection = 0.0;"),
-    (dodeca.export, "api/export.hpp", 'std::string allocation = "pinv";'),
+@pytest.mark.parametrize("attribute,header,declaration", [
+    (dodeca.Optimization.status, "api/optimize.hpp", "SolveStatus status = SolveStatus::kFailure;"),
+    (dodeca.Export.text, "api/export.hpp", "std::string text;"),
 ])
-def test_docstrings_are_the_doc_comments(function, header, declaration):
-    assert doc_comment(header, declaration) in function.__doc__
+def test_docstrings_are_the_doc_comments(attribute, header, declaration):
+    assert doc_comment(header, declaration) in attribute.__doc__
 
 
-@pytest.mark.parametrize("function", [dodeca.allocate, dodeca.simulate, dodeca.structure])
+@pytest.mark.parametrize("function", [dodeca.allocate, dodeca.simulate, dodeca.structure, dodeca.optimize,
+                                      dodeca.export])
 def test_schema_docstrings_are_the_cli_tables(function):
     # A function built from a request schema documents every keyword as docs/cli.md's table of the
     # verb does (both come from the schema; a C++ test keeps the table current).
     verb = function.__name__
     table = (SOURCE_DIR / "docs" / "cli.md").read_text().split(f"<!-- options: {verb} -->", 1)[1]
     rows = [r for r in table.split("<!-- end options -->", 1)[0].splitlines() if r.startswith("| `--")]
-    assert len(rows) >= 5
+    assert len(rows) >= 3
     doc = function.__doc__
-    assert doc.startswith(f"{verb}(cfg, ")
+    assert doc.startswith(f"{verb}(cfg, " if verb != "optimize" else "optimize(modules=")
     for row in rows:
         cells = [c.strip() for c in row.strip("|").split("|")]
         keyword = cells[1].split("`")[1]

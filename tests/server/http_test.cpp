@@ -238,6 +238,7 @@ TEST(ServerHardening, JobMemoryIsBounded) {
   ServerOptions o;
   o.max_progress_events = 3;
   o.max_finished_jobs = 1;
+  o.max_modules = 20;  // below the library's own limit, so the server's applies
   RunningServer s(o);
   auto c = s.client();
   const json small = {{"modules", 4}, {"dof", 4}, {"iterations", 2000}, {"threads", 1}};
@@ -250,8 +251,10 @@ TEST(ServerHardening, JobMemoryIsBounded) {
   ASSERT_EQ(wait_state(*c, b, {"done", "failed"})["state"], "done");
   EXPECT_EQ(c->Get(("/api/jobs/" + a).c_str())->status, 404);  // the older finished job is forgotten
   // Requests beyond the per-job limits never start.
+  EXPECT_EQ(post_json(*c, "/api/optimize", {{"modules", 21}}, 400)["error"]["message"],
+            "modules: at most 20 on this server, got 21");
   EXPECT_EQ(post_json(*c, "/api/optimize", {{"modules", 101}}, 400)["error"]["message"],
-            "modules: at most 100 on this server, got 101");
+            "modules: 101 is out of range (allowed 1 to 100)");
 }
 
 TEST(ServerHardening, NoFileSystemAccessThroughTheApi) {

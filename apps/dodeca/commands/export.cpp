@@ -6,6 +6,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "schema_options.hpp"
 #include "dodeca/api/export.hpp"
 #include "dodeca/status.hpp"
 
@@ -14,26 +15,25 @@ namespace {
 
 struct ExportCli {
   ConfigArgs config;
-  std::string format;
+  SchemaOptions<api::ExportRequest> options;  ///< format, allocation, precision (api::export_schema)
   std::string output;
-  std::string allocation = "pinv";
-  std::string precision;  ///< empty: not given (float for c)
   bool json = false;
 };
 
 void run(const ExportCli& o, ExitCode* code) {
   if (o.output.empty()) throw InputError("-o: an output file is required");
+  api::ExportRequest q;
+  o.options.apply(q);
+  if (q.format.empty()) throw InputError("--format: required (dodeca export --help lists the formats)");
   api::refuse_input_as_output(o.config, "-o", o.output);
   const Configuration c = load_config_args(o.config);
-  const bool directory = api::is_directory_format(o.format);
-  if (!o.precision.empty() && !directory)
-    throw InputError("--precision: only for --format c (the generated C allocator), not " + o.format);
-  const api::ExportReport r = api::export_config(c, {o.format, o.allocation, o.precision.empty() ? "float" : o.precision});
+  const bool directory = api::is_directory_format(q.format);
+  const api::ExportReport r = api::export_config(c, q);
   api::write_export(r, o.output);
   if (o.json) {
     print_json(api::to_json(r, o.output));
   } else {
-    std::cout << "wrote " << o.format << " export of " << c.name() << " (" << c.size() << " modules, " << r.dof
+    std::cout << "wrote " << q.format << " export of " << c.name() << " (" << c.size() << " modules, " << r.dof
               << "DOF) to " << o.output;
     if (directory) {
       std::cout << ":";
@@ -63,10 +63,8 @@ void setup(CLI::App& app, ExitCode* code) {
       "--allocation) and the box-constrained WLS of the library, float unless --precision double. "
       "docs/exports.md says how to open each in its tool.");
   add_config_args(cmd, o->config);
-  cmd->add_option("--format", o->format, "ardupilot-lua | px4-params | urdf | gltf | mjcf | sdf | c")->required();
+  o->options.add(cmd, api::export_schema());
   cmd->add_option("-o,--output", o->output, "output file (c: output directory, created if missing)")->required();
-  cmd->add_option("--allocation", o->allocation, "ardupilot-lua and c: pinv (default) | sphere | ellipse | power");
-  cmd->add_option("--precision", o->precision, "c: float (default) | double");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, code] { run(*o, code); });
 }

@@ -5,18 +5,16 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
-#include "dodeca/api/limits.hpp"
-#include "dodeca/render/vehicle_render.hpp"
+#include "schema_options.hpp"
+#include "dodeca/api/render.hpp"
 
 namespace dodeca::cli {
 namespace {
 
 struct RenderArgs {
   ConfigArgs config;
+  SchemaOptions<api::RenderRequest> options;  ///< view, width, labels (api::render_schema)
   std::string out;
-  std::string view = "iso";
-  int width_px = 900;
-  bool no_labels = false;
   bool json = false;
 };
 
@@ -38,19 +36,12 @@ void setup(CLI::App& app, ExitCode* code) {
       "rotor discs that overlap seen from above (paper fig. 17). The format follows the extension of -o.");
   add_config_args(cmd, a->config);
   cmd->add_option("-o,--output", a->out, "output file, .svg or .png")->required();
-  cmd->add_option("--view", a->view,
-                  "iso (viewer azimuth -70 deg, elevation 28 deg), top (looking down -z) or front (looking along +y)")
-      ->default_val("iso");
-  cmd->add_option("--width", a->width_px, "picture width in pixels, 200..8000 (height follows the vehicle)")
-      ->default_val(900);
-  cmd->add_flag("--no-labels", a->no_labels, "omit the module indices");
+  a->options.add(cmd, api::render_schema());
   cmd->add_flag("--json", a->json, "print {\"file\", \"view\", \"width\", \"height\", \"overlaps\": [...]}");
   cmd->callback([a, code] {
-    render::RenderOptions o;
-    o.view = render::parse_view(a->view);
-    api::check(api::limits::kWidth, a->width_px);
-    o.width_px = a->width_px;
-    o.labels = !a->no_labels;
+    api::RenderRequest q;
+    a->options.apply(q);
+    const render::RenderOptions o = api::render_options(q);
     api::refuse_input_as_output(a->config, "-o", a->out);
     (void)render::image_format_for_path(a->out);  // reject a bad extension before loading anything
     const Configuration c = load_config_args(a->config);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "dodeca/api/schema.hpp"
 #include "dodeca/config/configuration.hpp"
 
 namespace dodeca::api {
@@ -26,6 +27,10 @@ struct ExportRequest {
   std::string allocation = "pinv";    ///< ardupilot-lua and c: pinv | sphere | ellipse | power
   std::string precision = "float";    ///< c: float | double
 };
+
+/// The options of `export` (CLI, Python, HTTP). Its finish step refuses `precision` for a format
+/// other than c.
+[[nodiscard]] const Schema<ExportRequest>& export_schema();
 
 /// One file of an export.
 struct ExportFile {

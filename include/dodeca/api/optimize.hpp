@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "dodeca/api/schema.hpp"
 #include "dodeca/cancel.hpp"
 #include "dodeca/optimize/mip.hpp"
 #include "dodeca/optimize/search.hpp"
@@ -31,13 +32,13 @@ struct OptimizeRequest {
   std::string method = "search";        ///< search | mip | certify
   double time_limit = 60.0;             ///< seconds, the whole run (warm start included)
   int threads = 2;
-  unsigned long long seed = 1;
+  std::uint64_t seed = 1;
   long long iterations = 200000;        ///< annealing iterations per thread and round
-  int rounds = 1;                       ///< search rounds (0: until time_limit, the anytime search; CLI default)
+  int rounds = 1;                       ///< search rounds (0: until time_limit; the schema's rule when not given)
   std::vector<optimize::MinAuthority> min_authority;
   int layers = 0;                       ///< at most this many layers (0: no limit)
   bool wake = true;                     ///< wake exclusion (eq. 38)
-  std::string hover = "min-norm";       ///< min-norm | uniform
+  std::string hover = "min-norm";       ///< min-norm | uniform (CLI: --hover, or its older spelling --hover-input)
   double s = 1.0;                       ///< s of the ellipse objective
   int graph_radius = 1;                 ///< MIP sites G_k
   long long node_limit = 0;             ///< MIP: Cbc stops after this many nodes (0: none)
@@ -74,14 +75,18 @@ struct OptimizeReport {
   nlohmann::json extra = nlohmann::json::object();  ///< method-specific keys of the JSON object
 };
 
+/// Every computation option of `optimize` (CLI, Python, HTTP). Its finish step applies the rule
+/// of rounds_or_default() when `rounds` is not given. The starting configuration, module
+/// parameters, cancel token and islands are each front end's own.
+[[nodiscard]] const Schema<OptimizeRequest>& optimize_schema();
+
 /// "AXIS=VALUE" (axis thrust_3d, torque_3d, fx … tz; value ≥ 0 in N or N m).
 /// @throws InputError naming `--min-authority`.
 [[nodiscard]] optimize::MinAuthority parse_min_authority(const std::string& kv);
 
 /// The search rounds of a run whose caller may leave `rounds` and `iterations` unset — the rule of
-/// `dodeca optimize`, the Python package and the designer's server: `rounds` if given, else 1 when
-/// `iterations` was given (a reproducible run), else 0 (the anytime search: rounds until the time
-/// limit).
+/// every front end (optimize_schema()): `rounds` if given, else 1 when `iterations` was given (a
+/// reproducible run), else 0 (the anytime search: rounds until the time limit).
 [[nodiscard]] inline int rounds_or_default(std::optional<int> rounds, bool iterations_given) {
   return rounds ? *rounds : (iterations_given ? 1 : 0);
 }
