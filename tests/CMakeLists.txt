@@ -114,8 +114,8 @@ set_tests_properties(packaging_headers_build PROPERTIES LABELS packaging TIMEOUT
 
 # The architecture (docs/architecture.md): every include of src/, include/, tests/, python/, apps/,
 # bench/ and examples/ is one the DEPS of the dodeca_module() calls allow, the library's namespaces
-# follow its folders, and no function of src/ is over 120 lines; each checker also finds the
-# violations planted in a generated tree.
+# follow its folders, and no function of src/, apps/ or python/src/ is over 120 lines; each checker
+# also finds the violations planted in a generated tree.
 foreach(check module_graph namespaces function_length)
   set(script ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_${check}.py)
   add_test(NAME architecture_${check} COMMAND ${Python3_EXECUTABLE} ${script} --source ${PROJECT_SOURCE_DIR})

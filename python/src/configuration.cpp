@@ -22,9 +22,8 @@ Configuration from_keywords(py::handle modules, py::handle module, py::handle na
 
 py::tuple lattice_tuple(const LatticePoint& p) { return py::make_tuple(p[0], p[1], p[2]); }
 
-}  // namespace
-
-void expose_configuration(py::module_& m) {
+/// The catalogue: the built-ins and the rotor directions H.
+void expose_catalogue(py::module_& m) {
   m.def(
       "builtins",
       [] {
@@ -52,7 +51,12 @@ void expose_configuration(py::module_& m) {
                   "vector, body frame). Any row is a valid `rotor` of a module.",
                   doc::rotor_directions__rotor_directions})
           .c_str());
+}
 
+}  // namespace
+
+void expose_configuration(py::module_& m) {
+  expose_catalogue(m);
   py::class_<Configuration> cls(m, "Configuration",
                                 paragraphs({doc::configuration__Configuration, doc::configuration,
                                             "Construct it from the keys of the configuration file: "

@@ -23,19 +23,12 @@
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/dynamics/vehicle_model.hpp"
 #include "dodeca/status.hpp"
+#include "../support/input_error.hpp"
 
 namespace dodeca::api {
 namespace {
 
-template <class F>
-std::string input_error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using dodeca::test_support::input_error_of;
 
 TEST(ApiJson, NonFiniteNumbersBecomeNull) {
   EXPECT_TRUE(num(std::nan("")).is_null());

@@ -13,18 +13,12 @@
 #include "dodeca/api/simulate.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/status.hpp"
+#include "../support/input_error.hpp"
 
 namespace dodeca::api {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using dodeca::test_support::input_error_of;
 
 TEST(Schema, SpellingFollowsOneRule) {
   EXPECT_EQ(cli_flag("payload_kg"), "--payload-kg");
@@ -62,25 +56,25 @@ TEST(Schema, EveryFrontEndGetsTheSameChecksNamingWhatItTyped) {
   EXPECT_EQ(q.seed, 7u);
   set_from_text(s.find("wind")->in(q), s.find("wind")->info, "2,0,-1", "--wind");
   EXPECT_EQ(*q.wind, Vector3(2, 0, -1));
-  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"duration", -3}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(q, s, {{"duration", -3}}, FrontEnd::kHttp); }),
             "duration: -3 is out of range (allowed 0.001 to 86400 s)");
-  EXPECT_EQ(error_of([&] { set_from_text(s.find("duration")->in(q), s.find("duration")->info, "-3", "--duration"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_text(s.find("duration")->in(q), s.find("duration")->info, "-3", "--duration"); }),
             "--duration: -3 is out of range (allowed 0.001 to 86400 s)");
-  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"scenario", "loop"}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(q, s, {{"scenario", "loop"}}, FrontEnd::kHttp); }),
             "scenario: unknown scenario 'loop' (expected hover, step, yaw-step, translate or failure)");
-  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"failed_rotor", 1.5}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(q, s, {{"failed_rotor", 1.5}}, FrontEnd::kHttp); }),
             "failed_rotor: expected an integer, got 1.5");
-  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"dt", "fast"}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(q, s, {{"dt", "fast"}}, FrontEnd::kHttp); }),
             "dt: expected a number, got string");
-  EXPECT_EQ(error_of([&] { set_from_text(s.find("dt")->in(q), s.find("dt")->info, "1e-3x", "--dt"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_text(s.find("dt")->in(q), s.find("dt")->info, "1e-3x", "--dt"); }),
             "--dt: expected a finite number, got '1e-3x'");
-  EXPECT_EQ(error_of([&] { set_from_text(s.find("seed")->in(q), s.find("seed")->info, "-1", "--seed"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_text(s.find("seed")->in(q), s.find("seed")->info, "-1", "--seed"); }),
             "--seed: -1 is out of range (allowed 0 to 18446744073709551615)");
-  EXPECT_EQ(error_of([&] { set_from_text(s.find("duration")->in(q), s.find("duration")->info, "nan", "--duration"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_text(s.find("duration")->in(q), s.find("duration")->info, "nan", "--duration"); }),
             "--duration: nan is out of range (allowed 0.001 to 86400 s)");
-  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"wind", {1, 2}}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(q, s, {{"wind", {1, 2}}}, FrontEnd::kHttp); }),
             "wind: expected 3 numbers (N, inertial frame), got 2");
-  const std::string unknown = error_of([&] { read_json_object(q, s, {{"speed", 1}}, FrontEnd::kHttp, {"config"}); });
+  const std::string unknown = input_error_of([&] { read_json_object(q, s, {{"speed", 1}}, FrontEnd::kHttp, {"config"}); });
   EXPECT_EQ(unknown.rfind("speed: unknown key (expected config, scenario, duration, ", 0), 0u) << unknown;
   // A null leaves an optional as it was asked: empty.
   read_json_object(q, s, {{"wind", nullptr}}, FrontEnd::kHttp);
@@ -111,9 +105,9 @@ TEST(Schema, MatricesAndVectorsReadAsLists) {
   for (int r = 0; r < 6; ++r) rows.push_back({r, 1, 1, 1, 1, 1});
   read_json_object(q, s, {{"sigma", rows}}, FrontEnd::kHttp);  // nested rows, as numpy's tolist()
   EXPECT_EQ((*q.sigma)(3, 0), 3.0);
-  EXPECT_EQ(error_of([&] { read_json_object(q, s, {{"sigma", {1, 2, 3}}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(q, s, {{"sigma", {1, 2, 3}}}, FrontEnd::kHttp); }),
             "sigma: expected 6 variances (diagonal) or 36 entries (row-major 6x6), got 3 numbers");
-  EXPECT_EQ(error_of([&] { set_from_text(s.find("sigma")->in(q), s.find("sigma")->info, "1,1,1,1,1,inf", "--sigma"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_text(s.find("sigma")->in(q), s.find("sigma")->info, "1,1,1,1,1,inf", "--sigma"); }),
             "--sigma: inf is out of range (allowed -1000000000000 to 1000000000000 SI units squared)");
   // null leaves a non-optional field at its default (Python's None, a null HTTP key).
   read_json_object(q, s, {{"solver", nullptr}}, FrontEnd::kHttp);
@@ -149,17 +143,17 @@ TEST(Schema, AuthorityBoundsReadAsListsObjectsAndText) {
   EXPECT_EQ(c.min_authority[0].axis, a.min_authority[0].axis);
   EXPECT_EQ(b.min_authority[0].axis, allocation::Subspace::kFz);  // an object's keys in their sorted order
   EXPECT_EQ(value_json(f.in(a)), nlohmann::json({"tz=0.5", "fz=10"}));
-  EXPECT_EQ(error_of([&] { set_from_text(f.in(a), f.info, "spin=3", "--min-authority"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_text(f.in(a), f.info, "spin=3", "--min-authority"); }),
             "--min-authority: spin=3: unknown axis 'spin' (expected thrust_3d, torque_3d, fx, fy, fz, tx, ty or tz)");
-  EXPECT_EQ(error_of([&] { set_from_json(f.in(a), f.info, {{"tz", 2e6}}, "min_authority"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_json(f.in(a), f.info, {{"tz", 2e6}}, "min_authority"); }),
             "min_authority: 2e+06 is out of range (allowed 0 to 1000000 N or N m)");
-  EXPECT_EQ(error_of([&] { set_from_json(f.in(a), f.info, 3, "min_authority"); }),
+  EXPECT_EQ(input_error_of([&] { set_from_json(f.in(a), f.info, 3, "min_authority"); }),
             "min_authority: expected a list of \"AXIS=VALUE\" or an {axis: value} object, got 3");
 }
 
 TEST(Schema, CrossFieldChecksAndOlderSpellings) {
   ExportRequest q;
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(input_error_of([&] {
               read_json_object(q, export_schema(), {{"format", "urdf"}, {"precision", "double"}}, FrontEnd::kHttp);
             }),
             "--precision: only for --format c (the generated C allocator), not urdf");
@@ -170,7 +164,7 @@ TEST(Schema, CrossFieldChecksAndOlderSpellings) {
   OptimizeRequest o;
   read_json_object(o, optimize_schema(), {{"hover_input", "uniform"}}, FrontEnd::kHttp);  // the CLI's older --hover-input
   EXPECT_EQ(o.hover, "uniform");
-  EXPECT_EQ(error_of([&] { read_json_object(o, optimize_schema(), {{"hover", "max"}}, FrontEnd::kHttp); }),
+  EXPECT_EQ(input_error_of([&] { read_json_object(o, optimize_schema(), {{"hover", "max"}}, FrontEnd::kHttp); }),
             "hover: unknown hover 'max' (expected min-norm or uniform)");
 }
 

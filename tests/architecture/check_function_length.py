@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Checks that no function of src/ is longer than a limit (120 lines by default).
+"""Checks that no function of src/, apps/ or python/src/ is longer than a limit (120 lines by default).
 
 A function's length is counted from the first line of its signature (a `template <...>` line
 included) to the line of its closing brace, so its doc comment does not count and its blank lines
@@ -135,6 +135,10 @@ def self_test():
     return 0
 
 
+# The library, the front ends (the CLI, dodeca-mpi) and the Python binding.
+SOURCE_FOLDERS = ('src', 'apps', 'python/src')
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split('\n\n')[0])
     ap.add_argument('--source', type=pathlib.Path, default=pathlib.Path(__file__).resolve().parents[2],
@@ -144,15 +148,16 @@ def main():
     args = ap.parse_args()
     if args.self_test:
         return self_test()
-    files = sorted(p for p in (args.source / 'src').rglob('*') if p.suffix in ('.cpp', '.hpp'))
+    files = sorted(p for folder in SOURCE_FOLDERS for p in (args.source / folder).rglob('*')
+                   if p.suffix in ('.cpp', '.hpp'))
     over, longest = check(files, args.max_lines, args.source)
     for length, where, signature in over:
         print(f'{where}: {length} lines: {signature}')
     if over:
-        print(f'{len(over)} function(s) of src/ over {args.max_lines} lines: split them into named steps')
+        print(f'{len(over)} function(s) over {args.max_lines} lines: split them into named steps')
         return 1
     if longest:
-        print(f'longest function of src/: {longest[0]} lines ({longest[1]}: {longest[2]}), limit {args.max_lines}')
+        print(f'longest function: {longest[0]} lines ({longest[1]}: {longest[2]}), limit {args.max_lines}')
     return 0
 
 

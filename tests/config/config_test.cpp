@@ -13,18 +13,12 @@
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/status.hpp"
+#include "../support/input_error.hpp"
 
 namespace dodeca {
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no error)";
-}
+using dodeca::test_support::input_error_of;
 
 TEST(Configuration, CentredWithOffset) {
   const auto c = builtin("tetra-quad");
@@ -39,20 +33,20 @@ TEST(Configuration, CentredWithOffset) {
 
 TEST(Configuration, ValidationMessagesNameTheModule) {
   const ModuleParams p;
-  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {}, p); }),
+  EXPECT_EQ(input_error_of([&] { (void)Configuration::create("x", {}, p); }),
             "modules: the configuration has no modules");
-  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 0, Spin::kCW}, {{1, 0, 0}, 0, Spin::kCW}}, p); }),
+  EXPECT_EQ(input_error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 0, Spin::kCW}, {{1, 0, 0}, 0, Spin::kCW}}, p); }),
             "modules[1].lattice: [1, 0, 0] has odd parity (i + j + k must be even, Fact II.4)");
-  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 0, Spin::kCW}, {{0, 0, 0}, 0, Spin::kCW}}, p); }),
+  EXPECT_EQ(input_error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 0, Spin::kCW}, {{0, 0, 0}, 0, Spin::kCW}}, p); }),
             "modules[1].lattice: [0, 0, 0] is already occupied by modules[0] (positions must be distinct, Definition "
             "II.10)");
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(input_error_of([&] {
               (void)Configuration::create(
                   "x", {{{0, 0, 0}, 0, Spin::kCW}, {{2, -2, 0}, 0, Spin::kCW}, {{1, -1, 0}, 0, Spin::kCW}, {{6, -6, 0}, 0, Spin::kCW}},
                   p);
             }),
             "modules: the configuration is disconnected (Definition II.10): 2 components: {0, 1, 2}; {3}");
-  EXPECT_EQ(error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 25, Spin::kCW}}, p); }),
+  EXPECT_EQ(input_error_of([&] { (void)Configuration::create("x", {{{0, 0, 0}, 25, Spin::kCW}}, p); }),
             "modules[0].rotor: direction index 25 is not in H (0..19)");
 }
 
@@ -125,7 +119,7 @@ TEST(ConfigIo, BadInputCatalogue) {
     ++files;
     const std::string name = e.path().filename().string();
     ASSERT_TRUE(expected.count(name)) << "no expected message for " << name;
-    const std::string msg = error_of([&] { (void)load_config_file(e.path().string()); });
+    const std::string msg = input_error_of([&] { (void)load_config_file(e.path().string()); });
     // Messages start with the file path; compare the rest exactly.
     const std::string prefix = e.path().string() + ": ";
     ASSERT_EQ(msg.rfind(prefix, 0), 0u) << msg;
@@ -136,10 +130,10 @@ TEST(ConfigIo, BadInputCatalogue) {
 }
 
 TEST(ConfigIo, LoadConfigNamesTheProblem) {
-  EXPECT_EQ(error_of([] { (void)load_config("no-such-thing"); }),
+  EXPECT_EQ(input_error_of([] { (void)load_config("no-such-thing"); }),
             "CONFIG 'no-such-thing': neither a built-in configuration nor an existing file (built-ins: quadrotor, "
             "hexarotor, hexarotor-6dof, tetra-quad, tetra-deca, tetra-hexadeca, array-4x4, omni-12, omni-6)");
-  EXPECT_EQ(error_of([] { (void)builtin("octo"); }),
+  EXPECT_EQ(input_error_of([] { (void)builtin("octo"); }),
             "configuration: unknown built-in 'octo' (built-ins: quadrotor, hexarotor, hexarotor-6dof, tetra-quad, "
             "tetra-deca, tetra-hexadeca, array-4x4, omni-12, omni-6)");
 }
@@ -206,10 +200,10 @@ TEST(Configuration, WithModuleAppendsAndNamesTheNewModuleOnError) {
   EXPECT_EQ(c.modules().back().lattice, extra.lattice);
   EXPECT_EQ(c.modules().back().rotor, 5);
   EXPECT_EQ(c.without_module(q.size()).modules(), q.modules());
-  const std::string occupied = error_of([&] { (void)q.with_module({q.modules()[1].lattice, 0, Spin::kCW}); });
+  const std::string occupied = input_error_of([&] { (void)q.with_module({q.modules()[1].lattice, 0, Spin::kCW}); });
   EXPECT_NE(occupied.find("modules[4].lattice"), std::string::npos) << occupied;
   EXPECT_NE(occupied.find("already occupied by modules[1]"), std::string::npos) << occupied;
-  const std::string odd = error_of([&] { (void)q.with_module({{1, 0, 0}, 0, Spin::kCW}); });
+  const std::string odd = input_error_of([&] { (void)q.with_module({{1, 0, 0}, 0, Spin::kCW}); });
   EXPECT_NE(odd.find("modules[4].lattice: [1, 0, 0] has odd parity"), std::string::npos) << odd;
 }
 
@@ -227,23 +221,23 @@ TEST(ConfigIo, ModuleSpecParsesEveryRotorFormLikeAFileEntry) {
   }
   EXPECT_EQ(module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "up"}, {"spin", "cw"}}, "m").rotor,
             geometry::up_direction());
-  EXPECT_EQ(error_of([] { (void)module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "sideways"}, {"spin", "cw"}},
+  EXPECT_EQ(input_error_of([] { (void)module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "sideways"}, {"spin", "cw"}},
                                                       "modules[4]"); }),
             "modules[4].rotor: unknown rotor name 'sideways' (use \"up\", \"down\", [x, y, z] or {\"tilt_deg\", "
             "\"azimuth_deg\"})");
-  EXPECT_EQ(error_of([] { (void)module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "up"}}, "modules[4]"); }),
+  EXPECT_EQ(input_error_of([] { (void)module_spec_from_json({{"lattice", {0, 0, 0}}, {"rotor", "up"}}, "modules[4]"); }),
             "modules[4].spin: missing field");
 }
 
 TEST(ConfigIo, TextParsesLikeAFileAndNamesBadJson) {
   const Configuration c = builtin("tetra-quad");
   EXPECT_EQ(config_from_text(config_to_json(c).dump()).modules(), c.modules());
-  const std::string bad = error_of([] { (void)config_from_text("{\"format\": "); });
+  const std::string bad = input_error_of([] { (void)config_from_text("{\"format\": "); });
   EXPECT_EQ(bad.rfind("not valid JSON: ", 0), 0u) << bad;
   // A file with the same text reports the same error behind its path.
   const auto path = std::filesystem::temp_directory_path() / "dodeca_config_text_test.json";
   std::ofstream(path) << "{\"format\": ";
-  EXPECT_EQ(error_of([&] { (void)load_config_file(path.string()); }), path.string() + ": " + bad);
+  EXPECT_EQ(input_error_of([&] { (void)load_config_file(path.string()); }), path.string() + ": " + bad);
   std::filesystem::remove(path);
 }
 

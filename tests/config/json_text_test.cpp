@@ -12,20 +12,14 @@
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/config/json_text.hpp"
 #include "dodeca/status.hpp"
+#include "../support/input_error.hpp"
 
 namespace dodeca {
 namespace {
 
-namespace fs = std::filesystem;
+using dodeca::test_support::input_error_of;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+namespace fs = std::filesystem;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -56,15 +50,15 @@ TEST(JsonText, ByteOrderMarkIsSkipped) {
   const auto j = parse_json_strict("\xEF\xBB\xBF{\"a\": 1}");
   EXPECT_EQ(j["a"], 1);
   // Only at the start: elsewhere U+FEFF is a character, not whitespace.
-  EXPECT_EQ(error_of([] { (void)parse_json_strict("{\"a\": \xEF\xBB\xBF 1}"); }).rfind("not valid JSON", 0), 0u);
+  EXPECT_EQ(input_error_of([] { (void)parse_json_strict("{\"a\": \xEF\xBB\xBF 1}"); }).rfind("not valid JSON", 0), 0u);
 }
 
 TEST(JsonText, DuplicateKeysAreNamedWithTheirPath) {
-  EXPECT_EQ(error_of([] { (void)parse_json_strict(R"({"a": 1, "a": 2})"); }),
+  EXPECT_EQ(input_error_of([] { (void)parse_json_strict(R"({"a": 1, "a": 2})"); }),
             "configuration: duplicate key \"a\" (each key may appear once)");
-  EXPECT_EQ(error_of([] { (void)parse_json_strict(R"({"m": [{"x": 1}, {"y": 1, "y": 1}]})"); }),
+  EXPECT_EQ(input_error_of([] { (void)parse_json_strict(R"({"m": [{"x": 1}, {"y": 1, "y": 1}]})"); }),
             "m[1]: duplicate key \"y\" (each key may appear once)");
-  EXPECT_EQ(error_of([] { (void)parse_json_strict(R"({"m": {"t": {"w": 1, "w": 1}}})", "request body"); }),
+  EXPECT_EQ(input_error_of([] { (void)parse_json_strict(R"({"m": {"t": {"w": 1, "w": 1}}})", "request body"); }),
             "m.t: duplicate key \"w\" (each key may appear once)");
   // The same key in different objects is fine.
   EXPECT_NO_THROW((void)parse_json_strict(R"({"a": {"k": 1}, "b": {"k": 2}, "c": [{"k": 3}, {"k": 4}]})"));
@@ -74,20 +68,20 @@ TEST(JsonText, NestingAndNumbersAreBounded) {
   const std::string ok = std::string(kMaxJsonDepth - 1, '[') + std::string(kMaxJsonDepth - 1, ']');
   EXPECT_NO_THROW((void)parse_json_strict(ok));
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
-  EXPECT_EQ(error_of([&] { (void)parse_json_strict(deep); }),
+  EXPECT_EQ(input_error_of([&] { (void)parse_json_strict(deep); }),
             "configuration: nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-  EXPECT_NE(error_of([] { (void)parse_json_strict("[1e999]"); }).find("number overflow"), std::string::npos);
+  EXPECT_NE(input_error_of([] { (void)parse_json_strict("[1e999]"); }).find("number overflow"), std::string::npos);
 }
 
 TEST(JsonText, ReadTextFileRefusesDirectoriesAndLargeFiles) {
   const fs::path d = scratch("read");
-  EXPECT_EQ(error_of([&] { (void)read_text_file(d.string()); }), d.string() + ": is a directory, not a file");
+  EXPECT_EQ(input_error_of([&] { (void)read_text_file(d.string()); }), d.string() + ": is a directory, not a file");
   const fs::path f = d / "big.json";
   std::ofstream(f) << std::string(2000, ' ');
   EXPECT_EQ(read_text_file(f.string(), 2000).size(), 2000u);
-  EXPECT_EQ(error_of([&] { (void)read_text_file(f.string(), 1999); }),
+  EXPECT_EQ(input_error_of([&] { (void)read_text_file(f.string(), 1999); }),
             f.string() + ": file is 2000 bytes, more than the limit of 1999 bytes");
-  EXPECT_EQ(error_of([&] { (void)read_text_file((d / "missing.json").string()); }).rfind((d / "missing.json").string() + ": cannot open file", 0), 0u);
+  EXPECT_EQ(input_error_of([&] { (void)read_text_file((d / "missing.json").string()); }).rfind((d / "missing.json").string() + ": cannot open file", 0), 0u);
   fs::remove_all(d);
 }
 

@@ -7,21 +7,14 @@
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/server/requests.hpp"
 #include "dodeca/status.hpp"
+#include "../support/input_error.hpp"
 
 namespace dodeca::server {
 namespace {
 
 using nlohmann::json;
 
-template <class F>
-std::string input_error_of(F f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
-}
+using dodeca::test_support::input_error_of;
 
 TEST(Requests, BodyMustBeAJsonObject) {
   EXPECT_EQ(input_error_of([] { (void)parse_body("[1, 2]"); }), "request body: expected a JSON object, got array");
