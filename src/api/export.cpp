@@ -1,4 +1,5 @@
 #include "dodeca/api/export.hpp"
+#include "dodeca/api/sitl.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -85,7 +86,7 @@ void c_export(const Configuration& c, const ExportRequest& q, ExportReport& r) {
 }  // namespace
 
 const std::vector<std::string>& export_formats() {
-  static const std::vector<std::string> kFormats{"ardupilot-lua", "px4-params", "urdf", "gltf", "mjcf", "sdf"};
+  static const std::vector<std::string> kFormats{"ardupilot-lua", "ardupilot-params", "px4-params", "urdf", "gltf", "mjcf", "sdf"};
   return kFormats;
 }
 
@@ -111,6 +112,10 @@ ExportReport export_config(const Configuration& c, const ExportRequest& q) {
     r.text = io::ardupilot_lua(c, allocation_for(c, q.allocation), r.dof, q.allocation);
     r.validation = "FRAME_CLASS " + std::string(r.dof >= 6 ? "16 (Motors_6DoF)" : "15 (MotorsMatrix)");
     ext = ".lua";
+  } else if (q.format == "ardupilot-params") {
+    r.text = ardupilot_param_file(c, allocation_for(c, q.allocation), r.dof, q.allocation);
+    r.validation = "FRAME_CLASS " + std::string(r.dof >= 6 ? "16" : "15") + ", SERVO1.." + std::to_string(c.size()) + "_FUNCTION";
+    ext = ".parm";
   } else if (q.format == "px4-params") {
     r.text = io::px4_params(c, &r.warnings);
     r.validation = "CA_ROTOR_COUNT " + std::to_string(c.size());

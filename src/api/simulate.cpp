@@ -38,6 +38,22 @@ void check_request(const SimulateRequest& q) {
 
 }  // namespace
 
+FieldInfo engine_field() {
+  return {"engine", "", "what integrates the rigid body: rk4 (dodeca's own) or mujoco (MuJoCo steps the vehicle's MJCF)",
+          {}, sim::engine_names(), {}, ""};
+}
+
+FieldInfo motor_tau_field() {
+  return {"motor_tau", "s", "motor time constant (first-order lag)", limits::kMotorTau, {}, {}, ""};
+}
+
+FieldInfo wake_field() { return {"wake", "", "the rotor-wake thrust-loss model", {}, {}, {}, ""}; }
+
+FieldInfo wake_loss_field() {
+  return {"wake_loss", "", "thrust loss of a fully overlapped rotor (calibrated to Section VI.C)", limits::kWakeLoss,
+          {}, {}, ""};
+}
+
 const Schema<SimulateRequest>& simulate_schema() {
   using R = SimulateRequest;
   static const Schema<R> kSchema{
@@ -47,18 +63,15 @@ const Schema<SimulateRequest>& simulate_schema() {
             {}, {"hover", "step", "yaw-step", "translate", "failure"}, {}, ""},
            &R::scenario},
           {{"duration", "s", "simulated time", limits::kDuration, {}, {}, "30 s for hover, 20 s otherwise"}, &R::duration},
-          {{"wake", "", "the rotor-wake thrust-loss model", {}, {}, {}, ""}, &R::wake},
-          {{"wake_loss", "", "thrust loss of a fully overlapped rotor (calibrated to Section VI.C)", limits::kWakeLoss, {}, {}, ""},
-           &R::wake_loss},
+          {wake_field(), &R::wake},
+          {wake_loss_field(), &R::wake_loss},
           {{"allocation", "", "the allocation matrix C, from the allocation library", {}, {"pinv", "sphere", "ellipse", "power"}, {}, ""},
            &R::allocation},
           {{"allocator", "", "the real-time allocator in the loop: matrix (thrust-priority scaling), sequential or wls",
             {}, {"matrix", "sequential", "wls"}, {}, ""},
            &R::allocator},
-          {{"engine", "", "what integrates the rigid body: rk4 (dodeca's own) or mujoco (MuJoCo steps the vehicle's MJCF)",
-            {}, {"rk4", "mujoco"}, {}, ""},
-           &R::engine},
-          {{"motor_tau", "s", "motor time constant (first-order lag)", limits::kMotorTau, {}, {}, ""}, &R::motor_tau},
+          {engine_field(), &R::engine},
+          {motor_tau_field(), &R::motor_tau},
           {{"dt", "s", "integration step", limits::kDt, {}, {}, ""}, &R::dt},
           {{"failed_rotor", "", "the rotor that stops in the failure scenario", limits::kFailedRotor, {}, {}, ""},
            &R::failed_rotor},

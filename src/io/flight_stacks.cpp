@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "dodeca/io/ardupilot_params.hpp"
 #include "dodeca/io/exports.hpp"
 #include "dodeca/status.hpp"
 
@@ -43,11 +44,12 @@ std::string ardupilot_params(int dof) {
   return s.str();
 }
 
-std::string ardupilot_lua(const Configuration& c, const AllocationMatrix& C, int dof, const std::string& alloc_name) {
+ArdupilotFactors ardupilot_factors(const Configuration& c, const AllocationMatrix& C, int dof) {
   const int n = c.size();
   if (C.rows() != n)
     throw InputError("allocation matrix: expected " + std::to_string(n) + " rows (one per module), got " +
                      std::to_string(C.rows()));
+  if (C.cols() != 6) throw InputError("allocation matrix: expected 6 columns, got " + std::to_string(C.cols()));
   if (!C.allFinite()) throw InputError("allocation matrix: contains a non-finite entry");
   // FRD columns: f_FRD = (fx, −fy, −fz), τ_FRD = (τx, −τy, −τz). Throttle is the upward thrust
   // (−f_z,FRD = f_z,B), forward = f_x, right = f_y,FRD = −f_y,B.
@@ -59,19 +61,33 @@ std::string ardupilot_lua(const Configuration& c, const AllocationMatrix& C, int
   C_frd.col(4) = C.col(kFx);    // forward
   C_frd.col(5) = -C.col(kFy);   // right
   const double c_ref = std::max(C.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
-  const VectorX roll = normalised(C_frd, 0, kRpyFactorMax, c_ref);
-  const VectorX pitch = normalised(C_frd, 1, kRpyFactorMax, c_ref);
-  const VectorX yaw = normalised(C_frd, 2, kRpyFactorMax, c_ref);
-  const VectorX thr = normalised(C_frd, 3, kLinearFactorMax, c_ref);
-  const bool six = dof >= 6;
-  VectorX fwd = VectorX::Zero(n), right = VectorX::Zero(n);
-  if (six) {
+  ArdupilotFactors f;
+  f.roll = normalised(C_frd, 0, kRpyFactorMax, c_ref);
+  f.pitch = normalised(C_frd, 1, kRpyFactorMax, c_ref);
+  f.yaw = normalised(C_frd, 2, kRpyFactorMax, c_ref);
+  f.throttle = normalised(C_frd, 3, kLinearFactorMax, c_ref);
+  f.forward = VectorX::Zero(n);
+  f.right = VectorX::Zero(n);
+  if (dof >= 6) {
     const double m = std::max(C_frd.col(4).cwiseAbs().maxCoeff(), C_frd.col(5).cwiseAbs().maxCoeff());
     if (m > kZeroColumn * c_ref) {
-      fwd = C_frd.col(4) * (kLinearFactorMax / m);
-      right = C_frd.col(5) * (kLinearFactorMax / m);
+      f.forward = C_frd.col(4) * (kLinearFactorMax / m);
+      f.right = C_frd.col(5) * (kLinearFactorMax / m);
     }
   }
+  return f;
+}
+
+std::string ardupilot_lua(const Configuration& c, const AllocationMatrix& C, int dof, const std::string& alloc_name) {
+  const int n = c.size();
+  const ArdupilotFactors f = ardupilot_factors(c, C, dof);
+  const VectorX& roll = f.roll;
+  const VectorX& pitch = f.pitch;
+  const VectorX& yaw = f.yaw;
+  const VectorX& thr = f.throttle;
+  const VectorX& fwd = f.forward;
+  const VectorX& right = f.right;
+  const bool six = dof >= 6;
   if (!six) {
     for (int i = 0; i < n; ++i)
       if (thr(i) < 0.0)

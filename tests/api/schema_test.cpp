@@ -8,6 +8,7 @@
 
 #include "dodeca/api/allocate.hpp"
 #include "dodeca/api/simulate.hpp"
+#include "dodeca/api/sitl.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/status.hpp"
 
@@ -127,6 +128,9 @@ TEST(Schema, DocsTablesAreCurrent) {
   EXPECT_EQ(documented_table("structure"), options_table(structure_schema()))
       << "docs/cli.md: replace the structure table by\n"
       << options_table(structure_schema());
+  EXPECT_EQ(documented_table("sitl"), options_table(sitl_schema()))
+      << "docs/cli.md: replace the sitl table by\n"
+      << options_table(sitl_schema());
 }
 
 }  // namespace

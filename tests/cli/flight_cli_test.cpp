@@ -222,7 +222,7 @@ TEST(ExportCli, Px4WarningAndBadFormat) {
   fs::remove(out);
   const auto b = run_cli("export quadrotor --format stl -o " + out.string());
   EXPECT_EQ(b.exit_code, 2);
-  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected one of ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf, c)"),
+  EXPECT_NE(b.err.find("--format: unknown format 'stl' (expected one of ardupilot-lua, ardupilot-params, px4-params, urdf, gltf, mjcf, sdf, c)"),
             std::string::npos)
       << b.err;
 }

@@ -7,7 +7,7 @@ from conftest import assert_same, cli_error, cli_json
 
 def test_every_format_is_the_clis_file(case, out_dir):
     name, c, arg = case
-    assert dodeca.export_formats() == ["ardupilot-lua", "px4-params", "urdf", "gltf", "mjcf", "sdf"]
+    assert dodeca.export_formats() == ["ardupilot-lua", "ardupilot-params", "px4-params", "urdf", "gltf", "mjcf", "sdf"]
     for fmt in dodeca.export_formats():
         cli_file = out_dir / f"{name}.cli.{fmt}"
         py_file = out_dir / f"{name}.py.{fmt}"

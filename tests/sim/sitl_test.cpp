@@ -1,5 +1,5 @@
 // `dodeca sitl`'s physics and UDP loop against a client that speaks ArduPilot's side of the JSON
-// SITL protocol as SIM_JSON.cpp does (sitl_client.hpp): the server runs in a thread on an
+// SITL protocol as SIM_JSON.cpp does (tests/support/ardupilot_json_client.hpp): the server runs in a thread on an
 // ephemeral port; each test takes at most a few seconds.
 
 #include <gtest/gtest.h>
@@ -16,7 +16,7 @@
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/sim/sitl_server.hpp"
 #include "dodeca/status.hpp"
-#include "sitl_client.hpp"
+#include "../support/ardupilot_json_client.hpp"
 
 namespace dodeca::sim {
 namespace {

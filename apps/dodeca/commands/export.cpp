@@ -51,7 +51,9 @@ void setup(CLI::App& app, ExitCode* code) {
       "export",
       "Export a configuration. ardupilot-lua: scripting frame (FRAME_CLASS 15 MotorsMatrix:add_motor_raw + "
       "set_throttle_factor for 4DOF, FRAME_CLASS 16 Motors_6DoF:add_motor for 6DOF) with factors from the "
-      "allocation matrix (--allocation, default pinv), parameter lines as comments. px4-params: CA_ROTOR_COUNT "
+      "allocation matrix (--allocation, default pinv), parameter lines as comments. ardupilot-params: the "
+      "parameter file for that frame (FRAME_CLASS, SCR_ENABLE, SERVOn_FUNCTION, MOT_PWM_*, linear thrust, "
+      "MOT_THST_HOVER, ATC_RAT_*/ATC_ANG_* gains from dodeca's model-based tuning). px4-params: CA_ROTOR_COUNT "
       "and CA_ROTORn_PX/PY/PZ/AX/AY/AZ/CT/KM (FRD, KM + for CCW) as param set-default lines; PX4 recomputes "
       "its own allocation, and at most 12 rotors are supported (warned). urdf: base_link with the frames' mass and "
       "inertia, a propeller link on a continuous joint per module (validated with liburdfdom). gltf: glTF 2.0 mesh "
@@ -63,9 +65,9 @@ void setup(CLI::App& app, ExitCode* code) {
       "--allocation) and the box-constrained WLS of the library, float unless --precision double. "
       "docs/exports.md says how to open each in its tool.");
   add_config_args(cmd, o->config);
-  cmd->add_option("--format", o->format, "ardupilot-lua | px4-params | urdf | gltf | mjcf | sdf | c")->required();
+  cmd->add_option("--format", o->format, "ardupilot-lua | ardupilot-params | px4-params | urdf | gltf | mjcf | sdf | c")->required();
   cmd->add_option("-o,--output", o->output, "output file (c: output directory, created if missing)")->required();
-  cmd->add_option("--allocation", o->allocation, "ardupilot-lua and c: pinv (default) | sphere | ellipse | power");
+  cmd->add_option("--allocation", o->allocation, "ardupilot-lua, ardupilot-params and c: pinv (default) | sphere | ellipse | power");
   cmd->add_option("--precision", o->precision, "c: float (default) | double");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o, code] { run(*o, code); });

@@ -11,7 +11,7 @@
 
 namespace dodeca::api {
 
-/// The single-file formats: ardupilot-lua, px4-params, urdf, gltf, mjcf, sdf.
+/// The single-file formats: ardupilot-lua, ardupilot-params, px4-params, urdf, gltf, mjcf, sdf.
 [[nodiscard]] const std::vector<std::string>& export_formats();
 
 /// The formats that write several files into a directory (`-o DIR`): c (the C allocator,
@@ -23,7 +23,7 @@ namespace dodeca::api {
 
 struct ExportRequest {
   std::string format;                 ///< one of export_formats() or directory_export_formats()
-  std::string allocation = "pinv";    ///< ardupilot-lua and c: pinv | sphere | ellipse | power
+  std::string allocation = "pinv";    ///< ardupilot-lua, ardupilot-params and c: pinv | sphere | ellipse | power
   std::string precision = "float";    ///< c: float | double
 };
 

@@ -30,6 +30,11 @@ inline constexpr Limit kWind{"--wind", -1000.0, 1000.0, "N"};
 inline constexpr Limit kPayload{"--payload", -100.0, 100.0, "kg"};
 inline constexpr Limit kPayloadTime{"--payload-time", 0.0, 86400.0, "s"};
 inline constexpr Limit kFailedRotor{"--failed-rotor", 0.0, 999.0, ""};
+// sitl (docs/cli.md): the UDP port (0: a free one), the PWM range of u_min..u_max, the idle exit.
+inline constexpr Limit kPort{"--port", 0.0, 65535.0, ""};
+inline constexpr Limit kPwmMin{"--pwm-min", 1.0, 2999.0, "µs"};
+inline constexpr Limit kPwmMax{"--pwm-max", 2.0, 3000.0, "µs"};
+inline constexpr Limit kIdleTimeout{"--idle-timeout", 0.0, 86400.0, "s"};
 // allocate
 inline constexpr Limit kEllipseS{"--s", 1e-6, 1e6, ""};
 inline constexpr Limit kGlobalSeconds{"--global-seconds", 0.0, 86400.0, "s"};

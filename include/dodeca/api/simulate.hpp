@@ -50,6 +50,13 @@ struct SimulateRequest {
 /// event_time, noise, seed, wind, payload_kg (alias payload), payload_time.
 [[nodiscard]] const Schema<SimulateRequest>& simulate_schema();
 
+/// The fields of the flight engine that other verbs share with simulate (sitl): engine (rk4 |
+/// mujoco), motor_tau, wake and wake_loss, each written once.
+[[nodiscard]] FieldInfo engine_field();
+[[nodiscard]] FieldInfo motor_tau_field();
+[[nodiscard]] FieldInfo wake_field();
+[[nodiscard]] FieldInfo wake_loss_field();
+
 struct SimulateReport {
   std::string name;
   SimulateRequest request;
