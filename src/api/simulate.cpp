@@ -38,6 +38,14 @@ void check_request(const SimulateRequest& q) {
 
 }  // namespace
 
+std::string engine_model(const Configuration& c, sim::Engine engine, double timestep_s) {
+  if (engine != sim::Engine::kMujoco) return {};
+  io::MjcfOptions mo;
+  mo.modules_as_bodies = false;
+  mo.timestep_s = timestep_s;
+  return io::mjcf(c, io::export_hover_input(c), mo);
+}
+
 FieldInfo engine_field() {
   return {"engine", "", "what integrates the rigid body: rk4 (dodeca's own) or mujoco (MuJoCo steps the vehicle's MJCF)",
           {}, sim::engine_names(), {}, ""};
@@ -95,12 +103,7 @@ SimulateReport simulate(const Configuration& c, const SimulateRequest& q) {
                              : (so.scenario == sim::Scenario::kHover ? kDefaultHoverDuration : kDefaultManoeuvreDuration);
   so.dt_s = q.dt;
   so.engine = sim::engine_from_string(q.engine);
-  if (so.engine == sim::Engine::kMujoco) {
-    io::MjcfOptions mo;
-    mo.modules_as_bodies = false;
-    mo.timestep_s = q.dt;
-    so.mujoco_model = io::mjcf(c, io::export_hover_input(c), mo);
-  }
+  so.mujoco_model = engine_model(c, so.engine, q.dt);
   so.motor_time_constant_s = q.motor_tau;
   so.wake.enabled = q.wake;
   so.wake.loss_per_overlap = q.wake_loss;

@@ -47,12 +47,7 @@ SitlReport run_sitl(const Configuration& c, const SitlRequest& q) {
                      std::to_string(q.pwm_max));
   sim::SitlOptions so;
   so.engine = sim::engine_from_string(q.engine);
-  if (so.engine == sim::Engine::kMujoco) {
-    io::MjcfOptions mo;
-    mo.modules_as_bodies = false;
-    mo.timestep_s = sim::kSitlMaxSubstep;
-    so.mujoco_model = io::mjcf(c, io::export_hover_input(c), mo);
-  }
+  so.mujoco_model = engine_model(c, so.engine, sim::kSitlMaxSubstep);
   so.motor_time_constant_s = q.motor_tau;
   so.wake.enabled = q.wake;
   so.wake.loss_per_overlap = q.wake_loss;

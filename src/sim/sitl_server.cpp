@@ -109,6 +109,7 @@ SitlStats SitlServer::run() {
   unsigned char buf[kReceiveBuffer];
   auto last_packet = std::chrono::steady_clock::now();
   auto last_status = last_packet;
+  std::uint64_t packets_reported = 0;
   while (true) {
     if (opt_.cancel.requested()) {
       st.interrupted = true;
@@ -131,8 +132,9 @@ SitlStats SitlServer::run() {
       handle(buf, static_cast<std::size_t>(got), &from, from_len, st);
       if (opt_.cancel.requested()) break;
     }
-    if (opt_.status && seconds_since(last_status) > opt_.status_interval_s) {
+    if (opt_.status && st.packets != packets_reported && seconds_since(last_status) > opt_.status_interval_s) {
       opt_.status(summary(st));
+      packets_reported = st.packets;
       last_status = std::chrono::steady_clock::now();
     }
   }

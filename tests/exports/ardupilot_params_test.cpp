@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <regex>
 #include <set>
@@ -185,6 +186,39 @@ TEST(ArdupilotParams, GainsReproduceTheRateBandwidthThroughTheFactors) {
       EXPECT_EQ(p.at(std::string("ATC_RAT_") + axes[a] + "_D"), 0.0);
     }
   }
+}
+
+/// docs/flight.md's table of the built-ins' gains is what the export writes.
+TEST(ArdupilotParams, TheDocumentedGainsAreCurrent) {
+  std::ifstream f(std::string(DODECA_SOURCE_DIR) + "/docs/flight.md");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str(), begin = "<!-- ardupilot gains -->\n", end = "<!-- end ardupilot gains -->";
+  const std::size_t a = text.find(begin), b = text.find(end);
+  ASSERT_NE(a, std::string::npos);
+  ASSERT_NE(b, std::string::npos);
+  std::string table = "| configuration | FRAME_CLASS | MOT_THST_HOVER | ATC_RAT_*_P | ATC_RAT_*_I | ATC_ANG_*_P | "
+                      "ATC_ACCEL_*_MAX (cdeg/s²) |\n|---|---|---|---|---|---|---|\n";
+  for (const BuiltinInfo& info : builtin_list()) {
+    std::map<std::string, std::string> p;
+    std::istringstream in(api::export_config(builtin(info.name), {"ardupilot-params"}).text);
+    for (std::string line; std::getline(in, line);) {
+      if (line.empty() || line[0] == '#') continue;
+      const std::size_t sp = line.find(' ');
+      p[line.substr(0, sp)] = line.substr(sp + 1);
+    }
+    auto three = [&p](const std::string& pre, const std::string& suf, bool short_axes) {
+      const char* l[3] = {"RLL", "PIT", "YAW"};
+      const char* s[3] = {"R", "P", "Y"};
+      return p[pre + (short_axes ? s[0] : l[0]) + suf] + " / " + p[pre + (short_axes ? s[1] : l[1]) + suf] + " / " +
+             p[pre + (short_axes ? s[2] : l[2]) + suf];
+    };
+    table += "| " + info.name + " | " + p["FRAME_CLASS"] + " | " + p["MOT_THST_HOVER"] + " | " +
+             three("ATC_RAT_", "_P", false) + " | " + three("ATC_RAT_", "_I", false) + " | " +
+             three("ATC_ANG_", "_P", false) + " | " + three("ATC_ACCEL_", "_MAX", true) + " |\n";
+  }
+  EXPECT_EQ(text.substr(a + begin.size(), b - a - begin.size()), table) << "docs/flight.md: replace the table by\n"
+                                                                          << table;
 }
 
 }  // namespace

@@ -50,6 +50,10 @@ struct SimulateRequest {
 /// event_time, noise, seed, wind, payload_kg (alias payload), payload_time.
 [[nodiscard]] const Schema<SimulateRequest>& simulate_schema();
 
+/// The model the flight engine `engine` needs: for mujoco the vehicle's MJCF (io::mjcf, one free
+/// body, hover keyframe) at `timestep_s`; empty for rk4.
+[[nodiscard]] std::string engine_model(const Configuration& c, sim::Engine engine, double timestep_s);
+
 /// The fields of the flight engine that other verbs share with simulate (sitl): engine (rk4 |
 /// mujoco), motor_tau, wake and wake_loss, each written once.
 [[nodiscard]] FieldInfo engine_field();
