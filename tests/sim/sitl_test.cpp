@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <thread>
 
 #include "dodeca/config/builtins.hpp"
@@ -321,6 +322,34 @@ TEST(Sitl, LowFrameRatesAreSubSteppedAndInputsMapLinearly) {
   for (int k = 0; k < 1000; ++k) fine.step(pk_fine);
   EXPECT_NEAR(v.time(), 1.0, 1e-12);
   EXPECT_NEAR(v.state().x.z(), fine.state().x.z(), 1e-9) << "50 Hz frames are 20 sub-steps of 1 ms";
+}
+
+/// Random datagrams (seeded), a third of them with a valid size and magic and random PWM values and
+/// frame rates: every decoded one steps the vehicle to a finite state and a parseable reply.
+TEST(Sitl, RandomPacketsNeverLeaveTheStateNonFinite) {
+  const PlantModel p = plant_from_configuration(builtin("omni-6"));
+  SitlVehicle v(p, {});
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> byte(0, 255), size(0, 100), kind(0, 2);
+  int stepped = 0;
+  for (int k = 0; k < 3000; ++k) {
+    std::vector<unsigned char> d(static_cast<std::size_t>(kind(rng) == 0 ? 40 : size(rng)));
+    for (auto& b : d) b = static_cast<unsigned char>(byte(rng));
+    if (d.size() == 40 && k % 2 == 0) {
+      d[0] = kServoMagic16 & 0xff;
+      d[1] = kServoMagic16 >> 8;
+    }
+    ServoPacket pk;
+    if (decode_servo_packet(d.data(), d.size(), pk) != PacketVerdict::kOk) continue;
+    const std::string r = sitl_reply(v.step(pk));
+    ++stepped;
+    ASSERT_TRUE(v.state().x.allFinite() && v.state().v.allFinite() && v.state().omega.allFinite());
+    ASSERT_EQ(r.find("nan"), std::string::npos) << r;
+    ASSERT_EQ(r.find("inf"), std::string::npos) << r;
+    ASSERT_GE(v.state().x.z(), 0.0);
+  }
+  EXPECT_GT(stepped, 400);
+  EXPECT_EQ(v.non_finite_resets(), 0);
 }
 
 TEST(SitlServer, RefusesAnAddressItCannotBind) {
