@@ -11,6 +11,7 @@
 #include "dodeca/api/optimize.hpp"
 #include "dodeca/api/render.hpp"
 #include "dodeca/api/simulate.hpp"
+#include "dodeca/api/sitl.hpp"
 #include "dodeca/api/structure.hpp"
 #include "dodeca/status.hpp"
 #include "../support/input_error.hpp"
@@ -187,6 +188,9 @@ TEST(Schema, DocsTablesAreCurrent) {
   EXPECT_EQ(documented_table("render"), options_table(render_schema()))
       << "docs/cli.md: replace the render table by\n"
       << options_table(render_schema());
+  EXPECT_EQ(documented_table("sitl"), options_table(sitl_schema()))
+      << "docs/cli.md: replace the sitl table by\n"
+      << options_table(sitl_schema());
 }
 
 }  // namespace

@@ -51,7 +51,9 @@ void setup(CLI::App& app, ExitCode* code) {
       "export",
       "Export a configuration. ardupilot-lua: scripting frame (FRAME_CLASS 15 MotorsMatrix:add_motor_raw + "
       "set_throttle_factor for 4DOF, FRAME_CLASS 16 Motors_6DoF:add_motor for 6DOF) with factors from the "
-      "allocation matrix (--allocation, default pinv), parameter lines as comments. px4-params: CA_ROTOR_COUNT "
+      "allocation matrix (--allocation, default pinv), parameter lines as comments. ardupilot-params: the "
+      "parameter file for that frame (FRAME_CLASS, SCR_ENABLE, SERVOn_FUNCTION, MOT_PWM_*, linear thrust, "
+      "MOT_THST_HOVER, ATC_RAT_*/ATC_ANG_* gains from dodeca's model-based tuning). px4-params: CA_ROTOR_COUNT "
       "and CA_ROTORn_PX/PY/PZ/AX/AY/AZ/CT/KM (FRD, KM + for CCW) as param set-default lines; PX4 recomputes "
       "its own allocation, and at most 12 rotors are supported (warned). urdf: base_link with the frames' mass and "
       "inertia, a propeller link on a continuous joint per module (validated with liburdfdom). gltf: glTF 2.0 mesh "
