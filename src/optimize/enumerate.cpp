@@ -6,6 +6,7 @@
 #include <set>
 
 #include "dodeca/geometry/lattice.hpp"
+#include "dodeca/geometry/lattice_symmetry.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 
 namespace dodeca::optimize {
@@ -23,9 +24,9 @@ std::vector<LatticePoint> canonical_translation(std::vector<LatticePoint> pts) {
 }
 
 std::vector<LatticePoint> canonical_rotation(const std::vector<LatticePoint>& pts) {
-  std::vector<LatticePoint> best = canonical_translation(pts), cur = pts;
-  for (int r = 1; r < 3; ++r) {
-    for (auto& p : cur) p = geometry::rotate_120_about_z(p);
+  std::vector<LatticePoint> best = canonical_translation(pts), cur(pts.size());
+  for (const auto& g : geometry::vertical_symmetries()) {
+    for (std::size_t i = 0; i < pts.size(); ++i) cur[i] = g.apply(pts[i]);
     best = std::min(best, canonical_translation(cur));
   }
   return best;
@@ -67,8 +68,9 @@ std::string EnumerationOptions::validate() const {
 
 bool rotation_reduction_exact(const Constraints& c, const std::vector<int>& allowed) {
   const std::set<int> set(allowed.begin(), allowed.end());
-  for (int r : allowed)
-    if (!set.count(geometry::rotate_rotor_120_about_z(r))) return false;
+  for (const auto& g : geometry::vertical_symmetries())
+    for (int r : allowed)
+      if (!set.count(g.rotor[static_cast<std::size_t>(r)])) return false;
   using allocation::Subspace;
   for (const auto& m : c.min_authority)
     if (m.axis == Subspace::kFx || m.axis == Subspace::kFy || m.axis == Subspace::kTx || m.axis == Subspace::kTy)

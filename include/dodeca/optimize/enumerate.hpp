@@ -7,11 +7,12 @@
 /// lexicographically smallest point is the origin"; optionally also up to the 120° rotation about
 /// z (the canonical form is the least of the three rotated canonical forms). Rotors range over
 /// the allowed directions (default the 10 upward ones of H) and spins over {CW, CCW}ⁿ.
-/// Symmetry reduction: the 120° rotation about z maps H, the lattice and the input box to
-/// themselves and rotates t-space orthogonally, so every scalar objective is invariant and one
-/// animal per rotation orbit suffices. A global spin flip is NOT a symmetry in general (it changes
-/// the drag-torque term only; no mirror of the lattice and of H could compensate), so spins are
-/// enumerated fully; `fix_first_spin` exists for objectives that do not depend on spin.
+/// Symmetry reduction: the group of geometry::vertical_symmetries() (C_3, the rotations by 0°, 120°
+/// and 240° about z: the maps of the lattice that also map H to itself and fix +z) maps the input
+/// box to itself and rotates t-space orthogonally, so every scalar objective is invariant and one
+/// animal per orbit suffices. A global spin flip is NOT a symmetry in general (it changes the
+/// drag-torque term only; the group has no mirror that could compensate), so spins are enumerated
+/// fully; `fix_first_spin` exists for objectives that do not depend on spin.
 
 #include <optional>
 #include <vector>
@@ -22,7 +23,8 @@ namespace dodeca::optimize {
 
 /// Canonical form of a point set under translation (sorted, least point at the origin).
 [[nodiscard]] std::vector<LatticePoint> canonical_translation(std::vector<LatticePoint> pts);
-/// Canonical form under translation and the 120° rotation about z.
+/// Canonical form under translation and the maps of geometry::vertical_symmetries() (the least of
+/// the images' translation canonical forms).
 [[nodiscard]] std::vector<LatticePoint> canonical_rotation(const std::vector<LatticePoint>& pts);
 
 /// All lattice animals of size n up to translation (or translation and rotation), in canonical
