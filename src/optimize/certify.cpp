@@ -104,85 +104,141 @@ double term(const Vector6& d, const Vector6& m, double umin, double umax) {
   return std::max(umin * a, umax * a);
 }
 
-/// The LP of the file comment for direction w: min Σ s_i − ⟨d, t^h⟩ subject to
-/// s_i ≥ u⟨d, m_ic⟩ (u = u_min, u_max; c over module i's active choices) and ⟨d_S, w⟩ = 1.
-/// Returns the minimiser d scaled to ‖S d‖ = 1, or nothing when Clp does not end optimal: an
-/// unbounded LP whose ray shows t^h unattainable (no hover, whatever the open choices) sets
-/// `unattainable`.
-std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off, const Wrench& t_h,
-                                    const ModuleParams& params, bool& unattainable) {
-  const int n = static_cast<int>(v.animal->choices.size());
-  const int cols = 6 + n;
-  int num_rows = 1;
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < static_cast<int>(v.animal->choices[static_cast<std::size_t>(i)].size()); ++c)
-      num_rows += active(v.fixed[static_cast<std::size_t>(i)], c) ? 2 : 0;
-  CoinPackedMatrix rows(false, 0, 0);
-  rows.setDimensions(0, cols);
-  // Reserved: without it every appended row re-allocates and copies the whole matrix.
-  rows.reserve(num_rows, 7 * (num_rows - 1) + 3);
-  std::vector<double> rlo, rhi;
-  std::array<int, 7> idx{};
-  std::array<double, 7> val{};
-  for (int i = 0; i < n; ++i) {
-    const auto& ch = v.animal->choices[static_cast<std::size_t>(i)];
-    const int f = v.fixed[static_cast<std::size_t>(i)];
-    for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
-      if (!active(f, c)) continue;
-      for (double u : {params.u_min, params.u_max}) {
-        for (int k = 0; k < 6; ++k) {
-          idx[static_cast<std::size_t>(k)] = k;
-          val[static_cast<std::size_t>(k)] = -u * ch[static_cast<std::size_t>(c)].column(k);
+/// The LP of the file comment for directions w of one node, solved in its dual form: max r subject
+/// to Σ_{i,c,u} λ_icu u m_ic − r (w in S) = t^h, Σ_{c,u} λ_icu = 1 for every module i, λ ≥ 0 (u = u_min,
+/// u_max; c over module i's active choices): the largest r with t^h + r w attainable when each open
+/// module may split its input over its choices. Its 6 + n rows (against 2 Σ|choices| + 1 in the form
+/// min_d Σ s_i − ⟨d, t^h⟩, s_i ≥ u⟨d, m_ic⟩, ⟨d_S, w⟩ = 1) keep the simplex bases small. The minimiser d
+/// of the file comment is the dual of the wrench rows. Built once per node; each direction rewrites
+/// the three coefficients of column r and re-solves from the previous direction's basis. Every d it
+/// returns is only used through the terms evaluated from it, so the bound holds whatever Clp's accuracy.
+class DirectionLp {
+ public:
+  DirectionLp(const NodeView& v, int off, const Wrench& t_h, const ModuleParams& params)
+      : v_(v), off_(off), t_h_(t_h), params_(params) {
+    load(lp_);
+  }
+
+  /// The minimiser d for w, scaled to ‖S d‖ = 1, or nothing when Clp does not end optimal: an
+  /// infeasible LP whose Farkas ray shows t^h unattainable (no hover, whatever the open choices) sets
+  /// `unattainable`. A warm solve that does not end optimal is repeated from a fresh model.
+  std::optional<Vector6> solve(const Vector3& w, bool& unattainable) {
+    set_w(lp_, w);
+    lp_.dual();
+    if (lp_.status() != 0) {
+      ClpSimplex cold;
+      load(cold);
+      set_w(cold, w);
+      cold.dual();
+      return read(cold, w, unattainable);
+    }
+    return read(lp_, w, unattainable);
+  }
+
+ private:
+  void set_w(ClpSimplex& lp, const Vector3& w) const {
+    for (int k = 0; k < 3; ++k) lp.modifyCoefficient(off_ + k, 0, -w(k), true);
+  }
+
+  void load(ClpSimplex& lp) const {
+    const int n = static_cast<int>(v_.animal->choices.size());
+    const int num_rows = 6 + n;
+    CoinPackedMatrix cols(true, 0, 0);
+    cols.setDimensions(num_rows, 0);
+    std::vector<double> clo, chi, cost;
+    {  // column r: coefficients rewritten per direction (kept even when zero)
+      std::array<int, 3> ri{off_, off_ + 1, off_ + 2};
+      std::array<double, 3> rv{-1.0, -1.0, -1.0};
+      cols.appendCol(3, ri.data(), rv.data());
+      clo.push_back(-COIN_DBL_MAX);
+      chi.push_back(COIN_DBL_MAX);
+      cost.push_back(-1.0);  // Clp minimises
+    }
+    std::array<int, 7> idx{};
+    std::array<double, 7> val{};
+    for (int i = 0; i < n; ++i) {
+      const auto& ch = v_.animal->choices[static_cast<std::size_t>(i)];
+      const int f = v_.fixed[static_cast<std::size_t>(i)];
+      for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
+        if (!active(f, c)) continue;
+        for (double u : {params_.u_min, params_.u_max}) {
+          for (int k = 0; k < 6; ++k) {
+            idx[static_cast<std::size_t>(k)] = k;
+            val[static_cast<std::size_t>(k)] = u * ch[static_cast<std::size_t>(c)].column(k);
+          }
+          idx[6] = 6 + i;
+          val[6] = 1.0;
+          cols.appendCol(7, idx.data(), val.data());
+          clo.push_back(0.0);
+          chi.push_back(COIN_DBL_MAX);
+          cost.push_back(0.0);
         }
-        idx[6] = 6 + i;
-        val[6] = 1.0;
-        rows.appendRow(7, idx.data(), val.data());
-        rlo.push_back(0.0);
-        rhi.push_back(COIN_DBL_MAX);
       }
     }
+    std::vector<double> rlo(static_cast<std::size_t>(num_rows), 1.0);
+    for (int k = 0; k < 6; ++k) rlo[static_cast<std::size_t>(k)] = t_h_(k);
+    const std::vector<double> rhi = rlo;
+    lp.setLogLevel(0);
+    lp.loadProblem(cols, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
+    lp.setPrimalTolerance(tol::kLpFeasibility);
+    lp.scaling(0);  // the matrix changes between solves: no scale factors to go stale
   }
-  {
-    std::array<int, 3> wi{off, off + 1, off + 2};
-    std::array<double, 3> wv{w.x(), w.y(), w.z()};
-    rows.appendRow(3, wi.data(), wv.data());
-    rlo.push_back(1.0);
-    rhi.push_back(1.0);
+
+  /// The bound G(d)/‖S d‖ of direction d (+∞ when ‖S d‖ = 0), as the table will evaluate it.
+ public:
+  [[nodiscard]] double ratio(const Vector6& d) const {
+    const double s = subspace_norm(d, off_);
+    if (!(s > 0.0) || !d.allFinite()) return kInf;
+    double g = -d.dot(t_h_);
+    for (std::size_t i = 0; i < v_.animal->choices.size(); ++i) g += most(i, d);
+    return g / s;
   }
-  std::vector<double> clo(static_cast<std::size_t>(cols), -COIN_DBL_MAX), chi(static_cast<std::size_t>(cols), COIN_DBL_MAX),
-      cost(static_cast<std::size_t>(cols), 1.0);
-  for (int k = 0; k < 6; ++k) cost[static_cast<std::size_t>(k)] = -t_h(k);
-  ClpSimplex lp;
-  lp.setLogLevel(0);
-  lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
-  lp.setPrimalTolerance(tol::kLpFeasibility);
-  lp.dual();
-  if (lp.status() == 2) {
-    // Unbounded below: a ray d with h_A(d) < ⟨d, t^h⟩ proves t^h unattainable, so no completion
-    // hovers. Clp's verdict is only taken once the ray, evaluated here, shows it.
-    if (double* ray = lp.unboundedRay()) {
-      const Vector6 d = Eigen::Map<const Vector6>(ray);
-      delete[] ray;
-      double g = -d.dot(t_h), scale = std::abs(d.dot(t_h));
-      for (int i = 0; i < n; ++i) {
-        const auto& ch = v.animal->choices[static_cast<std::size_t>(i)];
-        double most = -kInf;
-        for (int c = 0; c < static_cast<int>(ch.size()); ++c)
-          if (active(v.fixed[static_cast<std::size_t>(i)], c))
-            most = std::max(most, term(d, ch[static_cast<std::size_t>(c)].column, params.u_min, params.u_max));
-        g += most;
-        scale += std::abs(most);
+
+
+ private:
+  /// Module i's largest term over its active choices.
+  [[nodiscard]] double most(std::size_t i, const Vector6& d) const {
+    const auto& ch = v_.animal->choices[i];
+    double m = -kInf;
+    for (std::size_t c = 0; c < ch.size(); ++c)
+      if (active(v_.fixed[i], static_cast<int>(c))) m = std::max(m, term(d, ch[c].column, params_.u_min, params_.u_max));
+    return m;
+  }
+
+  std::optional<Vector6> read(ClpSimplex& lp, const Vector3& w, bool& unattainable) const {
+    if (lp.status() == 1) {
+      // Infeasible: a Farkas ray d with h_A(d) < ⟨d, t^h⟩ proves t^h unattainable, so no completion
+      // hovers. Clp's verdict is only taken once the ray, evaluated here (either sign), shows it.
+      if (double* ray = lp.infeasibilityRay()) {
+        const Vector6 y = Eigen::Map<const Vector6>(ray);
+        delete[] ray;
+        for (const Vector6& d : {Vector6(y), Vector6(-y)}) {
+          if (!d.allFinite()) continue;
+          double g = -d.dot(t_h_), scale = std::abs(d.dot(t_h_));
+          for (std::size_t i = 0; i < v_.animal->choices.size(); ++i) {
+            const double m = most(i, d);
+            g += m;
+            scale += std::abs(m);
+          }
+          unattainable = unattainable || g < -kBoundRounding * std::max(scale, 1.0);
+        }
       }
-      unattainable = d.allFinite() && g < -kBoundRounding * std::max(scale, 1.0);
+      return std::nullopt;
     }
-    return std::nullopt;
+    if (lp.status() != 0) return std::nullopt;
+    // d = ± the wrench rows' duals (the sign is Clp's convention): the one with ⟨d_S, w⟩ > 0.
+    Vector6 d = Eigen::Map<const Vector6>(lp.dualRowSolution());
+    if (d.segment<3>(off_).dot(w) < 0.0) d = -d;
+    if (!std::isfinite(ratio(d))) return std::nullopt;
+    return d / subspace_norm(d, off_);
   }
-  if (lp.status() != 0) return std::nullopt;
-  Vector6 d = Eigen::Map<const Vector6>(lp.primalColumnSolution());
-  const double s = subspace_norm(d, off);
-  if (!(s > 0.0) || !d.allFinite()) return std::nullopt;
-  return d / s;
-}
+
+  const NodeView& v_;
+  int off_;
+  const Wrench& t_h_;
+  const ModuleParams& params_;
+  ClpSimplex lp_;
+};
 
 /// The direction table of one animal: per direction d (‖S d‖ = 1) the constant
 /// −⟨d, t^h⟩, every choice's term and every module's largest term.
@@ -314,13 +370,25 @@ double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixe
 }
 
 /// Adds the LP directions of a node to `table` (not rebuilt). Returns false if the node is proven
-/// unattainable (no hover even with every open module's input split over its choices).
+/// unattainable (no hover even with every open module's input split over its choices), or, with
+/// `cut` given, as soon as one direction alone bounds the node at or below `cut` (its bound, inflated
+/// like `bound_of`, in `cut_bound`): the remaining directions' LPs are then not needed.
 bool add_lp_directions(const NodeView& v, const std::vector<Vector3>& ws, int off, const Wrench& t_h,
-                       const ModuleParams& params, Table& table, long long& solves) {
+                       const ModuleParams& params, Table& table, long long& solves, double cut = -kInf,
+                       double* cut_bound = nullptr) {
+  DirectionLp lp(v, off, t_h, params);
   for (const auto& w : ws) {
     bool unattainable = false;
     ++solves;
-    if (auto d = direction_lp(v, w, off, t_h, params, unattainable)) table.dirs.push_back(*d);
+    if (auto d = lp.solve(w, unattainable)) {
+      table.dirs.push_back(*d);
+      const double r = lp.ratio(*d);
+      const double b = r + kBoundRounding * std::max(std::abs(r), 1.0);
+      if (cut_bound && b <= cut) {
+        *cut_bound = b;
+        return false;
+      }
+    }
     if (unattainable) return false;
   }
   return true;
@@ -547,8 +615,12 @@ class BranchAndBound {
     Table t;
     t.dirs = a.root_dirs;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
-    if (screen_ws_.size() < ws_.size() && !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves)) {
-      ++w.animals_pruned;  // the full direction set proves that no completion hovers
+    double cut_bound = kInf;
+    if (screen_ws_.size() < ws_.size() &&
+        !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves, threshold(), &cut_bound)) {
+      // The full direction set proves that no completion hovers, or one direction cuts the animal off.
+      if (std::isfinite(cut_bound)) w.pruned_bound = std::max(w.pruned_bound, cut_bound);
+      ++w.animals_pruned;
       return;
     }
     t.build(a, t_h_, params_);
