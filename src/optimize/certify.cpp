@@ -18,6 +18,7 @@
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/tolerances.hpp"
+#include "small_lp.hpp"
 
 namespace dodeca::optimize {
 
@@ -116,13 +117,29 @@ class DirectionLp {
  public:
   DirectionLp(const NodeView& v, int off, const Wrench& t_h, const ModuleParams& params)
       : v_(v), off_(off), t_h_(t_h), params_(params) {
-    load(lp_);
+    load_dense();
   }
 
-  /// The minimiser d for w, scaled to ‖S d‖ = 1, or nothing when Clp does not end optimal: an
+  /// The minimiser d for w, scaled to ‖S d‖ = 1, or nothing when the LP does not end optimal: an
   /// infeasible LP whose Farkas ray shows t^h unattainable (no hover, whatever the open choices) sets
-  /// `unattainable`. A warm solve that does not end optimal is repeated from a fresh model.
+  /// `unattainable`. The dense simplex (small_lp.hpp) solves it first; Clp, warm from its previous
+  /// direction and else from a fresh model, only when that fails or its ray does not verify.
   std::optional<Vector6> solve(const Vector3& w, bool& unattainable) {
+    for (int k = 0; k < 3; ++k) {
+      A_(off_ + k, 0) = -w(k);
+      A_(off_ + k, 1) = w(k);
+    }
+    const detail::SmallLpResult r = detail::solve_small_lp(A_, b_, c_, kSmallLpIterations);
+    if (r.status == detail::SmallLpResult::Status::kOptimal) {
+      if (auto d = normalised(r.y.head<6>(), w)) return d;
+    } else if (r.status == detail::SmallLpResult::Status::kInfeasible && proves_unattainable(r.y.head<6>())) {
+      unattainable = true;
+      return std::nullopt;
+    }
+    if (!loaded_) {
+      load(lp_);
+      loaded_ = true;
+    }
     set_w(lp_, w);
     lp_.dual();
     if (lp_.status() != 0) {
@@ -136,6 +153,58 @@ class DirectionLp {
   }
 
  private:
+  /// Pivots of one dense solve before Clp takes over (a solve takes a few dozen).
+  static constexpr int kSmallLpIterations = 2000;
+
+  /// The dense form of the LP: columns r⁺, r⁻ (r = r⁺ − r⁻ is free), then every λ_icu.
+  void load_dense() {
+    const int n = static_cast<int>(v_.animal->choices.size());
+    int cols = 2;
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < static_cast<int>(v_.animal->choices[static_cast<std::size_t>(i)].size()); ++c)
+        cols += active(v_.fixed[static_cast<std::size_t>(i)], c) ? 2 : 0;
+    A_ = Eigen::MatrixXd::Zero(6 + n, cols);
+    b_ = Eigen::VectorXd::Ones(6 + n);
+    b_.head<6>() = t_h_;
+    c_ = Eigen::VectorXd::Zero(cols);
+    c_(0) = -1.0;  // max r
+    c_(1) = 1.0;
+    int j = 2;
+    for (int i = 0; i < n; ++i) {
+      const auto& ch = v_.animal->choices[static_cast<std::size_t>(i)];
+      for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
+        if (!active(v_.fixed[static_cast<std::size_t>(i)], c)) continue;
+        for (double u : {params_.u_min, params_.u_max}) {
+          A_.col(j).head<6>() = u * ch[static_cast<std::size_t>(c)].column;
+          A_(6 + i, j++) = 1.0;
+        }
+      }
+    }
+  }
+
+  /// d = ± the wrench rows' duals (the sign is the solver's convention): the one with ⟨d_S, w⟩ > 0,
+  /// scaled to ‖S d‖ = 1; nothing when its bound is not finite.
+  [[nodiscard]] std::optional<Vector6> normalised(Vector6 d, const Vector3& w) const {
+    if (d.segment<3>(off_).dot(w) < 0.0) d = -d;
+    if (!std::isfinite(ratio(d))) return std::nullopt;
+    return d / subspace_norm(d, off_);
+  }
+
+  /// Whether the ray y or −y shows h_A(d) < ⟨d, t^h⟩, evaluated here: then t^h is unattainable.
+  [[nodiscard]] bool proves_unattainable(const Vector6& y) const {
+    for (const Vector6& d : {Vector6(y), Vector6(-y)}) {
+      if (!d.allFinite()) continue;
+      double g = -d.dot(t_h_), scale = std::abs(d.dot(t_h_));
+      for (std::size_t i = 0; i < v_.animal->choices.size(); ++i) {
+        const double m = most(i, d);
+        g += m;
+        scale += std::abs(m);
+      }
+      if (g < -kBoundRounding * std::max(scale, 1.0)) return true;
+    }
+    return false;
+  }
+
   void set_w(ClpSimplex& lp, const Vector3& w) const {
     for (int k = 0; k < 3; ++k) lp.modifyCoefficient(off_ + k, 0, -w(k), true);
   }
@@ -207,37 +276,26 @@ class DirectionLp {
 
   std::optional<Vector6> read(ClpSimplex& lp, const Vector3& w, bool& unattainable) const {
     if (lp.status() == 1) {
-      // Infeasible: a Farkas ray d with h_A(d) < ⟨d, t^h⟩ proves t^h unattainable, so no completion
-      // hovers. Clp's verdict is only taken once the ray, evaluated here (either sign), shows it.
+      // Infeasible: Clp's verdict is only taken once its Farkas ray, evaluated here, shows it.
       if (double* ray = lp.infeasibilityRay()) {
         const Vector6 y = Eigen::Map<const Vector6>(ray);
         delete[] ray;
-        for (const Vector6& d : {Vector6(y), Vector6(-y)}) {
-          if (!d.allFinite()) continue;
-          double g = -d.dot(t_h_), scale = std::abs(d.dot(t_h_));
-          for (std::size_t i = 0; i < v_.animal->choices.size(); ++i) {
-            const double m = most(i, d);
-            g += m;
-            scale += std::abs(m);
-          }
-          unattainable = unattainable || g < -kBoundRounding * std::max(scale, 1.0);
-        }
+        unattainable = proves_unattainable(y);
       }
       return std::nullopt;
     }
     if (lp.status() != 0) return std::nullopt;
-    // d = ± the wrench rows' duals (the sign is Clp's convention): the one with ⟨d_S, w⟩ > 0.
-    Vector6 d = Eigen::Map<const Vector6>(lp.dualRowSolution());
-    if (d.segment<3>(off_).dot(w) < 0.0) d = -d;
-    if (!std::isfinite(ratio(d))) return std::nullopt;
-    return d / subspace_norm(d, off_);
+    return normalised(Eigen::Map<const Vector6>(lp.dualRowSolution()), w);
   }
 
   const NodeView& v_;
   int off_;
   const Wrench& t_h_;
   const ModuleParams& params_;
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_, c_;
   ClpSimplex lp_;
+  bool loaded_ = false;
 };
 
 /// The direction table of one animal: per direction d (‖S d‖ = 1) the constant
