@@ -43,6 +43,8 @@ constexpr double kQuickLeafRcond = 1e-8;
 constexpr double kImprovement = 1e-9;
 /// The screened value must fall this far (relative) below the incumbent to be dropped unscored.
 constexpr double kQuickLeafMargin = 1e-6;
+/// Pivots of one dense mixture-LP solve before Clp takes over.
+constexpr int kMixedLpIterations = 5000;
 
 /// One rotor-and-spin choice of a module at its fixed position: its column of M_tt.
 struct Choice {
@@ -351,20 +353,37 @@ double bound_of(const std::vector<double>& s) {
   return b + kBoundRounding * std::max(std::abs(b), 1.0);
 }
 
-/// The bound of a node with the modules' choices mixed, one mixture for all directions. For
-/// weights λ ≥ 0 with Σ λ_k = 1 over the table's directions, every completion y (one choice per
-/// module) has min_k sum_k(y) ≤ Σ_k λ_k sum_k(y) ≤ Σ_k λ_k constant_k + Σ_i max_c Σ_k λ_k term_ikc,
-/// a sum of one maximum per module again, and no larger than the plain bound min_k max_y sum_k(y)
-/// for the best λ. The best λ are the duals of the LP "max r subject to r ≤ constant_k +
-/// Σ_i Σ_c y_ic term_ikc for every k, Σ_c y_ic = 1, y ≥ 0" (Clp); the bound is then evaluated
-/// from those λ directly, so that it holds whatever Clp's accuracy. +∞ if Clp fails.
-double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixed) {
-  const std::size_t n = a.choices.size(), nd = t.dirs.size();
-  if (nd == 0) return kInf;
-  std::vector<std::pair<std::size_t, std::size_t>> var;  // (module, choice)
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t c = 0; c < a.choices[i].size(); ++c)
-      if (active(fixed[i], static_cast<int>(c))) var.emplace_back(i, c);
+using MixVars = std::vector<std::pair<std::size_t, std::size_t>>;  // (module, choice) of the open choices
+
+/// The mixture LP of `mixed_bound` in equality form for the dense simplex: columns r⁺, r⁻, the
+/// choice weights y_v and one slack per direction row; λ_k = |dual of row k|. Nothing if it fails.
+std::optional<std::vector<double>> mixed_weights_dense(const Table& t, const MixVars& var, std::size_t n) {
+  const std::size_t nd = t.dirs.size(), nv = var.size();
+  const auto m = static_cast<Eigen::Index>(nd + n), N = static_cast<Eigen::Index>(2 + nv + nd);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, N);
+  Eigen::VectorXd b(m), c = Eigen::VectorXd::Zero(N);
+  c(0) = -1.0;  // max r
+  c(1) = 1.0;
+  for (std::size_t k = 0; k < nd; ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    A(r, 0) = 1.0;
+    A(r, 1) = -1.0;
+    for (std::size_t v = 0; v < nv; ++v) A(r, static_cast<Eigen::Index>(2 + v)) = -t.term[var[v].first][var[v].second][k];
+    A(r, static_cast<Eigen::Index>(2 + nv + k)) = 1.0;
+    b(r) = t.constant[k];
+  }
+  for (std::size_t v = 0; v < nv; ++v) A(static_cast<Eigen::Index>(nd + var[v].first), static_cast<Eigen::Index>(2 + v)) = 1.0;
+  b.tail(static_cast<Eigen::Index>(n)).setOnes();
+  const detail::SmallLpResult res = detail::solve_small_lp(A, b, c, kMixedLpIterations);
+  if (res.status != detail::SmallLpResult::Status::kOptimal) return std::nullopt;
+  std::vector<double> lambda(nd);
+  for (std::size_t k = 0; k < nd; ++k) lambda[k] = std::abs(res.y(static_cast<Eigen::Index>(k)));
+  return lambda;
+}
+
+/// The same LP by Clp (bounds 0 ≤ y ≤ 1, r free, inequality rows). Nothing if Clp fails.
+std::optional<std::vector<double>> mixed_weights_clp(const Table& t, const MixVars& var, std::size_t n) {
+  const std::size_t nd = t.dirs.size();
   const int cols = 1 + static_cast<int>(var.size());
   CoinPackedMatrix rows(false, 0, 0);
   rows.setDimensions(0, cols);
@@ -406,11 +425,33 @@ double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixe
   lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
   lp.setPrimalTolerance(tol::kLpFeasibility);
   lp.dual();
-  if (lp.status() != 0) return kInf;
+  if (lp.status() != 0) return std::nullopt;
   // λ from the direction rows' duals (their sign is Clp's convention; only |·| matters).
   std::vector<double> lambda(nd);
+  for (std::size_t k = 0; k < nd; ++k) lambda[k] = std::abs(lp.dualRowSolution()[k]);
+  return lambda;
+}
+
+/// The bound of a node with the modules' choices mixed, one mixture for all directions. For
+/// weights λ ≥ 0 with Σ λ_k = 1 over the table's directions, every completion y (one choice per
+/// module) has min_k sum_k(y) ≤ Σ_k λ_k sum_k(y) ≤ Σ_k λ_k constant_k + Σ_i max_c Σ_k λ_k term_ikc,
+/// a sum of one maximum per module again, and no larger than the plain bound min_k max_y sum_k(y)
+/// for the best λ. The best λ are the duals of the LP "max r subject to r ≤ constant_k +
+/// Σ_i Σ_c y_ic term_ikc for every k, Σ_c y_ic = 1, y ≥ 0" (Clp); the bound is then evaluated
+/// from those λ directly, so that it holds whatever Clp's accuracy. +∞ if Clp fails.
+double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixed) {
+  const std::size_t n = a.choices.size(), nd = t.dirs.size();
+  if (nd == 0) return kInf;
+  MixVars var;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < a.choices[i].size(); ++c)
+      if (active(fixed[i], static_cast<int>(c))) var.emplace_back(i, c);
+  std::optional<std::vector<double>> weights = mixed_weights_dense(t, var, n);
+  if (!weights) weights = mixed_weights_clp(t, var, n);
+  if (!weights) return kInf;
+  const std::vector<double>& lambda = *weights;
   double total = 0.0;
-  for (std::size_t k = 0; k < nd; ++k) total += lambda[k] = std::abs(lp.dualRowSolution()[k]);
+  for (double l : lambda) total += l;
   if (!(total > 0.0) || !std::isfinite(total)) return kInf;
   double b = 0.0;
   for (std::size_t k = 0; k < nd; ++k) b += lambda[k] / total * t.constant[k];

@@ -12,7 +12,8 @@ constexpr double kRelativeZero = 1e-10;
 
 /// The tableau [B⁻¹A | B⁻¹ (artificials) | B⁻¹b] of the row-signed system, its reduced costs and basis.
 struct Tableau {
-  Eigen::MatrixXd t;      // m × (N + m + 1)
+  // m × (N + m + 1), row-major: a pivot is a sequence of row operations.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> t;
   Eigen::VectorXd d;      // N + m + 1: reduced costs, last entry −(objective)
   std::vector<int> basis;
   int m = 0, N = 0;
@@ -25,6 +26,7 @@ struct Tableau {
     for (int i = 0; i < m; ++i)
       if (i != r && t(i, j) != 0.0) t.row(i) -= t(i, j) * t.row(r);
     if (d(j) != 0.0) d -= d(j) * t.row(r).transpose();
+    t(r, j) = 1.0;
     basis[static_cast<std::size_t>(r)] = j;
   }
 
@@ -82,7 +84,7 @@ SmallLpResult solve_small_lp(const Eigen::MatrixXd& A, const Eigen::VectorXd& b,
   const double scale = std::max({A.cwiseAbs().maxCoeff(), b.cwiseAbs().maxCoeff(), 1.0});
   tb.zero = kRelativeZero * scale;
   Eigen::VectorXd sign = Eigen::VectorXd::Ones(m);
-  tb.t = Eigen::MatrixXd::Zero(m, N + m + 1);
+  tb.t.setZero(m, N + m + 1);
   for (int i = 0; i < m; ++i) {
     if (b(i) < 0.0) sign(i) = -1.0;
     tb.t.row(i).head(N) = sign(i) * A.row(i);
