@@ -261,6 +261,13 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   out.extra["animals_pruned"] = r.animals_pruned;
   out.extra["rotation_reduced"] = r.rotation_reduced;
   out.extra["lp_solves"] = r.lp_solves;
+  nlohmann::json history = nlohmann::json::array();
+  for (const auto& h : r.bound_history)
+    history.push_back({{"seconds", h.seconds + spent},
+                       {"incumbent", h.has_incumbent ? num(h.incumbent) : nlohmann::json(nullptr)},
+                       {"bound", h.has_bound ? num(h.bound) : nlohmann::json(nullptr)},
+                       {"fraction_done", h.fraction_done}});
+  out.extra["bound_history"] = history;
   // The best is the start when no candidate of the branch and bound beat it.
   const bool best_is_start = r.start_used && r.found && r.best == *co.start;
   out.extra["time_to_best_s"] = best_is_start ? start_found_at : r.time_to_best + spent;
@@ -381,6 +388,7 @@ nlohmann::json progress_json(const optimize::Progress& p) {
                       {"bound", p.has_bound ? num(p.bound) : nlohmann::json(nullptr)},
                       {"gap", p.has_incumbent && p.has_bound ? num(p.gap) : nlohmann::json(nullptr)}};
   j[p.phase == "mip" || p.phase == "certify" ? "nodes" : "evaluations"] = p.nodes;
+  if (p.fraction_done >= 0.0) j["fraction_done"] = p.fraction_done;
   return j;
 }
 

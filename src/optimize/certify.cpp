@@ -592,7 +592,10 @@ class BranchAndBound {
         } else {
           explore(a, w[t]);
         }
-        if (!stopped_.load()) done_[k].store(true);
+        if (!stopped_.load()) {
+          done_[k].store(true);
+          ++finished_;
+        }
       }
     });
     return finish(w);
@@ -655,8 +658,9 @@ class BranchAndBound {
     return stopped_.load();
   }
 
+  /// Computes the progress at most once per interval (always when forced): the bound history's next
+  /// point, and the progress callback's report.
   void report(bool force, double final_bound) {
-    if (!progress_) return;
     const std::unique_lock<std::mutex> lock(report_mutex_, std::try_to_lock);
     if (!lock.owns_lock()) return;
     const auto now = Clock::now();
@@ -685,7 +689,12 @@ class BranchAndBound {
     p.bound = std::max(open, p.has_incumbent ? p.incumbent : 0.0);
     p.gap = p.has_incumbent && p.has_bound && p.bound > 0.0 ? (p.bound - p.incumbent) / p.bound : 0.0;
     p.nodes = nodes_.load();
-    progress_(p);
+    p.fraction_done = animals_.empty() ? 0.0 : static_cast<double>(finished_.load()) / static_cast<double>(animals_.size());
+    auto& h = res_.bound_history;
+    if (force || h.empty() || h.back().has_incumbent != p.has_incumbent || h.back().has_bound != p.has_bound ||
+        h.back().incumbent != p.incumbent || h.back().bound != p.bound)
+      h.push_back({p.seconds, p.incumbent, p.bound, p.fraction_done, p.has_incumbent, p.has_bound});
+    if (progress_) progress_(p);
   }
 
   /// Scores a complete candidate and keeps it if it is the best.
@@ -888,7 +897,7 @@ class BranchAndBound {
   std::vector<int> allowed_;  // the rotor directions allowed
   std::vector<Animal> animals_;
   std::vector<std::atomic<bool>> done_;
-  std::atomic<std::size_t> next_{0};
+  std::atomic<std::size_t> next_{0}, finished_{0};
   std::atomic<long long> nodes_{0};
   std::atomic<double> incumbent_{-kInf};
   std::atomic<bool> stopped_{false}, interrupted_{false};

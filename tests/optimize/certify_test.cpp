@@ -175,6 +175,31 @@ TEST(Certify, TimeLimitReportsAProvenBoundAboveTheIncumbent) {
   EXPECT_GE(r.score.value, sr.score.value * (1.0 - kSameOptimum));
   EXPECT_GE(r.bound, r.score.value);
   EXPECT_LT(r.seconds, 0.5 + 30.0);  // one LP or one candidate past the limit, under load
+  // The bound history ends with the reported bound; every point's bound holds its incumbent.
+  ASSERT_FALSE(r.bound_history.empty());
+  const auto& last = r.bound_history.back();
+  EXPECT_TRUE(last.has_incumbent);
+  EXPECT_EQ(last.has_bound, std::isfinite(r.bound));  // +∞ when the limit came in the first pass
+  if (last.has_bound) {
+    EXPECT_NEAR(last.bound, r.bound, 1e-12 * r.bound);
+  }
+  EXPECT_EQ(last.incumbent, r.score.value);
+  EXPECT_LT(last.fraction_done, 1.0);
+  for (const auto& h : r.bound_history)
+    if (h.has_bound && h.has_incumbent) {
+      EXPECT_GE(h.bound, h.incumbent);
+    }
+}
+
+TEST(Certify, BoundHistoryOfAProofIsItsFinalPoint) {
+  CertifyOptions o = four_modules_4dof();  // as ProvesInfeasibility: proven within one interval
+  o.constraints.dof = 5;
+  o.constraints.allowed_rotors = two_rotors();
+  const CertifyResult r = certify(o);
+  ASSERT_EQ(r.status, SolveStatus::kInfeasible);
+  ASSERT_EQ(r.bound_history.size(), 1u);
+  EXPECT_FALSE(r.bound_history.back().has_incumbent);
+  EXPECT_EQ(r.bound_history.back().fraction_done, 1.0);
 }
 
 TEST(Certify, BoundOfACandidateIsNeverBelowItsValue) {

@@ -86,6 +86,13 @@ struct CertifyResult {
   long long lp_solves = 0;
   double seconds = 0.0;
   double time_to_best = 0.0;
+  /// The bound over time: one point per progress interval (1 s) in which the incumbent or the bound
+  /// changed, and the final one.
+  struct HistoryPoint {
+    double seconds = 0.0, incumbent = 0.0, bound = 0.0, fraction_done = 0.0;
+    bool has_incumbent = false, has_bound = false;
+  };
+  std::vector<HistoryPoint> bound_history;
 };
 
 /// Runs the branch and bound. @throws InputError for invalid options (an objective other than

@@ -41,6 +41,7 @@ struct Progress {
   bool has_bound = false;
   double gap = 0.0;            ///< relative gap |bound − incumbent| / |incumbent| when both exist
   long long nodes = 0;         ///< MIP nodes, or candidates evaluated by the search
+  double fraction_done = -1.0; ///< certify: animals finished / animals (−1: not reported)
   std::string phase;           ///< "search", "mip", ...
 };
 using ProgressCallback = std::function<void(const Progress&)>;
