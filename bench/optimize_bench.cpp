@@ -1,7 +1,7 @@
 // Configuration optimisation benchmarks: exact scoring throughput (Lawson bracket vs the
 // allocation library's Ipopt Program III.3, the baseline), the search's warm-started neighbour
-// scores, what the search reaches on n = 12 in 10 s against the best known value, and the certified
-// branch and bound against exhaustive enumeration on 4 modules.
+// scores, what the search reaches on n = 12 in 10 s against the best known value, the certified
+// branch and bound against exhaustive enumeration on 4 modules, and its proof of the 6-module optimum.
 
 #include <benchmark/benchmark.h>
 
@@ -120,6 +120,28 @@ void BM_CertifyFourModules(benchmark::State& st) {
   st.counters["scored"] = scored;
 }
 BENCHMARK(BM_CertifyFourModules)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// The proof of the 6-module 6DOF torque optimum (every animal, the 10 upward rotors, both spins,
+/// wake exclusion) from the built-in omni-6, the optimum, as first incumbent: the branch and bound's
+/// own cost, without the warm-start search in front of it. 2 threads. Counters: the optimum, the
+/// nodes and LPs, and the gap (0 when proven).
+void BM_CertifySixModulesFromOptimum(benchmark::State& st) {
+  optimize::CertifyResult r;
+  for (auto _ : st) {
+    optimize::CertifyOptions o;
+    o.modules = 6;
+    o.constraints.dof = 6;
+    o.threads = 2;
+    o.time_limit = 1800.0;
+    o.start = builtin("omni-6").modules();
+    r = optimize::certify(o);
+  }
+  st.counters["value_Nm"] = r.score.value;
+  st.counters["gap"] = r.gap;
+  st.counters["nodes"] = static_cast<double>(r.nodes);
+  st.counters["lp_solves"] = static_cast<double>(r.lp_solves);
+}
+BENCHMARK(BM_CertifySixModulesFromOptimum)->Iterations(1)->Unit(benchmark::kSecond);
 
 }  // namespace
 
