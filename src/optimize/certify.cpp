@@ -18,6 +18,7 @@
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/tolerances.hpp"
+#include "small_lp.hpp"
 
 namespace dodeca::optimize {
 
@@ -42,6 +43,8 @@ constexpr double kQuickLeafRcond = 1e-8;
 constexpr double kImprovement = 1e-9;
 /// The screened value must fall this far (relative) below the incumbent to be dropped unscored.
 constexpr double kQuickLeafMargin = 1e-6;
+/// Pivots of one dense mixture-LP solve before Clp takes over.
+constexpr int kMixedLpIterations = 5000;
 
 /// One rotor-and-spin choice of a module at its fixed position: its column of M_tt.
 struct Choice {
@@ -104,85 +107,198 @@ double term(const Vector6& d, const Vector6& m, double umin, double umax) {
   return std::max(umin * a, umax * a);
 }
 
-/// The LP of the file comment for direction w: min Σ s_i − ⟨d, t^h⟩ subject to
-/// s_i ≥ u⟨d, m_ic⟩ (u = u_min, u_max; c over module i's active choices) and ⟨d_S, w⟩ = 1.
-/// Returns the minimiser d scaled to ‖S d‖ = 1, or nothing when Clp does not end optimal: an
-/// unbounded LP whose ray shows t^h unattainable (no hover, whatever the open choices) sets
-/// `unattainable`.
-std::optional<Vector6> direction_lp(const NodeView& v, const Vector3& w, int off, const Wrench& t_h,
-                                    const ModuleParams& params, bool& unattainable) {
-  const int n = static_cast<int>(v.animal->choices.size());
-  const int cols = 6 + n;
-  int num_rows = 1;
-  for (int i = 0; i < n; ++i)
-    for (int c = 0; c < static_cast<int>(v.animal->choices[static_cast<std::size_t>(i)].size()); ++c)
-      num_rows += active(v.fixed[static_cast<std::size_t>(i)], c) ? 2 : 0;
-  CoinPackedMatrix rows(false, 0, 0);
-  rows.setDimensions(0, cols);
-  // Reserved: without it every appended row re-allocates and copies the whole matrix.
-  rows.reserve(num_rows, 7 * (num_rows - 1) + 3);
-  std::vector<double> rlo, rhi;
-  std::array<int, 7> idx{};
-  std::array<double, 7> val{};
-  for (int i = 0; i < n; ++i) {
-    const auto& ch = v.animal->choices[static_cast<std::size_t>(i)];
-    const int f = v.fixed[static_cast<std::size_t>(i)];
-    for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
-      if (!active(f, c)) continue;
-      for (double u : {params.u_min, params.u_max}) {
-        for (int k = 0; k < 6; ++k) {
-          idx[static_cast<std::size_t>(k)] = k;
-          val[static_cast<std::size_t>(k)] = -u * ch[static_cast<std::size_t>(c)].column(k);
+/// The LP of the file comment for directions w of one node, solved in its dual form: max r subject
+/// to Σ_{i,c,u} λ_icu u m_ic − r (w in S) = t^h, Σ_{c,u} λ_icu = 1 for every module i, λ ≥ 0 (u = u_min,
+/// u_max; c over module i's active choices): the largest r with t^h + r w attainable when each open
+/// module may split its input over its choices. Its 6 + n rows (against 2 Σ|choices| + 1 in the form
+/// min_d Σ s_i − ⟨d, t^h⟩, s_i ≥ u⟨d, m_ic⟩, ⟨d_S, w⟩ = 1) keep the simplex bases small. The minimiser d
+/// of the file comment is the dual of the wrench rows. Built once per node; each direction rewrites
+/// the three coefficients of column r and re-solves from the previous direction's basis. Every d it
+/// returns is only used through the terms evaluated from it, so the bound holds whatever Clp's accuracy.
+class DirectionLp {
+ public:
+  DirectionLp(const NodeView& v, int off, const Wrench& t_h, const ModuleParams& params)
+      : v_(v), off_(off), t_h_(t_h), params_(params) {
+    load_dense();
+  }
+
+  /// The minimiser d for w, scaled to ‖S d‖ = 1, or nothing when the LP does not end optimal: an
+  /// infeasible LP whose Farkas ray shows t^h unattainable (no hover, whatever the open choices) sets
+  /// `unattainable`. The dense simplex (small_lp.hpp) solves it first; Clp, warm from its previous
+  /// direction and else from a fresh model, only when that fails or its ray does not verify.
+  std::optional<Vector6> solve(const Vector3& w, bool& unattainable) {
+    for (int k = 0; k < 3; ++k) {
+      A_(off_ + k, 0) = -w(k);
+      A_(off_ + k, 1) = w(k);
+    }
+    const detail::SmallLpResult r = detail::solve_small_lp(A_, b_, c_, kSmallLpIterations);
+    if (r.status == detail::SmallLpResult::Status::kOptimal) {
+      if (auto d = normalised(r.y.head<6>(), w)) return d;
+    } else if (r.status == detail::SmallLpResult::Status::kInfeasible && proves_unattainable(r.y.head<6>())) {
+      unattainable = true;
+      return std::nullopt;
+    }
+    if (!loaded_) {
+      load(lp_);
+      loaded_ = true;
+    }
+    set_w(lp_, w);
+    lp_.dual();
+    if (lp_.status() != 0) {
+      ClpSimplex cold;
+      load(cold);
+      set_w(cold, w);
+      cold.dual();
+      return read(cold, w, unattainable);
+    }
+    return read(lp_, w, unattainable);
+  }
+
+ private:
+  /// Pivots of one dense solve before Clp takes over (a solve takes a few dozen).
+  static constexpr int kSmallLpIterations = 2000;
+
+  /// The dense form of the LP: columns r⁺, r⁻ (r = r⁺ − r⁻ is free), then every λ_icu.
+  void load_dense() {
+    const int n = static_cast<int>(v_.animal->choices.size());
+    int cols = 2;
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < static_cast<int>(v_.animal->choices[static_cast<std::size_t>(i)].size()); ++c)
+        cols += active(v_.fixed[static_cast<std::size_t>(i)], c) ? 2 : 0;
+    A_ = Eigen::MatrixXd::Zero(6 + n, cols);
+    b_ = Eigen::VectorXd::Ones(6 + n);
+    b_.head<6>() = t_h_;
+    c_ = Eigen::VectorXd::Zero(cols);
+    c_(0) = -1.0;  // max r
+    c_(1) = 1.0;
+    int j = 2;
+    for (int i = 0; i < n; ++i) {
+      const auto& ch = v_.animal->choices[static_cast<std::size_t>(i)];
+      for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
+        if (!active(v_.fixed[static_cast<std::size_t>(i)], c)) continue;
+        for (double u : {params_.u_min, params_.u_max}) {
+          A_.col(j).head<6>() = u * ch[static_cast<std::size_t>(c)].column;
+          A_(6 + i, j++) = 1.0;
         }
-        idx[6] = 6 + i;
-        val[6] = 1.0;
-        rows.appendRow(7, idx.data(), val.data());
-        rlo.push_back(0.0);
-        rhi.push_back(COIN_DBL_MAX);
       }
     }
   }
-  {
-    std::array<int, 3> wi{off, off + 1, off + 2};
-    std::array<double, 3> wv{w.x(), w.y(), w.z()};
-    rows.appendRow(3, wi.data(), wv.data());
-    rlo.push_back(1.0);
-    rhi.push_back(1.0);
+
+  /// d = ± the wrench rows' duals (the sign is the solver's convention): the one with ⟨d_S, w⟩ > 0,
+  /// scaled to ‖S d‖ = 1; nothing when its bound is not finite.
+  [[nodiscard]] std::optional<Vector6> normalised(Vector6 d, const Vector3& w) const {
+    if (d.segment<3>(off_).dot(w) < 0.0) d = -d;
+    if (!std::isfinite(ratio(d))) return std::nullopt;
+    return d / subspace_norm(d, off_);
   }
-  std::vector<double> clo(static_cast<std::size_t>(cols), -COIN_DBL_MAX), chi(static_cast<std::size_t>(cols), COIN_DBL_MAX),
-      cost(static_cast<std::size_t>(cols), 1.0);
-  for (int k = 0; k < 6; ++k) cost[static_cast<std::size_t>(k)] = -t_h(k);
-  ClpSimplex lp;
-  lp.setLogLevel(0);
-  lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
-  lp.setPrimalTolerance(tol::kLpFeasibility);
-  lp.dual();
-  if (lp.status() == 2) {
-    // Unbounded below: a ray d with h_A(d) < ⟨d, t^h⟩ proves t^h unattainable, so no completion
-    // hovers. Clp's verdict is only taken once the ray, evaluated here, shows it.
-    if (double* ray = lp.unboundedRay()) {
-      const Vector6 d = Eigen::Map<const Vector6>(ray);
-      delete[] ray;
-      double g = -d.dot(t_h), scale = std::abs(d.dot(t_h));
-      for (int i = 0; i < n; ++i) {
-        const auto& ch = v.animal->choices[static_cast<std::size_t>(i)];
-        double most = -kInf;
-        for (int c = 0; c < static_cast<int>(ch.size()); ++c)
-          if (active(v.fixed[static_cast<std::size_t>(i)], c))
-            most = std::max(most, term(d, ch[static_cast<std::size_t>(c)].column, params.u_min, params.u_max));
-        g += most;
-        scale += std::abs(most);
+
+  /// Whether the ray y or −y shows h_A(d) < ⟨d, t^h⟩, evaluated here: then t^h is unattainable.
+  [[nodiscard]] bool proves_unattainable(const Vector6& y) const {
+    for (const Vector6& d : {Vector6(y), Vector6(-y)}) {
+      if (!d.allFinite()) continue;
+      double g = -d.dot(t_h_), scale = std::abs(d.dot(t_h_));
+      for (std::size_t i = 0; i < v_.animal->choices.size(); ++i) {
+        const double m = most(i, d);
+        g += m;
+        scale += std::abs(m);
       }
-      unattainable = d.allFinite() && g < -kBoundRounding * std::max(scale, 1.0);
+      if (g < -kBoundRounding * std::max(scale, 1.0)) return true;
     }
-    return std::nullopt;
+    return false;
   }
-  if (lp.status() != 0) return std::nullopt;
-  Vector6 d = Eigen::Map<const Vector6>(lp.primalColumnSolution());
-  const double s = subspace_norm(d, off);
-  if (!(s > 0.0) || !d.allFinite()) return std::nullopt;
-  return d / s;
-}
+
+  void set_w(ClpSimplex& lp, const Vector3& w) const {
+    for (int k = 0; k < 3; ++k) lp.modifyCoefficient(off_ + k, 0, -w(k), true);
+  }
+
+  void load(ClpSimplex& lp) const {
+    const int n = static_cast<int>(v_.animal->choices.size());
+    const int num_rows = 6 + n;
+    CoinPackedMatrix cols(true, 0, 0);
+    cols.setDimensions(num_rows, 0);
+    std::vector<double> clo, chi, cost;
+    {  // column r: coefficients rewritten per direction (kept even when zero)
+      std::array<int, 3> ri{off_, off_ + 1, off_ + 2};
+      std::array<double, 3> rv{-1.0, -1.0, -1.0};
+      cols.appendCol(3, ri.data(), rv.data());
+      clo.push_back(-COIN_DBL_MAX);
+      chi.push_back(COIN_DBL_MAX);
+      cost.push_back(-1.0);  // Clp minimises
+    }
+    std::array<int, 7> idx{};
+    std::array<double, 7> val{};
+    for (int i = 0; i < n; ++i) {
+      const auto& ch = v_.animal->choices[static_cast<std::size_t>(i)];
+      const int f = v_.fixed[static_cast<std::size_t>(i)];
+      for (int c = 0; c < static_cast<int>(ch.size()); ++c) {
+        if (!active(f, c)) continue;
+        for (double u : {params_.u_min, params_.u_max}) {
+          for (int k = 0; k < 6; ++k) {
+            idx[static_cast<std::size_t>(k)] = k;
+            val[static_cast<std::size_t>(k)] = u * ch[static_cast<std::size_t>(c)].column(k);
+          }
+          idx[6] = 6 + i;
+          val[6] = 1.0;
+          cols.appendCol(7, idx.data(), val.data());
+          clo.push_back(0.0);
+          chi.push_back(COIN_DBL_MAX);
+          cost.push_back(0.0);
+        }
+      }
+    }
+    std::vector<double> rlo(static_cast<std::size_t>(num_rows), 1.0);
+    for (int k = 0; k < 6; ++k) rlo[static_cast<std::size_t>(k)] = t_h_(k);
+    const std::vector<double> rhi = rlo;
+    lp.setLogLevel(0);
+    lp.loadProblem(cols, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
+    lp.setPrimalTolerance(tol::kLpFeasibility);
+    lp.scaling(0);  // the matrix changes between solves: no scale factors to go stale
+  }
+
+  /// The bound G(d)/‖S d‖ of direction d (+∞ when ‖S d‖ = 0), as the table will evaluate it.
+ public:
+  [[nodiscard]] double ratio(const Vector6& d) const {
+    const double s = subspace_norm(d, off_);
+    if (!(s > 0.0) || !d.allFinite()) return kInf;
+    double g = -d.dot(t_h_);
+    for (std::size_t i = 0; i < v_.animal->choices.size(); ++i) g += most(i, d);
+    return g / s;
+  }
+
+
+ private:
+  /// Module i's largest term over its active choices.
+  [[nodiscard]] double most(std::size_t i, const Vector6& d) const {
+    const auto& ch = v_.animal->choices[i];
+    double m = -kInf;
+    for (std::size_t c = 0; c < ch.size(); ++c)
+      if (active(v_.fixed[i], static_cast<int>(c))) m = std::max(m, term(d, ch[c].column, params_.u_min, params_.u_max));
+    return m;
+  }
+
+  std::optional<Vector6> read(ClpSimplex& lp, const Vector3& w, bool& unattainable) const {
+    if (lp.status() == 1) {
+      // Infeasible: Clp's verdict is only taken once its Farkas ray, evaluated here, shows it.
+      if (double* ray = lp.infeasibilityRay()) {
+        const Vector6 y = Eigen::Map<const Vector6>(ray);
+        delete[] ray;
+        unattainable = proves_unattainable(y);
+      }
+      return std::nullopt;
+    }
+    if (lp.status() != 0) return std::nullopt;
+    return normalised(Eigen::Map<const Vector6>(lp.dualRowSolution()), w);
+  }
+
+  const NodeView& v_;
+  int off_;
+  const Wrench& t_h_;
+  const ModuleParams& params_;
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_, c_;
+  ClpSimplex lp_;
+  bool loaded_ = false;
+};
 
 /// The direction table of one animal: per direction d (‖S d‖ = 1) the constant
 /// −⟨d, t^h⟩, every choice's term and every module's largest term.
@@ -237,20 +353,37 @@ double bound_of(const std::vector<double>& s) {
   return b + kBoundRounding * std::max(std::abs(b), 1.0);
 }
 
-/// The bound of a node with the modules' choices mixed, one mixture for all directions. For
-/// weights λ ≥ 0 with Σ λ_k = 1 over the table's directions, every completion y (one choice per
-/// module) has min_k sum_k(y) ≤ Σ_k λ_k sum_k(y) ≤ Σ_k λ_k constant_k + Σ_i max_c Σ_k λ_k term_ikc,
-/// a sum of one maximum per module again, and no larger than the plain bound min_k max_y sum_k(y)
-/// for the best λ. The best λ are the duals of the LP "max r subject to r ≤ constant_k +
-/// Σ_i Σ_c y_ic term_ikc for every k, Σ_c y_ic = 1, y ≥ 0" (Clp); the bound is then evaluated
-/// from those λ directly, so that it holds whatever Clp's accuracy. +∞ if Clp fails.
-double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixed) {
-  const std::size_t n = a.choices.size(), nd = t.dirs.size();
-  if (nd == 0) return kInf;
-  std::vector<std::pair<std::size_t, std::size_t>> var;  // (module, choice)
-  for (std::size_t i = 0; i < n; ++i)
-    for (std::size_t c = 0; c < a.choices[i].size(); ++c)
-      if (active(fixed[i], static_cast<int>(c))) var.emplace_back(i, c);
+using MixVars = std::vector<std::pair<std::size_t, std::size_t>>;  // (module, choice) of the open choices
+
+/// The mixture LP of `mixed_bound` in equality form for the dense simplex: columns r⁺, r⁻, the
+/// choice weights y_v and one slack per direction row; λ_k = |dual of row k|. Nothing if it fails.
+std::optional<std::vector<double>> mixed_weights_dense(const Table& t, const MixVars& var, std::size_t n) {
+  const std::size_t nd = t.dirs.size(), nv = var.size();
+  const auto m = static_cast<Eigen::Index>(nd + n), N = static_cast<Eigen::Index>(2 + nv + nd);
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, N);
+  Eigen::VectorXd b(m), c = Eigen::VectorXd::Zero(N);
+  c(0) = -1.0;  // max r
+  c(1) = 1.0;
+  for (std::size_t k = 0; k < nd; ++k) {
+    const auto r = static_cast<Eigen::Index>(k);
+    A(r, 0) = 1.0;
+    A(r, 1) = -1.0;
+    for (std::size_t v = 0; v < nv; ++v) A(r, static_cast<Eigen::Index>(2 + v)) = -t.term[var[v].first][var[v].second][k];
+    A(r, static_cast<Eigen::Index>(2 + nv + k)) = 1.0;
+    b(r) = t.constant[k];
+  }
+  for (std::size_t v = 0; v < nv; ++v) A(static_cast<Eigen::Index>(nd + var[v].first), static_cast<Eigen::Index>(2 + v)) = 1.0;
+  b.tail(static_cast<Eigen::Index>(n)).setOnes();
+  const detail::SmallLpResult res = detail::solve_small_lp(A, b, c, kMixedLpIterations);
+  if (res.status != detail::SmallLpResult::Status::kOptimal) return std::nullopt;
+  std::vector<double> lambda(nd);
+  for (std::size_t k = 0; k < nd; ++k) lambda[k] = std::abs(res.y(static_cast<Eigen::Index>(k)));
+  return lambda;
+}
+
+/// The same LP by Clp (bounds 0 ≤ y ≤ 1, r free, inequality rows). Nothing if Clp fails.
+std::optional<std::vector<double>> mixed_weights_clp(const Table& t, const MixVars& var, std::size_t n) {
+  const std::size_t nd = t.dirs.size();
   const int cols = 1 + static_cast<int>(var.size());
   CoinPackedMatrix rows(false, 0, 0);
   rows.setDimensions(0, cols);
@@ -292,11 +425,33 @@ double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixe
   lp.loadProblem(rows, clo.data(), chi.data(), cost.data(), rlo.data(), rhi.data());
   lp.setPrimalTolerance(tol::kLpFeasibility);
   lp.dual();
-  if (lp.status() != 0) return kInf;
+  if (lp.status() != 0) return std::nullopt;
   // λ from the direction rows' duals (their sign is Clp's convention; only |·| matters).
   std::vector<double> lambda(nd);
+  for (std::size_t k = 0; k < nd; ++k) lambda[k] = std::abs(lp.dualRowSolution()[k]);
+  return lambda;
+}
+
+/// The bound of a node with the modules' choices mixed, one mixture for all directions. For
+/// weights λ ≥ 0 with Σ λ_k = 1 over the table's directions, every completion y (one choice per
+/// module) has min_k sum_k(y) ≤ Σ_k λ_k sum_k(y) ≤ Σ_k λ_k constant_k + Σ_i max_c Σ_k λ_k term_ikc,
+/// a sum of one maximum per module again, and no larger than the plain bound min_k max_y sum_k(y)
+/// for the best λ. The best λ are the duals of the LP "max r subject to r ≤ constant_k +
+/// Σ_i Σ_c y_ic term_ikc for every k, Σ_c y_ic = 1, y ≥ 0" (Clp); the bound is then evaluated
+/// from those λ directly, so that it holds whatever Clp's accuracy. +∞ if Clp fails.
+double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixed) {
+  const std::size_t n = a.choices.size(), nd = t.dirs.size();
+  if (nd == 0) return kInf;
+  MixVars var;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t c = 0; c < a.choices[i].size(); ++c)
+      if (active(fixed[i], static_cast<int>(c))) var.emplace_back(i, c);
+  std::optional<std::vector<double>> weights = mixed_weights_dense(t, var, n);
+  if (!weights) weights = mixed_weights_clp(t, var, n);
+  if (!weights) return kInf;
+  const std::vector<double>& lambda = *weights;
   double total = 0.0;
-  for (std::size_t k = 0; k < nd; ++k) total += lambda[k] = std::abs(lp.dualRowSolution()[k]);
+  for (double l : lambda) total += l;
   if (!(total > 0.0) || !std::isfinite(total)) return kInf;
   double b = 0.0;
   for (std::size_t k = 0; k < nd; ++k) b += lambda[k] / total * t.constant[k];
@@ -314,13 +469,25 @@ double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixe
 }
 
 /// Adds the LP directions of a node to `table` (not rebuilt). Returns false if the node is proven
-/// unattainable (no hover even with every open module's input split over its choices).
+/// unattainable (no hover even with every open module's input split over its choices), or, with
+/// `cut` given, as soon as one direction alone bounds the node at or below `cut` (its bound, inflated
+/// like `bound_of`, in `cut_bound`): the remaining directions' LPs are then not needed.
 bool add_lp_directions(const NodeView& v, const std::vector<Vector3>& ws, int off, const Wrench& t_h,
-                       const ModuleParams& params, Table& table, long long& solves) {
+                       const ModuleParams& params, Table& table, long long& solves, double cut = -kInf,
+                       double* cut_bound = nullptr) {
+  DirectionLp lp(v, off, t_h, params);
   for (const auto& w : ws) {
     bool unattainable = false;
     ++solves;
-    if (auto d = direction_lp(v, w, off, t_h, params, unattainable)) table.dirs.push_back(*d);
+    if (auto d = lp.solve(w, unattainable)) {
+      table.dirs.push_back(*d);
+      const double r = lp.ratio(*d);
+      const double b = r + kBoundRounding * std::max(std::abs(r), 1.0);
+      if (cut_bound && b <= cut) {
+        *cut_bound = b;
+        return false;
+      }
+    }
     if (unattainable) return false;
   }
   return true;
@@ -425,7 +592,10 @@ class BranchAndBound {
         } else {
           explore(a, w[t]);
         }
-        if (!stopped_.load()) done_[k].store(true);
+        if (!stopped_.load()) {
+          done_[k].store(true);
+          ++finished_;
+        }
       }
     });
     return finish(w);
@@ -488,8 +658,9 @@ class BranchAndBound {
     return stopped_.load();
   }
 
+  /// Computes the progress at most once per interval (always when forced): the bound history's next
+  /// point, and the progress callback's report.
   void report(bool force, double final_bound) {
-    if (!progress_) return;
     const std::unique_lock<std::mutex> lock(report_mutex_, std::try_to_lock);
     if (!lock.owns_lock()) return;
     const auto now = Clock::now();
@@ -518,7 +689,12 @@ class BranchAndBound {
     p.bound = std::max(open, p.has_incumbent ? p.incumbent : 0.0);
     p.gap = p.has_incumbent && p.has_bound && p.bound > 0.0 ? (p.bound - p.incumbent) / p.bound : 0.0;
     p.nodes = nodes_.load();
-    progress_(p);
+    p.fraction_done = animals_.empty() ? 0.0 : static_cast<double>(finished_.load()) / static_cast<double>(animals_.size());
+    auto& h = res_.bound_history;
+    if (force || h.empty() || h.back().has_incumbent != p.has_incumbent || h.back().has_bound != p.has_bound ||
+        h.back().incumbent != p.incumbent || h.back().bound != p.bound)
+      h.push_back({p.seconds, p.incumbent, p.bound, p.fraction_done, p.has_incumbent, p.has_bound});
+    if (progress_) progress_(p);
   }
 
   /// Scores a complete candidate and keeps it if it is the best.
@@ -547,8 +723,12 @@ class BranchAndBound {
     Table t;
     t.dirs = a.root_dirs;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
-    if (screen_ws_.size() < ws_.size() && !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves)) {
-      ++w.animals_pruned;  // the full direction set proves that no completion hovers
+    double cut_bound = kInf;
+    if (screen_ws_.size() < ws_.size() &&
+        !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves, threshold(), &cut_bound)) {
+      // The full direction set proves that no completion hovers, or one direction cuts the animal off.
+      if (std::isfinite(cut_bound)) w.pruned_bound = std::max(w.pruned_bound, cut_bound);
+      ++w.animals_pruned;
       return;
     }
     t.build(a, t_h_, params_);
@@ -717,7 +897,7 @@ class BranchAndBound {
   std::vector<int> allowed_;  // the rotor directions allowed
   std::vector<Animal> animals_;
   std::vector<std::atomic<bool>> done_;
-  std::atomic<std::size_t> next_{0};
+  std::atomic<std::size_t> next_{0}, finished_{0};
   std::atomic<long long> nodes_{0};
   std::atomic<double> incumbent_{-kInf};
   std::atomic<bool> stopped_{false}, interrupted_{false};
