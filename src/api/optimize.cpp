@@ -42,6 +42,10 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
   (void)optimize::objective_from_string(q.objective);
   if (q.method != "search" && q.method != "mip" && q.method != "certify")
     throw InputError("--method: expected search, mip or certify, got '" + q.method + "'");
+  if ((!q.checkpoint.empty() || !q.resume.empty()) && q.method != "certify")
+    throw InputError(std::string(q.checkpoint.empty() ? "--resume" : "--checkpoint") +
+                     ": only for --method certify, not " + q.method);
+  check(limits::kCheckpointInterval, q.checkpoint_interval);
   if (q.exchange && q.method != "search")
     throw InputError("--method " + q.method + ": runs in one process; the multi-process (island) search is --method search");
   check(limits::kRounds, q.rounds);
@@ -222,8 +226,13 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   co.score = score_options(q);
   co.threads = q.threads;
   co.cancel = q.cancel;
+  co.checkpoint = q.checkpoint;
+  co.checkpoint_interval = q.checkpoint_interval;
+  if (!q.resume.empty()) co.resume = optimize::load_checkpoint(q.resume);
   if (std::string w = co.validate(); !w.empty()) throw InputError("--method certify: " + w);
-  const double warm = warm_start_budget(q, "the branch and bound");
+  // A resumed run has the checkpoint's incumbent: no search first unless asked for.
+  const bool resumed_best = co.resume && !co.resume->best.empty();
+  const double warm = resumed_best && q.warm_start < 0.0 ? 0.0 : warm_start_budget(q, "the branch and bound");
   nlohmann::json ws = {{"seconds", warm}};
   double spent = 0.0, start_found_at = 0.0;
   if (q.start) {
@@ -245,6 +254,11 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   ws["message"] = r.start_used ? std::string("the start was the first incumbent")
                                : std::string(co.start ? "the start is infeasible" : (warm > 0.0 ? "search found nothing" : "off"));
   out.extra["warm_start"] = ws;
+  if (!q.checkpoint.empty()) out.extra["checkpoint"] = q.checkpoint;
+  if (co.resume) {
+    out.extra["resumed_animals"] = r.animals_resumed;
+    out.extra["seconds_before"] = r.seconds_before;
+  }
   out.status = r.status;
   out.message = r.message;
   out.best = r.best;
@@ -345,10 +359,22 @@ const Schema<OptimizeRequest>& optimize_schema() {
             "structure library (0: off)",
             limits::kMaxHoverDeflection, {}, {}, ""},
            &R::max_hover_deflection},
+          {{"checkpoint", "", "certify: save the state to this file (write-then-rename) as the run goes and when it ends",
+            {}, {}, {}, "none"},
+           &R::checkpoint},
+          {{"checkpoint_interval", "s", "certify: seconds between two checkpoints", limits::kCheckpointInterval, {}, {},
+            ""},
+           &R::checkpoint_interval},
+          {{"resume", "", "certify: continue the certification a checkpoint saved (the same options)", {}, {}, {},
+            "none"},
+           &R::resume},
       },
       [given](R& r, const std::vector<std::string>& names) {
         r.rounds = rounds_or_default(given(names, "rounds") ? std::optional<int>(r.rounds) : std::nullopt,
                                      given(names, "iterations"));
+        for (const char* f : {"checkpoint", "checkpoint_interval", "resume"})
+          if (given(names, f) && r.method != "certify")
+            throw InputError(cli_flag(f) + ": only for --method certify, not " + r.method);
       }};
   return kSchema;
 }

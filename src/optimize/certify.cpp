@@ -31,6 +31,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// are rebuilt when it is explored): 198 000 rotation orbits at 7 modules take ≈ 0.15 GB, but
 /// generating the 6.8 million fixed animals of 8 modules alone needs ≈ 1.5 GB.
 constexpr int kMaxModules = 7;
+/// Relative slack on the gap test of a finished run (rounding of the bound and value).
+constexpr double kGapSlack = 1e-9;
 constexpr int kMaxThreads = 256;
 /// Nodes between two looks at the clock and the cancel flag.
 constexpr long long kCheckEvery = 256;
@@ -577,12 +579,20 @@ class BranchAndBound {
     screened_ = !stopped_.load();
     std::sort(animals_.begin(), animals_.end(), [](const Animal& x, const Animal& y) { return x.root_bound > y.root_bound; });
     done_ = std::vector<std::atomic<bool>>(animals_.size());
+    if (o_.resume && screened_) resume(*o_.resume, w[0]);
+    exploring_ = screened_;
+    if (!o_.checkpoint.empty() && screened_) {  // at once: a path that cannot be written fails now
+      save_checkpoint(checkpoint_now(), o_.checkpoint);
+      last_checkpoint_ = Clock::now();
+      res_.checkpoint_written = true;
+    }
     // Pass 2: best root bound first, so the incumbent rises early and the last animals are cut off
     // by their first-pass bound alone.
     parallel(threads, [&](std::size_t t) {
       while (!stopped_.load()) {
         const std::size_t k = next_.fetch_add(1);
         if (k >= animals_.size()) break;
+        if (done_[k].load()) continue;  // finished by the run the checkpoint came from
         const Animal& a = animals_[k];
         if (a.infeasible) {
           ++w[t].animals_pruned;
@@ -593,6 +603,9 @@ class BranchAndBound {
           explore(a, w[t]);
         }
         if (!stopped_.load()) {
+          // The bound of what this worker cut off, before the animal counts as done: a checkpoint
+          // that lists the animal then also holds its bound.
+          raise(done_bound_, std::max(w[t].pruned_bound, w[t].leaf_upper));
           done_[k].store(true);
           ++finished_;
         }
@@ -602,6 +615,58 @@ class BranchAndBound {
   }
 
  private:
+  /// max into an atomic.
+  static void raise(std::atomic<double>& a, double v) {
+    double cur = a.load();
+    while (v > cur && !a.compare_exchange_weak(cur, v)) {
+    }
+  }
+
+  /// Marks the checkpoint's finished animals done, takes its incumbent and its bound.
+  void resume(const CertifyCheckpoint& c, WorkerState& w) {
+    std::set<std::vector<LatticePoint>> finished(c.done.begin(), c.done.end());
+    for (std::size_t k = 0; k < animals_.size(); ++k)
+      if (finished.count(animals_[k].points)) {
+        done_[k].store(true);
+        ++finished_;
+      }
+    res_.animals_resumed = static_cast<long long>(finished_.load());
+    if (res_.animals_resumed != static_cast<long long>(finished.size()))
+      throw InputError("--resume: the checkpoint lists " + std::to_string(finished.size()) +
+                       " finished animals, of which " + std::to_string(res_.animals_resumed) +
+                       " are animals of this certification");
+    if (!c.best.empty()) offer(c.best, false, w);
+    w.pruned_bound = std::max(w.pruned_bound, c.done_bound);
+    raise(done_bound_, c.done_bound);
+    res_.seconds_before = c.seconds;
+    nodes_before_ = c.nodes;
+  }
+
+  /// The state as a checkpoint: every animal marked done (its bound is in done_bound_ already).
+  CertifyCheckpoint checkpoint_now() {
+    CertifyCheckpoint c;
+    c.fingerprint = certify_fingerprint(o_, params_);
+    c.done_bound = done_bound_.load();
+    for (std::size_t k = 0; k < animals_.size(); ++k)
+      if (done_[k].load()) c.done.push_back(animals_[k].points);
+    {
+      const std::lock_guard<std::mutex> lock(best_mutex_);
+      if (res_.found) c.best = res_.best;
+    }
+    c.seconds = res_.seconds_before + std::chrono::duration<double>(Clock::now() - start_).count();
+    c.nodes = nodes_before_ + nodes_.load();
+    return c;
+  }
+
+  /// Writes the checkpoint when it is due (every checkpoint_interval of the second pass).
+  void checkpoint_if_due(Clock::time_point now) {
+    if (o_.checkpoint.empty() || !exploring_.load()) return;
+    if (std::chrono::duration<double>(now - last_checkpoint_).count() < o_.checkpoint_interval) return;
+    last_checkpoint_ = now;
+    save_checkpoint(checkpoint_now(), o_.checkpoint);
+    res_.checkpoint_written = true;
+  }
+
   /// Runs f(0..threads−1) on as many threads; the first exception of any stops the others and is
   /// rethrown here (an exception leaving a std::thread would end the process).
   template <class F>
@@ -666,6 +731,7 @@ class BranchAndBound {
     const auto now = Clock::now();
     if (!force && std::chrono::duration<double>(now - last_report_).count() < kProgressInterval) return;
     last_report_ = now;
+    if (!force) checkpoint_if_due(now);
     Progress p;
     p.phase = "certify";
     p.seconds = std::chrono::duration<double>(now - start_).count();
@@ -864,6 +930,10 @@ class BranchAndBound {
       if (!finished) bound = std::max(bound, a.root_bound);  // stopped while open: its root bound holds
     }
     if (!screened_) bound = kInf;  // stopped in the first pass: nothing proven
+    if (!o_.checkpoint.empty() && screened_) {
+      save_checkpoint(checkpoint_now(), o_.checkpoint);
+      res_.checkpoint_written = true;
+    }
     if (res_.found) bound = std::max(bound, res_.score.value);
     res_.bound = bound;
     if (res_.found) res_.gap = bound > 0.0 ? (bound - res_.score.value) / bound : 0.0;
@@ -878,6 +948,11 @@ class BranchAndBound {
     } else if (!res_.found) {
       res_.status = SolveStatus::kInfeasible;
       res_.message = "no candidate of " + std::to_string(o_.modules) + " modules satisfies the constraints";
+    } else if (res_.gap > o_.relative_gap * (1.0 + kGapSlack)) {
+      // Only a resumed checkpoint can leave a bound above the pruning threshold (one edited, or
+      // saved without its incumbent): the run is complete, the proof is not.
+      res_.status = SolveStatus::kFeasible;
+      res_.message = "every animal is done, but the resumed checkpoint's bound exceeds the incumbent by more than the gap";
     } else {
       res_.status = SolveStatus::kOptimal;
       res_.message = "optimal: no candidate exceeds the bound";
@@ -900,7 +975,11 @@ class BranchAndBound {
   std::atomic<std::size_t> next_{0}, finished_{0};
   std::atomic<long long> nodes_{0};
   std::atomic<double> incumbent_{-kInf};
+  std::atomic<double> done_bound_{-kInf};  // bound of the finished animals (checkpoints)
   std::atomic<bool> stopped_{false}, interrupted_{false};
+  std::atomic<bool> exploring_{false};     // in the second pass: a checkpoint can be written
+  Clock::time_point last_checkpoint_ = Clock::now();
+  long long nodes_before_ = 0;  // nodes of the runs a checkpoint resumes
   bool screened_ = false;  // the first pass bounded every animal
   std::mutex best_mutex_, report_mutex_;
 };
@@ -919,6 +998,8 @@ std::string CertifyOptions::validate() const {
   if (directions < 4) return "directions: expected >= 4, got " + std::to_string(directions);
   if (screen_directions < 4) return "screen_directions: expected >= 4, got " + std::to_string(screen_directions);
   if (mix_depth < 0) return "mix_depth: must be >= 0";
+  if (!(checkpoint_interval > 0.0) || !std::isfinite(checkpoint_interval))
+    return "checkpoint_interval: must be > 0 seconds";
   if (threads < 1 || threads > kMaxThreads) return "threads: expected 1.." + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
   if (start && static_cast<int>(start->size()) != modules) return "start: must have `modules` modules";
   if (std::string w = constraints.validate(); !w.empty()) return w;
@@ -928,6 +1009,9 @@ std::string CertifyOptions::validate() const {
 CertifyResult certify(const CertifyOptions& options, const ModuleParams& params, const ProgressCallback& progress) {
   if (std::string why = options.validate(); !why.empty()) throw InputError(why);
   if (std::string why = params.validate(); !why.empty()) throw InputError(why);
+  if (options.resume && options.resume->fingerprint != certify_fingerprint(options, params))
+    throw InputError("--resume: the checkpoint is of another certification (it proves \"" +
+                     options.resume->fingerprint + "\"; this run is \"" + certify_fingerprint(options, params) + "\")");
   BranchAndBound bb(options, params, progress);
   return bb.run();
 }

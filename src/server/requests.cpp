@@ -107,6 +107,10 @@ api::OptimizeRequest optimize_request(const json& body, const ServerOptions& o) 
     throw InputError("start: true needs config (the vehicle to start from)");
   }
   api::read_json_object(q, api::optimize_schema(), body, api::FrontEnd::kHttp, {"config", "start"});
+  for (const auto& [key, path] : {std::pair<const char*, const std::string&>{"checkpoint", q.checkpoint}, {"resume", q.resume}})
+    if (!path.empty())
+      throw InputError(std::string(key) + ": the server reads and writes no files; checkpoints are for `dodeca optimize "
+                       "--method certify` and Python's dodeca.optimize");
   if (q.modules > o.max_modules)
     throw InputError("modules: at most " + std::to_string(o.max_modules) + " on this server, got " + std::to_string(q.modules));
   if (q.time_limit > o.max_job_seconds)

@@ -177,6 +177,61 @@ TEST(OptimizeCli, CertifyBadInput) {
       << r.err;
 }
 
+TEST(OptimizeCli, CertifyCheckpointResumesToTheSameOptimum) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "dodeca_optimize_cli_checkpoint";
+  fs::create_directories(dir);
+  const std::string file = (dir / "four.json").string();
+  fs::remove(file);
+  const std::string certify = "optimize --modules 4 --dof 4 --method certify --warm-start 0 --threads 1 --json ";
+  const auto first = run_cli(certify + "--checkpoint " + file);
+  ASSERT_EQ(first.exit_code, 0) << first.err;
+  ASSERT_TRUE(fs::exists(file));
+  const auto a = nlohmann::json::parse(first.out);
+  EXPECT_EQ(a["checkpoint"], file);
+  // Resumed from the finished proof's checkpoint: nothing is left to explore, the same optimum.
+  const auto again = run_cli(certify + "--resume " + file);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  const auto b = nlohmann::json::parse(again.out);
+  EXPECT_EQ(b["status"], "optimal");
+  EXPECT_EQ(b["resumed_animals"], a["animals"]);
+  EXPECT_EQ(b["value"], a["value"]);
+  EXPECT_EQ(b["nodes"].get<long long>(), 0);
+  // Killed (SIGKILL: no chance to save) once its first checkpoint is there, the run resumes from
+  // what was saved and proves the same optimum.
+  const std::string killed = (dir / "killed.json").string();
+  fs::remove(killed);
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    ::execl(DODECA_CLI, DODECA_CLI, "optimize", "--modules", "4", "--dof", "4", "--method", "certify", "--warm-start",
+            "0", "--threads", "1", "--checkpoint", killed.c_str(), "--checkpoint-interval", "1",
+            static_cast<char*>(nullptr));
+    std::_Exit(127);
+  }
+  for (int k = 0; k < 3000 && !fs::exists(killed); ++k) ::usleep(10000);
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  ASSERT_TRUE(fs::exists(killed));
+  const auto resumed = run_cli(certify + "--resume " + killed);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.err;
+  const auto c = nlohmann::json::parse(resumed.out);
+  EXPECT_EQ(c["status"], "optimal");
+  EXPECT_NEAR(c["value"].get<double>(), a["value"].get<double>(), 1e-8 * a["value"].get<double>());
+  // The options of another certification, and the other methods, are refused naming the flag.
+  auto r = run_cli("optimize --modules 4 --dof 4 --no-wake --method certify --resume " + file);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--resume: the checkpoint is of another certification"), std::string::npos) << r.err;
+  r = run_cli("optimize --modules 4 --checkpoint " + file);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--checkpoint: only for --method certify, not search"), std::string::npos) << r.err;
+  r = run_cli("optimize --modules 4 --dof 4 --method certify --resume " + (dir / "none.json").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("none.json"), std::string::npos) << r.err;
+}
+
 TEST(OptimizeCli, MipWarmStartBadInput) {
   auto r = run_cli("optimize --modules 6 --method mip --warm-start -3");
   EXPECT_EQ(r.exit_code, 2);

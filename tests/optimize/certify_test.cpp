@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/certify.hpp"
+#include "dodeca/optimize/certify_checkpoint.hpp"
+#include "dodeca/status.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/search.hpp"
 
@@ -245,6 +248,111 @@ TEST(Certify, BadOptionsAreNamed) {
   o = CertifyOptions{};
   o.threads = 0;
   EXPECT_THROW((void)certify(o), InputError);
+}
+
+
+std::filesystem::path scratch(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "dodeca_certify_test";
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+TEST(CertifyCheckpoint, FileRoundTripsAndBadFilesAreNamed) {
+  CertifyCheckpoint c;
+  c.fingerprint = certify_fingerprint(four_modules_4dof(), ModuleParams{});
+  c.best = {{{0, 0, 0}, 3, Spin::kCCW}, {{1, 0, 0}, 0, Spin::kCW}};
+  c.done_bound = 1.25;
+  c.done = {{{0, 0, 0}, {1, 0, 0}}, {{0, 0, 0}, {0, 1, 0}}};
+  c.seconds = 12.5;
+  c.nodes = 77;
+  const auto path = scratch("round_trip.json").string();
+  save_checkpoint(c, path);
+  const CertifyCheckpoint back = load_checkpoint(path);
+  EXPECT_EQ(back.fingerprint, c.fingerprint);
+  EXPECT_EQ(back.best, c.best);
+  EXPECT_EQ(back.done, c.done);
+  EXPECT_EQ(back.done_bound, c.done_bound);
+  EXPECT_EQ(back.seconds, c.seconds);
+  EXPECT_EQ(back.nodes, c.nodes);
+  auto error_of = [](const nlohmann::json& j) {
+    try {
+      (void)checkpoint_from_json(j, "--resume f.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InputError)");
+  };
+  EXPECT_EQ(error_of({{"modules", 4}}),
+            "--resume f.json: not a certify checkpoint (written by `dodeca optimize --method certify --checkpoint`)");
+  nlohmann::json j = to_json(c);
+  j.erase("done");
+  EXPECT_EQ(error_of(j), "--resume f.json: missing key 'done'");
+  j = to_json(c);
+  j["done"][0][1] = {1, 0};
+  EXPECT_EQ(error_of(j), "--resume f.json: done: expected [i, j, k]");
+}
+
+TEST(CertifyCheckpoint, ResumingHalfTheAnimalsProvesTheSameOptimum) {
+  // A whole run writes its last checkpoint (every animal done). Resumed from the first half of its
+  // finished animals (the best root bounds, the optimum's among them) and its incumbent, a run
+  // explores only the other half and proves the same optimum with fewer nodes.
+  CertifyOptions o = four_modules_4dof();
+  o.checkpoint = scratch("whole.json").string();
+  const CertifyResult whole = certify(o);
+  ASSERT_EQ(whole.status, SolveStatus::kOptimal) << whole.message;
+  ASSERT_TRUE(whole.checkpoint_written);
+  CertifyCheckpoint half = load_checkpoint(o.checkpoint);
+  ASSERT_EQ(static_cast<long long>(half.done.size()), whole.animals);
+  EXPECT_EQ(half.best, whole.best);
+  half.done.resize(half.done.size() / 2);
+  o.checkpoint = scratch("half.json").string();
+  o.resume = half;
+  const CertifyResult resumed = certify(o);
+  ASSERT_EQ(resumed.status, SolveStatus::kOptimal) << resumed.message;
+  EXPECT_EQ(resumed.animals_resumed, static_cast<long long>(half.done.size()));
+  EXPECT_NEAR(resumed.score.value, whole.score.value, kSameOptimum * whole.score.value);
+  EXPECT_LT(resumed.nodes, whole.nodes);
+  EXPECT_EQ(static_cast<long long>(load_checkpoint(o.checkpoint).done.size()), whole.animals);
+  // Without its incumbent the same checkpoint proves nothing: the optimum was in the finished half,
+  // so the run ends with a lesser candidate and says that the bound is the checkpoint's.
+  half.best.clear();
+  o.resume = half;
+  o.checkpoint.clear();
+  const CertifyResult blind = certify(o);
+  EXPECT_EQ(blind.status, SolveStatus::kFeasible) << blind.message;
+  EXPECT_LT(blind.score.value, whole.score.value);
+  EXPECT_GE(blind.bound, whole.score.value);
+}
+
+TEST(CertifyCheckpoint, AnInterruptedRunKeepsItsStateAndAnotherRunRefusesIt) {
+  CertifyOptions o = four_modules_4dof();
+  o.checkpoint = scratch("interrupted.json").string();
+  std::filesystem::remove(o.checkpoint);
+  // Cancelled at the first progress report of the second pass: status interrupted, the checkpoint
+  // written, and resuming it completes the proof.
+  ProgressCallback cancel_in_pass_two = [&o](const Progress& p) {
+    if (p.fraction_done > 0.0) o.cancel.request();
+  };
+  o.threads = 1;
+  const CertifyResult first = certify(o, ModuleParams{}, cancel_in_pass_two);
+  ASSERT_TRUE(std::filesystem::exists(o.checkpoint));
+  CertifyOptions again = four_modules_4dof();
+  again.resume = load_checkpoint(o.checkpoint);
+  const CertifyResult done = certify(again);
+  EXPECT_EQ(done.status, SolveStatus::kOptimal) << done.message << " (first run: " << first.message << ")";
+  EXPECT_EQ(done.animals_resumed, static_cast<long long>(again.resume->done.size()));
+  if (first.status == SolveStatus::kInterrupted) EXPECT_LT(done.animals_resumed, done.animals);
+  // Another vehicle's proof: the fingerprint differs, named in the message.
+  CertifyOptions other = four_modules_4dof();
+  other.constraints.dof = 6;
+  other.resume = again.resume;
+  try {
+    (void)certify(other);
+    ADD_FAILURE() << "resumed another certification";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--resume: the checkpoint is of another certification"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

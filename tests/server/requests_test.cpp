@@ -79,6 +79,11 @@ TEST(Requests, BadKeysAreNamed) {
             "sweep_dir: unknown key");
   EXPECT_EQ(input_error_of([] { (void)simulate_request(json{{"wind", {1, 2}}}, {}); }),
             "wind: expected 3 numbers (N, inertial frame), got 2");
+  EXPECT_EQ(input_error_of([] {
+              (void)optimize_request(json{{"method", "certify"}, {"checkpoint", "/tmp/state.json"}}, {});
+            }),
+            "checkpoint: the server reads and writes no files; checkpoints are for `dodeca optimize --method certify` "
+            "and Python's dodeca.optimize");
   EXPECT_EQ(input_error_of([] { (void)optimize_request(json{{"start", true}}, {}); }),
             "start: true needs config (the vehicle to start from)");
 }

@@ -61,6 +61,7 @@ inline constexpr Limit kGraphRadius{"--graph-radius", -1.0, 10.0, ""};
 inline constexpr Limit kWarmStart{"--warm-start", -1.0, 604800.0, "s"};
 inline constexpr Limit kMaxHoverDeflection{"--max-hover-deflection", 0.0, 10.0, "m"};
 inline constexpr Limit kMinAuthority{"--min-authority", 0.0, 1e6, "N or N m"};
+inline constexpr Limit kCheckpointInterval{"--checkpoint-interval", 1.0, 86400.0, "s"};
 // render
 inline constexpr Limit kWidth{"--width", 200.0, 8000.0, "px"};
 }  // namespace limits

@@ -11,6 +11,7 @@
 
 #include "dodeca/api/schema.hpp"
 #include "dodeca/cancel.hpp"
+#include "dodeca/optimize/certify.hpp"
 #include "dodeca/optimize/mip.hpp"
 #include "dodeca/optimize/search.hpp"
 
@@ -46,6 +47,9 @@ struct OptimizeRequest {
   int root_cut_passes = 400;            ///< MIP: passes of the root cut loop before Cbc (0: off)
   double warm_start = -1.0;             ///< MIP, certify: seconds of search first (−1: kWarmStartShare of the limit, 0: off)
   double max_hover_deflection = 0.0;    ///< λ of eqs. (40)–(44), metres (0: off)
+  std::string checkpoint;               ///< certify: save the state to this file (empty: never)
+  double checkpoint_interval = optimize::kCertifyCheckpointInterval;  ///< certify: seconds between checkpoints
+  std::string resume;                   ///< certify: continue the certification saved in this file
   std::optional<std::vector<ModuleSpec>> start;  ///< a starting configuration (search and MIP)
   ModuleParams params;                  ///< module parameters of the candidates
   CancelToken cancel;                   ///< request() ends the run with the best so far (status interrupted)

@@ -32,6 +32,7 @@
 #include <vector>
 
 #include "dodeca/cancel.hpp"
+#include "dodeca/optimize/certify_checkpoint.hpp"
 #include "dodeca/optimize/scoring.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/status.hpp"
@@ -47,6 +48,8 @@ inline constexpr double kBoundRounding = 1e-9;
 inline constexpr int kCertifyDirections = 32;
 /// Default number of directions of the first pass over all animals (ordering and first cut).
 inline constexpr int kCertifyScreenDirections = 12;
+/// Seconds between two checkpoints of a run: a kill loses at most this much work.
+inline constexpr double kCertifyCheckpointInterval = 60.0;
 
 struct CertifyOptions {
   int modules = 6;
@@ -65,6 +68,13 @@ struct CertifyOptions {
   int mix_depth = 2;
   int threads = 1;  ///< animals are explored by this many threads (one incumbent, shared)
   CancelToken cancel;
+  /// Saves the state (certify_checkpoint.hpp) to this file every `checkpoint_interval` seconds of
+  /// the second pass and when the run ends, however it ends after the first pass (empty: never).
+  std::string checkpoint;
+  double checkpoint_interval = kCertifyCheckpointInterval;
+  /// Continues the certification that wrote it: its finished animals are not explored again and
+  /// its incumbent is the first one. Its fingerprint must be this run's.
+  std::optional<CertifyCheckpoint> resume;
   [[nodiscard]] std::string validate() const;
 };
 
@@ -86,6 +96,9 @@ struct CertifyResult {
   long long lp_solves = 0;
   double seconds = 0.0;
   double time_to_best = 0.0;
+  long long animals_resumed = 0;  ///< animals the resumed checkpoint had finished
+  double seconds_before = 0.0;    ///< time the runs before this one spent (resume)
+  bool checkpoint_written = false;
   /// The bound over time: one point per progress interval (1 s) in which the incumbent or the bound
   /// changed, and the final one.
   struct HistoryPoint {
