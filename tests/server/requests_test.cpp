@@ -3,6 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "dodeca/api/export.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/server/requests.hpp"
@@ -102,6 +107,23 @@ TEST(Requests, ServerLimits) {
             "time_limit: at most 60 s on this server, got 61");
   EXPECT_EQ(input_error_of([&] { (void)optimize_request(json{{"threads", 3}}, o); }),
             "threads: at most 2 on this server, got 3");
+}
+
+TEST(Requests, TheDesignersExportButtonsAreTheServersFormats) {
+  // The designer lists its export buttons itself (web/src/api.js); every one must be a format the
+  // server exports in one response, and none of those may be missing.
+  std::ifstream f(std::string(DODECA_SOURCE_DIR) + "/web/src/api.js");
+  std::stringstream text;
+  text << f.rdbuf();
+  const std::string js = text.str();
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(js, m, std::regex(R"(EXPORT_FORMATS = \[([^\]]*)\])"))) << "EXPORT_FORMATS not found";
+  std::vector<std::string> buttons;
+  const std::string list = m[1];
+  const std::regex quoted("'([^']*)'");
+  for (auto it = std::sregex_iterator(list.begin(), list.end(), quoted); it != std::sregex_iterator(); ++it)
+    buttons.push_back((*it)[1]);
+  EXPECT_EQ(buttons, api::export_formats());
 }
 
 }  // namespace

@@ -55,4 +55,4 @@ export async function exportFile(config, format) {
   return { blob: await res.blob(), filename: m ? m[1] : `vehicle.${format}` };
 }
 
-export const EXPORT_FORMATS = ['ardupilot-lua', 'px4-params', 'urdf', 'gltf', 'mjcf', 'sdf'];
+export const EXPORT_FORMATS = ['ardupilot-lua', 'ardupilot-params', 'px4-params', 'urdf', 'gltf', 'mjcf', 'sdf'];
