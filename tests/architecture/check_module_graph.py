@@ -154,6 +154,24 @@ class Checker:
         return self.violations
 
 
+def planted_violations_found(files, expected, run):
+    """Writes `files` ({path: text}) into a temporary tree and runs `run(root)`, which returns the
+    violations found as "path:line: why"; 0 if they are exactly at `expected` ("path:line"), else 1.
+    The self-test of every checker of this folder that reads a source tree."""
+    with tempfile.TemporaryDirectory() as tmp:
+        root = pathlib.Path(tmp)
+        for name, content in files.items():
+            (root / name).parent.mkdir(parents=True, exist_ok=True)
+            (root / name).write_text(content)
+        found = run(root)
+    where = sorted(v.split(': ', 1)[0] for v in found)
+    if where != sorted(expected):
+        print('self-test failed: expected violations at', sorted(expected), 'found:', *found, sep='\n  ')
+        return 1
+    print(f'self-test: the {len(expected)} planted violations found, nothing else')
+    return 0
+
+
 def self_test():
     """A tree of three modules with one violation of each kind; the checker must find exactly them."""
     files = {
@@ -181,18 +199,7 @@ def self_test():
         'include/dodeca/status.hpp:2', 'include/dodeca/c/z.hpp:3', 'src/a/x.cpp:2', 'src/b/y.cpp:3',
         'src/b/y.cpp:4', 'tests/a/x_test.cpp:1', 'tests/cli/cli_test.cpp:2',
     ]
-    with tempfile.TemporaryDirectory() as tmp:
-        root = pathlib.Path(tmp)
-        for name, content in files.items():
-            (root / name).parent.mkdir(parents=True, exist_ok=True)
-            (root / name).write_text(content)
-        found = Checker(root).run()
-    where = sorted(v.split(': ', 1)[0] for v in found)
-    if where != sorted(expected):
-        print('self-test failed: expected violations at', sorted(expected), 'found:', *found, sep='\n  ')
-        return 1
-    print(f'self-test: the {len(expected)} planted violations found, nothing else')
-    return 0
+    return planted_violations_found(files, expected, lambda root: Checker(root).run())
 
 
 def main():

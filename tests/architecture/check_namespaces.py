@@ -16,11 +16,10 @@ import argparse
 import pathlib
 import re
 import sys
-import tempfile
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from check_module_graph import declared_modules, sources  # noqa: E402
+from check_module_graph import declared_modules, planted_violations_found, sources  # noqa: E402
 
 OPEN = re.compile(r'^[ \t]*namespace[ \t]+(dodeca(?:::\w+)*)[ \t]*\{', re.M)
 FORWARD_DECLARATION = re.compile(r'^\s*(?:class|struct|enum\s+class|enum)\s+\w+(?:\s*:\s*\w+)?\s*;\s*$')
@@ -119,18 +118,7 @@ def self_test():
     }
     expected = ['include/dodeca/status.hpp:1', 'include/dodeca/dynamics/pseudo_inverse.hpp:1',
                 'src/optimize/scoring.cpp:2', 'src/optimize/search/chain.hpp:1', 'src/optimize/stray.cpp:1']
-    with tempfile.TemporaryDirectory() as tmp:
-        root = pathlib.Path(tmp)
-        for name, content in files.items():
-            (root / name).parent.mkdir(parents=True, exist_ok=True)
-            (root / name).write_text(content)
-        found = Checker(root).run()
-    where = sorted(v.split(': ', 1)[0] for v in found)
-    if where != sorted(expected):
-        print('self-test failed: expected violations at', sorted(expected), 'found:', *found, sep='\n  ')
-        return 1
-    print(f'self-test: the {len(expected)} planted violations found, nothing else')
-    return 0
+    return planted_violations_found(files, expected, lambda root: Checker(root).run())
 
 
 def main():
