@@ -581,11 +581,7 @@ class BranchAndBound {
     done_ = std::vector<std::atomic<bool>>(animals_.size());
     if (o_.resume && screened_) resume(*o_.resume, w[0]);
     exploring_ = screened_;
-    if (!o_.checkpoint.empty() && screened_) {  // at once: a path that cannot be written fails now
-      save_checkpoint(checkpoint_now(), o_.checkpoint);
-      last_checkpoint_ = Clock::now();
-      res_.checkpoint_written = true;
-    }
+    if (!o_.checkpoint.empty() && screened_) save_now();  // at once: a path that cannot be written fails now
     // Pass 2: best root bound first, so the incumbent rises early and the last animals are cut off
     // by their first-pass bound alone.
     parallel(threads, [&](std::size_t t) {
@@ -662,8 +658,12 @@ class BranchAndBound {
   void checkpoint_if_due(Clock::time_point now) {
     if (o_.checkpoint.empty() || !exploring_.load()) return;
     if (std::chrono::duration<double>(now - last_checkpoint_).count() < o_.checkpoint_interval) return;
-    last_checkpoint_ = now;
+    save_now();
+  }
+
+  void save_now() {
     save_checkpoint(checkpoint_now(), o_.checkpoint);
+    last_checkpoint_ = Clock::now();
     res_.checkpoint_written = true;
   }
 
@@ -930,10 +930,7 @@ class BranchAndBound {
       if (!finished) bound = std::max(bound, a.root_bound);  // stopped while open: its root bound holds
     }
     if (!screened_) bound = kInf;  // stopped in the first pass: nothing proven
-    if (!o_.checkpoint.empty() && screened_) {
-      save_checkpoint(checkpoint_now(), o_.checkpoint);
-      res_.checkpoint_written = true;
-    }
+    if (!o_.checkpoint.empty() && screened_) save_now();
     if (res_.found) bound = std::max(bound, res_.score.value);
     res_.bound = bound;
     if (res_.found) res_.gap = bound > 0.0 ? (bound - res_.score.value) / bound : 0.0;

@@ -15,6 +15,7 @@
 #include "dodeca/status.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/search.hpp"
+#include "../support/input_error.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -275,12 +276,7 @@ TEST(CertifyCheckpoint, FileRoundTripsAndBadFilesAreNamed) {
   EXPECT_EQ(back.seconds, c.seconds);
   EXPECT_EQ(back.nodes, c.nodes);
   auto error_of = [](const nlohmann::json& j) {
-    try {
-      (void)checkpoint_from_json(j, "--resume f.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no InputError)");
+    return test_support::input_error_of([&j] { (void)checkpoint_from_json(j, "--resume f.json"); });
   };
   EXPECT_EQ(error_of({{"modules", 4}}),
             "--resume f.json: not a certify checkpoint (written by `dodeca optimize --method certify --checkpoint`)");
