@@ -187,8 +187,8 @@ std::string page_html(const ReportContext& ctx, const std::vector<SectionOutcome
 }
 
 /// The summary on stdout (a table, or --json) and the failures and interruption on stderr.
-void print_outcomes(const std::vector<SectionOutcome>& outcomes, std::size_t sections, const fs::path& file, bool json) {
-  const auto failed = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& s) { return !s.ok; });
+void print_outcomes(const std::vector<SectionOutcome>& outcomes, std::size_t sections, long failed,
+                    const fs::path& file, bool json) {
   const bool interrupted = outcomes.size() < sections;
   if (json) {
     nlohmann::json secs = nlohmann::json::array();
@@ -236,9 +236,11 @@ void run(const ReportArgs& a, ExitCode* code) {
   const fs::path file = ctx.out_dir / "report.html";
   if (!write_file_atomically(file, page_html(ctx, outcomes, entries.size())))
     throw InputError("--out " + a.out + ": cannot write " + file.string());
-  print_outcomes(outcomes, entries.size(), file, a.json);
-  const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& s) { return !s.ok; });
-  *code = outcomes.size() < entries.size() ? ExitCode::kInterrupted : failed ? ExitCode::kSolverFailure : ExitCode::kOk;
+  const long failed = std::count_if(outcomes.begin(), outcomes.end(), [](const auto& s) { return !s.ok; });
+  print_outcomes(outcomes, entries.size(), failed, file, a.json);
+  *code = outcomes.size() < entries.size() ? ExitCode::kInterrupted
+          : failed > 0                     ? ExitCode::kSolverFailure
+                                           : ExitCode::kOk;
 }
 
 void setup(CLI::App& app, ExitCode* code) {
