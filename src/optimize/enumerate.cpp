@@ -11,55 +11,9 @@
 
 namespace dodeca::optimize {
 
-namespace {
-constexpr int kMaxAnimalSize = 8;
-}
-
-std::vector<LatticePoint> canonical_translation(std::vector<LatticePoint> pts) {
-  if (pts.empty()) return pts;
-  std::sort(pts.begin(), pts.end());
-  const LatticePoint o = pts.front();
-  for (auto& p : pts) p = geometry::operator-(p, o);
-  return pts;
-}
-
-std::vector<LatticePoint> canonical_rotation(const std::vector<LatticePoint>& pts) {
-  std::vector<LatticePoint> best = canonical_translation(pts), cur(pts.size());
-  for (const auto& g : geometry::vertical_symmetries()) {
-    for (std::size_t i = 0; i < pts.size(); ++i) cur[i] = g.apply(pts[i]);
-    best = std::min(best, canonical_translation(cur));
-  }
-  return best;
-}
-
-std::vector<std::vector<LatticePoint>> lattice_animals(int n, bool modulo_rotation) {
-  if (n < 1 || n > kMaxAnimalSize)
-    throw InputError("lattice_animals: n must be in 1.." + std::to_string(kMaxAnimalSize) + ", got " + std::to_string(n));
-  std::set<std::vector<LatticePoint>> level{{{0, 0, 0}}};
-  for (int k = 1; k < n; ++k) {
-    std::set<std::vector<LatticePoint>> next;
-    for (const auto& a : level) {
-      std::set<LatticePoint> occ(a.begin(), a.end());
-      for (const auto& q : a)
-        for (const auto& d : geometry::neighbour_offsets()) {
-          const LatticePoint s = geometry::operator+(q, d);
-          if (occ.count(s)) continue;
-          std::vector<LatticePoint> b = a;
-          b.push_back(s);
-          next.insert(canonical_translation(std::move(b)));
-        }
-    }
-    level.swap(next);
-  }
-  if (!modulo_rotation) return {level.begin(), level.end()};
-  std::set<std::vector<LatticePoint>> rot;
-  for (const auto& a : level) rot.insert(canonical_rotation(a));
-  return {rot.begin(), rot.end()};
-}
-
 std::string EnumerationOptions::validate() const {
-  if (modules < 1 || modules > kMaxAnimalSize)
-    return "modules: expected 1.." + std::to_string(kMaxAnimalSize) + ", got " + std::to_string(modules);
+  if (modules < 1 || modules > kMaxListedAnimalSize)
+    return "modules: expected 1.." + std::to_string(kMaxListedAnimalSize) + ", got " + std::to_string(modules);
   if (positions && static_cast<int>(positions->size()) != modules) return "positions: must list `modules` points";
   if (max_candidates < 1) return "max_candidates: must be >= 1";
   if (std::string w = constraints.validate(); !w.empty()) return w;

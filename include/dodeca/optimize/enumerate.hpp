@@ -2,10 +2,8 @@
 /// @file Exhaustive enumeration of valid configurations for small n (validation of the MIP and
 /// of the search).
 ///
-/// Positions are enumerated as fixed lattice animals of the FCC lattice (connected sets of n
-/// lattice points) up to translation, in the canonical form "sorted, translated so that the
-/// lexicographically smallest point is the origin"; optionally also up to the 120° rotation about
-/// z (the canonical form is the least of the three rotated canonical forms). Rotors range over
+/// Positions are enumerated as lattice animals (lattice_animals.hpp) up to translation, optionally
+/// also up to the 120° rotation about z. Rotors range over
 /// the allowed directions (default the 10 upward ones of H) and spins over {CW, CCW}ⁿ.
 /// Symmetry reduction: the group of geometry::vertical_symmetries() (C_3, the rotations by 0°, 120°
 /// and 240° about z: the maps of the lattice that also map H to itself and fix +z) maps the input
@@ -17,20 +15,10 @@
 #include <optional>
 #include <vector>
 
+#include "dodeca/optimize/lattice_animals.hpp"
 #include "dodeca/optimize/scoring.hpp"
 
 namespace dodeca::optimize {
-
-/// Canonical form of a point set under translation (sorted, least point at the origin).
-[[nodiscard]] std::vector<LatticePoint> canonical_translation(std::vector<LatticePoint> pts);
-/// Canonical form under translation and the maps of geometry::vertical_symmetries() (the least of
-/// the images' translation canonical forms).
-[[nodiscard]] std::vector<LatticePoint> canonical_rotation(const std::vector<LatticePoint>& pts);
-
-/// All lattice animals of size n up to translation (or translation and rotation), in canonical
-/// form, sorted. Sizes (fixed FCC animals): 1, 6, 50, 475, 4881, 52835 for n = 1..6.
-/// @throws InputError if n < 1 or n > 8 (the count explodes).
-[[nodiscard]] std::vector<std::vector<LatticePoint>> lattice_animals(int n, bool modulo_rotation);
 
 /// True when one animal per 120°-rotation orbit represents every candidate under `constraints`:
 /// the allowed rotor set maps to itself under the rotation and no minimum authority is set along
