@@ -232,7 +232,11 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   if (std::string w = co.validate(); !w.empty()) throw InputError("--method certify: " + w);
   // A resumed run has the checkpoint's incumbent: no search first unless asked for.
   const bool resumed_best = co.resume && !co.resume->best.empty();
-  const double warm = resumed_best && q.warm_start < 0.0 ? 0.0 : warm_start_budget(q, "the branch and bound");
+  // Above the enumerated sizes the branch and bound only bounds: the search takes the whole limit.
+  const bool enumerated = q.modules <= optimize::kCertifyEnumeratedModules;
+  const double warm = resumed_best && q.warm_start < 0.0    ? 0.0
+                      : !enumerated && q.warm_start < 0.0 ? q.time_limit
+                                                          : warm_start_budget(q, "the branch and bound");
   nlohmann::json ws = {{"seconds", warm}};
   double spent = 0.0, start_found_at = 0.0;
   if (q.start) {
@@ -275,6 +279,7 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   out.extra["animals_pruned"] = r.animals_pruned;
   out.extra["rotation_reduced"] = r.rotation_reduced;
   out.extra["lp_solves"] = r.lp_solves;
+  out.extra["bound_over_all_animals"] = r.bound_over_all_animals;
   nlohmann::json history = nlohmann::json::array();
   for (const auto& h : r.bound_history)
     history.push_back({{"seconds", h.seconds + spent},

@@ -17,6 +17,7 @@
 #include "dodeca/geometry/lattice.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
+#include "all_animals_bound.hpp"
 #include "dodeca/tolerances.hpp"
 #include "small_lp.hpp"
 
@@ -27,10 +28,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-/// The first pass keeps every animal's points, root directions and bound (≈ 0.7 KB; the choices
-/// are rebuilt when it is explored): 198 000 rotation orbits at 7 modules take ≈ 0.15 GB, but
-/// generating the 6.8 million fixed animals of 8 modules alone needs ≈ 1.5 GB.
-constexpr int kMaxModules = 7;
+/// The first pass keeps every animal's points and bound, and up to this many modules its root
+/// directions too (≈ 0.6 KB more: 0.11 GB for the 198 000 orbits of 7 modules, but 1.3 GB for the
+/// 2.3 million of 8, which rebuild them when explored).
+constexpr int kKeepRootDirectionsUpTo = 7;
+/// Modules accepted: above kCertifyEnumeratedModules the bound needs no animal.
+constexpr int kMaxModules = 1000;
 /// Relative slack on the gap test of a finished run (rounding of the bound and value).
 constexpr double kGapSlack = 1e-9;
 constexpr int kMaxThreads = 256;
@@ -568,6 +571,8 @@ class BranchAndBound {
     const int threads = std::max(1, o_.threads);
     std::vector<WorkerState> w(static_cast<std::size_t>(threads));
     if (o_.start) offer(*o_.start, true, w[0]);
+    all_animals_bound_ = detail::all_animals_bound(o_.modules, o_.objective, params_, allowed_);
+    if (o_.modules > kCertifyEnumeratedModules) return beyond_enumeration(w);
     auto pts = lattice_animals(o_.modules, res_.rotation_reduced);
     animals_.resize(pts.size());
     // Pass 1: every animal's choices and root bound (few directions), to order them.
@@ -700,7 +705,7 @@ class BranchAndBound {
       return;
     }
     t.build(a, t_h_, params_);
-    a.root_dirs = t.dirs;
+    if (static_cast<int>(a.points.size()) <= kKeepRootDirectionsUpTo) a.root_dirs = t.dirs;
     a.root_bound = bound_of(t.sums(root.fixed));
     a.choices = {};  // rebuilt by explore: kept for every animal they would dominate the memory
   }
@@ -742,7 +747,9 @@ class BranchAndBound {
     }
     // Sorted by root bound: the first animal not finished bounds every one not finished.
     double open = final_bound;
-    if (!force) {
+    if (!force && !exploring_.load()) {
+      open = all_animals_bound_;  // the first pass: no animal is bounded yet
+    } else if (!force) {
       const std::size_t k = std::min(next_.load(), animals_.size());
       for (std::size_t j = 0; j < k && j < done_.size(); ++j)
         if (!done_[j].load()) {
@@ -789,6 +796,10 @@ class BranchAndBound {
     Table t;
     t.dirs = a.root_dirs;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
+    if (t.dirs.empty() && !add_lp_directions(root, screen_ws_, off_, t_h_, params_, t, w.lp_solves)) {
+      ++w.animals_pruned;  // not kept by the first pass, which found them (it found hover attainable)
+      return;
+    }
     double cut_bound = kInf;
     if (screen_ws_.size() < ws_.size() &&
         !add_lp_directions(root, ws_, off_, t_h_, params_, t, w.lp_solves, threshold(), &cut_bound)) {
@@ -911,6 +922,26 @@ class BranchAndBound {
     offer(m, false, w);
   }
 
+  /// More modules than the animals that can be held: the start (if any) is the incumbent and the
+  /// bound is the all-animals bound, proven without enumerating an animal.
+  CertifyResult beyond_enumeration(const std::vector<WorkerState>& ws) {
+    res_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
+    for (const auto& w : ws) res_.leaves += w.leaves;
+    res_.bound_over_all_animals = true;
+    res_.bound = res_.found ? std::max(all_animals_bound_, res_.score.value) : all_animals_bound_;
+    if (res_.found) res_.gap = res_.bound > 0.0 ? (res_.bound - res_.score.value) / res_.bound : 0.0;
+    if (all_animals_bound_ < 0.0) {
+      res_.status = SolveStatus::kInfeasible;
+      res_.message = "no candidate of " + std::to_string(o_.modules) + " modules can hover (the all-animals bound is negative)";
+    } else {
+      res_.status = SolveStatus::kLimit;
+      res_.message = std::to_string(o_.modules) + " modules: more animals than the branch and bound enumerates (up to " +
+                     std::to_string(kCertifyEnumeratedModules) + " modules); the bound is the all-animals bound";
+    }
+    report(true, res_.bound);
+    return res_;
+  }
+
   CertifyResult finish(const std::vector<WorkerState>& ws) {
     res_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     double bound = -kInf;
@@ -929,7 +960,9 @@ class BranchAndBound {
       const bool finished = k < done_.size() && done_[k].load();
       if (!finished) bound = std::max(bound, a.root_bound);  // stopped while open: its root bound holds
     }
-    if (!screened_) bound = kInf;  // stopped in the first pass: nothing proven
+    // Stopped in the first pass: the animals it did not reach are bounded by the all-animals bound.
+    if (!screened_) bound = std::max(bound, all_animals_bound_);
+    res_.bound_over_all_animals = !screened_;
     if (!o_.checkpoint.empty() && screened_) save_now();
     if (res_.found) bound = std::max(bound, res_.score.value);
     res_.bound = bound;
@@ -941,7 +974,7 @@ class BranchAndBound {
       res_.status = SolveStatus::kLimit;
       res_.message = screened_ ? "time limit reached"
                                : "time limit reached while the first pass bounded the " + std::to_string(animals_.size()) +
-                                     " animals: no bound is proven yet";
+                                     " animals: the bound is the all-animals bound";
     } else if (!res_.found) {
       res_.status = SolveStatus::kInfeasible;
       res_.message = "no candidate of " + std::to_string(o_.modules) + " modules satisfies the constraints";
@@ -973,6 +1006,7 @@ class BranchAndBound {
   std::atomic<long long> nodes_{0};
   std::atomic<double> incumbent_{-kInf};
   std::atomic<double> done_bound_{-kInf};  // bound of the finished animals (checkpoints)
+  double all_animals_bound_ = kInf;        // detail::all_animals_bound: every animal not bounded otherwise
   std::atomic<bool> stopped_{false}, interrupted_{false};
   std::atomic<bool> exploring_{false};     // in the second pass: a checkpoint can be written
   Clock::time_point last_checkpoint_ = Clock::now();
@@ -985,8 +1019,7 @@ class BranchAndBound {
 
 std::string CertifyOptions::validate() const {
   if (modules < 1 || modules > kMaxModules)
-    return "modules: the branch and bound enumerates lattice animals, expected 1.." + std::to_string(kMaxModules) +
-           ", got " + std::to_string(modules);
+    return "modules: expected 1.." + std::to_string(kMaxModules) + ", got " + std::to_string(modules);
   if (objective != Objective::kTorque && objective != Objective::kThrust)
     return std::string("objective: the certified branch and bound bounds the torque or thrust ball, got ") +
            to_string(objective);

@@ -165,11 +165,9 @@ TEST(OptimizeCli, CertifyBadInput) {
   EXPECT_NE(r.err.find("--method certify: objective: the certified branch and bound bounds the torque or thrust ball"),
             std::string::npos)
       << r.err;
-  r = run_cli("optimize --modules 8 --method certify");
+  r = run_cli("optimize --modules 0 --method certify");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--method certify: modules: the branch and bound enumerates lattice animals, expected 1..7, got 8"),
-            std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("--modules: 0 is out of range"), std::string::npos) << r.err;
   r = run_cli("optimize --modules 6 --method certify --time-limit 10 --warm-start 10");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--warm-start: 10 s leaves no time for the branch and bound within --time-limit 10 s"),

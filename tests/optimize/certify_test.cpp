@@ -16,6 +16,7 @@
 #include "dodeca/optimize/enumerate.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "../support/input_error.hpp"
+#include "optimize/all_animals_bound.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -183,9 +184,12 @@ TEST(Certify, TimeLimitReportsAProvenBoundAboveTheIncumbent) {
   ASSERT_FALSE(r.bound_history.empty());
   const auto& last = r.bound_history.back();
   EXPECT_TRUE(last.has_incumbent);
-  EXPECT_EQ(last.has_bound, std::isfinite(r.bound));  // +∞ when the limit came in the first pass
-  if (last.has_bound) {
-    EXPECT_NEAR(last.bound, r.bound, 1e-12 * r.bound);
+  // Stopped in the first pass, the animals it did not reach are covered by the all-animals bound.
+  EXPECT_TRUE(std::isfinite(r.bound));
+  ASSERT_TRUE(last.has_bound);
+  EXPECT_NEAR(last.bound, r.bound, 1e-12 * r.bound);
+  if (r.bound_over_all_animals) {
+    EXPECT_GE(r.bound, detail::all_animals_bound(6, Objective::kTorque, {}, upward_rotors()) * (1.0 - 1e-12));
   }
   EXPECT_EQ(last.incumbent, r.score.value);
   EXPECT_LT(last.fraction_done, 1.0);
@@ -193,6 +197,33 @@ TEST(Certify, TimeLimitReportsAProvenBoundAboveTheIncumbent) {
     if (h.has_bound && h.has_incumbent) {
       EXPECT_GE(h.bound, h.incumbent);
     }
+}
+
+TEST(Certify, BeyondTheEnumeratedSizesTheStartAndTheAllAnimalsBound) {
+  // Twelve modules: no animal is enumerated; the start (the best known vehicle) is the incumbent
+  // and the bound, proven for every animal, lies above it. Status limit, never optimal.
+  const std::vector<ModuleSpec> omni12 = builtin("omni-12").modules();
+  CertifyOptions o;
+  o.modules = 12;
+  o.start = omni12;
+  const CertifyResult r = certify(o);
+  EXPECT_EQ(r.status, SolveStatus::kLimit) << r.message;
+  EXPECT_NE(r.message.find("all-animals bound"), std::string::npos) << r.message;
+  ASSERT_TRUE(r.found && r.start_used);
+  EXPECT_EQ(r.best, omni12);
+  EXPECT_TRUE(r.bound_over_all_animals);
+  EXPECT_EQ(r.animals, 0);
+  EXPECT_DOUBLE_EQ(r.bound, detail::all_animals_bound(12, Objective::kTorque, {}, upward_rotors()));
+  EXPECT_GT(r.bound, r.score.value);
+  EXPECT_NEAR(r.gap, (r.bound - r.score.value) / r.bound, 1e-12);
+  ASSERT_FALSE(r.bound_history.empty());
+  EXPECT_DOUBLE_EQ(r.bound_history.back().bound, r.bound);
+  // Without a start: a bound and nothing found, still status limit.
+  o.start.reset();
+  const CertifyResult bare = certify(o);
+  EXPECT_EQ(bare.status, SolveStatus::kLimit);
+  EXPECT_FALSE(bare.found);
+  EXPECT_DOUBLE_EQ(bare.bound, r.bound);
 }
 
 TEST(Certify, BoundHistoryOfAProofIsItsFinalPoint) {
@@ -244,7 +275,7 @@ TEST(Certify, BadOptionsAreNamed) {
     EXPECT_NE(std::string(e.what()).find("objective"), std::string::npos) << e.what();
   }
   o = CertifyOptions{};
-  o.modules = 8;
+  o.modules = 0;
   EXPECT_THROW((void)certify(o), InputError);
   o = CertifyOptions{};
   o.threads = 0;
@@ -337,7 +368,9 @@ TEST(CertifyCheckpoint, AnInterruptedRunKeepsItsStateAndAnotherRunRefusesIt) {
   const CertifyResult done = certify(again);
   EXPECT_EQ(done.status, SolveStatus::kOptimal) << done.message << " (first run: " << first.message << ")";
   EXPECT_EQ(done.animals_resumed, static_cast<long long>(again.resume->done.size()));
-  if (first.status == SolveStatus::kInterrupted) EXPECT_LT(done.animals_resumed, done.animals);
+  if (first.status == SolveStatus::kInterrupted) {
+    EXPECT_LT(done.animals_resumed, done.animals);
+  }
   // Another vehicle's proof: the fingerprint differs, named in the message.
   CertifyOptions other = four_modules_4dof();
   other.constraints.dof = 6;

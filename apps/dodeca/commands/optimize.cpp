@@ -134,9 +134,9 @@ void setup(CLI::App& app, ExitCode* code) {
       "valid configurations (seeded, reproducible), every candidate scored exactly; --method mip: the mixed-integer "
       "model of Program V.1 solved with Cbc (tangent cuts for the cones, one branch and bound; torque objective, "
       "uniform hover input, sites within --graph-radius hops of a root module); --method certify: a branch and "
-      "bound over every lattice animal and rotor/spin choice of up to 7 modules that proves the optimum (status "
-      "optimal, gap <= 1e-6) or reports the proven bound at --time-limit (torque or thrust, the search's hover "
-      "input). Objectives: torque (Program V.1: "
+      "bound over every lattice animal and rotor/spin choice that proves the optimum (status optimal, gap <= 1e-6) "
+      "or reports the proven bound at --time-limit (torque or thrust, the search's hover input); above 8 modules "
+      "the search's best with a bound that needs no animal (status limit). Objectives: torque (Program V.1: "
       "largest torque ball around hover, Program III.3, N m), thrust (N), ellipse (Q_s, --s), sigma1 and sigma2 "
       "(structure, minimised), power (hover power sum (u^h)^1.5, minimised). The result is re-checked outside the "
       "model. Exit 3 if infeasible, 4 if the time limit ends with nothing found.");

@@ -48,6 +48,11 @@ inline constexpr double kBoundRounding = 1e-9;
 inline constexpr int kCertifyDirections = 32;
 /// Default number of directions of the first pass over all animals (ordering and first cut).
 inline constexpr int kCertifyScreenDirections = 12;
+/// Largest number of modules whose animals the branch and bound enumerates (2.3 million rotation
+/// orbits at 8, 27 million at 9). Above it every animal is bounded by the all-animals bound
+/// (the points of a connected animal lie within (n − 1)/2 neighbour distances of its centre of
+/// mass, their distances from it sum to at most (n² − 1)/3 of them), which is loose: status limit.
+inline constexpr int kCertifyEnumeratedModules = 8;
 /// Seconds between two checkpoints of a run: a kill loses at most this much work.
 inline constexpr double kCertifyCheckpointInterval = 60.0;
 
@@ -99,6 +104,9 @@ struct CertifyResult {
   long long animals_resumed = 0;  ///< animals the resumed checkpoint had finished
   double seconds_before = 0.0;    ///< time the runs before this one spent (resume)
   bool checkpoint_written = false;
+  /// The bound is (or includes) the all-animals bound: more modules than kCertifyEnumeratedModules,
+  /// or stopped before the first pass had bounded every animal.
+  bool bound_over_all_animals = false;
   /// The bound over time: one point per progress interval (1 s) in which the incumbent or the bound
   /// changed, and the final one.
   struct HistoryPoint {
@@ -108,8 +116,8 @@ struct CertifyResult {
   std::vector<HistoryPoint> bound_history;
 };
 
-/// Runs the branch and bound. @throws InputError for invalid options (an objective other than
-/// torque or thrust, modules outside 1..7). Returns status infeasible when no candidate satisfies
+/// Runs the branch and bound (up to kCertifyEnumeratedModules modules; above it, only the bound).
+/// @throws InputError for invalid options (an objective other than torque or thrust, modules < 1). Returns status infeasible when no candidate satisfies
 /// the constraints (proven), limit / interrupted with the bound proven so far.
 [[nodiscard]] CertifyResult certify(const CertifyOptions& options, const ModuleParams& params = {},
                                     const ProgressCallback& progress = {});
