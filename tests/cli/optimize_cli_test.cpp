@@ -175,6 +175,22 @@ TEST(OptimizeCli, CertifyBadInput) {
       << r.err;
 }
 
+TEST(OptimizeCli, CertifyAboveEightModulesGivesTheSearchTheLimitAndABound) {
+  // Nine modules: no animal is enumerated, so the warm-start search takes the whole limit and the
+  // result carries the all-animals bound (status limit, exit 0: a candidate was found).
+  const auto r = run_cli("optimize --modules 9 --dof 6 --method certify --time-limit 3 --seed 2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "limit");
+  EXPECT_TRUE(j["bound_over_all_animals"].get<bool>());
+  EXPECT_EQ(j["animals"], 0);
+  EXPECT_DOUBLE_EQ(j["warm_start"]["seconds"].get<double>(), 3.0);
+  ASSERT_TRUE(j["value"].is_number());
+  EXPECT_GT(j["bound"].get<double>(), j["value"].get<double>());
+  EXPECT_NEAR(j["gap"].get<double>(), 1.0 - j["value"].get<double>() / j["bound"].get<double>(), 1e-9);
+  EXPECT_NE(j["message"].get<std::string>().find("all-animals bound"), std::string::npos) << j["message"];
+}
+
 TEST(OptimizeCli, CertifyCheckpointResumesToTheSameOptimum) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "dodeca_optimize_cli_checkpoint";

@@ -2,7 +2,7 @@
 // torque ball) by the annealing search, beside the built-in omni-12 (the best configuration found
 // for Program V.1, examples/omni-12-optimized.json), each re-checked by the allocation library
 // (Ipopt, Program III.3), with pictures of both; the MIP and the certified branch and bound
-// against exhaustive enumeration on small cases.
+// against exhaustive enumeration on small cases, and the proved optima with the course of a proof.
 
 #include <cmath>
 #include <filesystem>
@@ -10,6 +10,7 @@
 
 #include "cli_common.hpp"
 #include "command_registry.hpp"
+#include "proved_optima.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/config_io.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
@@ -155,10 +156,11 @@ void write(const ReportContext& ctx, std::ostream& html) {
        << mip_row() << "</table>\n";
   html << "<p>The certified branch and bound (<code>dodeca optimize --method certify</code>: every lattice animal, "
           "rotor and spin, partial candidates cut off by a bound on the attainable set, complete ones scored "
-          "exactly) against exhaustive enumeration; it proves the 6-module 6DOF optimum in minutes "
+          "exactly) against exhaustive enumeration "
           "(docs/optimize.md).</p>\n<table><tr><th>case</th><th>enumeration</th><th>status</th><th>value</th>"
           "<th>bound</th><th>gap</th><th>nodes</th><th>seconds</th></tr>\n"
        << certify_row() << "</table>\n";
+  html << proved_optima_html(ctx);
   render::RenderOptions ro;
   ro.width_px = kPictureWidthPx;
   ro.title = "built-in omni-12: best Program V.1 configuration found";
