@@ -694,10 +694,16 @@ class BranchAndBound {
     if (failure) std::rethrow_exception(failure);
   }
 
-  /// Bounds an animal with the screen directions and keeps only what ordering and exploring need.
+  /// Bounds an animal with the screen directions and keeps only what ordering and exploring need:
+  /// its choices go whatever the outcome (kept for every animal, infeasible ones included, they
+  /// would dominate the memory: about 10 KB each at 8 modules); explore rebuilds them.
   void screen(std::vector<LatticePoint> pts, Animal& a, WorkerState& w) {
     a = make_animal(std::move(pts), allowed_, o_.constraints, params_);
-    if (a.infeasible) return;
+    if (!a.infeasible) bound_root(a, w);
+    std::vector<std::vector<Choice>>().swap(a.choices);
+  }
+
+  void bound_root(Animal& a, WorkerState& w) {
     Table t;
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
     if (!add_lp_directions(root, screen_ws_, off_, t_h_, params_, t, w.lp_solves)) {
@@ -707,7 +713,6 @@ class BranchAndBound {
     t.build(a, t_h_, params_);
     if (static_cast<int>(a.points.size()) <= kKeepRootDirectionsUpTo) a.root_dirs = t.dirs;
     a.root_bound = bound_of(t.sums(root.fixed));
-    a.choices = {};  // rebuilt by explore: kept for every animal they would dominate the memory
   }
 
   /// Prune a node whose bound does not exceed this.
