@@ -357,7 +357,7 @@ const Schema<OptimizeRequest>& optimize_schema() {
            &R::root_cut_passes},
           {{"warm_start", "s",
             "MIP, certify: seconds of search first, its best the first incumbent; counted in time_limit (0: off)",
-            limits::kWarmStart, {}, {}, "25% of time_limit"},
+            limits::kWarmStart, {}, {}, "25% of time_limit; all of it for certify above 8 modules"},
            &R::warm_start},
           {{"max_hover_deflection", "m",
             "eqs. (40)-(44): the frame deflection under the hover load, norm of K^+ c, at most this; recomputed by the "
