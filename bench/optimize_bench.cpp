@@ -1,11 +1,17 @@
 // Configuration optimisation benchmarks: exact scoring throughput (Lawson bracket vs the
 // allocation library's Ipopt Program III.3, the baseline), the search's warm-started neighbour
 // scores, what the search reaches on n = 12 in 10 s against the best known value, the certified
-// branch and bound against exhaustive enumeration on 4 modules, and its proof of the 6-module optimum.
+// branch and bound against exhaustive enumeration on 4 modules, its proof of the 6-module optimum
+// (from the optimum, and by the CLI's default command against the 60 s target), the gap it leaves at
+// a time limit on 7 and 8 modules (DODECA_BENCH_CERTIFY_LONG=1: 10 min and 1 h), and the 12-module gap.
 
 #include <benchmark/benchmark.h>
 
+#include <cstdlib>
+#include <string>
+
 #include "dodeca/allocation/programs.hpp"
+#include "dodeca/api/optimize.hpp"
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/optimize/certify.hpp"
 #include "dodeca/optimize/enumerate.hpp"
@@ -142,6 +148,79 @@ void BM_CertifySixModulesFromOptimum(benchmark::State& st) {
   st.counters["lp_solves"] = static_cast<double>(r.lp_solves);
 }
 BENCHMARK(BM_CertifySixModulesFromOptimum)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// The CLI's default certification, `dodeca optimize --modules 6 --dof 6 --method certify`: 60 s
+/// time limit, a 15 s warm-start search, then the branch and bound on 2 threads. Target: proven
+/// within the 60 s (counter ratio_to_target = seconds / 60).
+void BM_CertifySixModulesDefaultCommand(benchmark::State& st) {
+  api::OptimizeReport r;
+  for (auto _ : st) {
+    api::OptimizeRequest q;
+    q.modules = 6;
+    q.dof = 6;
+    q.method = "certify";
+    r = api::optimize(q);
+  }
+  st.counters["optimal"] = r.status == SolveStatus::kOptimal ? 1.0 : 0.0;
+  st.counters["value_Nm"] = r.score.value;
+  st.counters["gap"] = r.gap;
+  st.counters["seconds"] = r.seconds;
+  st.counters["ratio_to_target"] = r.seconds / 60.0;
+}
+BENCHMARK(BM_CertifySixModulesDefaultCommand)->Iterations(1)->Unit(benchmark::kSecond);
+
+/// Certification at a time limit (arg: modules; 7 → 600 s, 8 → 3600 s) from the search's best after
+/// 30 s: the gap (bound / value − 1 is gap / (1 − gap)) and the share of animals finished.
+void BM_CertifyGapAtTimeLimit(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  api::OptimizeReport r;
+  for (auto _ : st) {
+    api::OptimizeRequest q;
+    q.modules = n;
+    q.dof = 6;
+    q.method = "certify";
+    q.time_limit = n == 7 ? 600.0 : 3600.0;
+    q.warm_start = 30.0;
+    r = api::optimize(q);
+  }
+  st.counters["optimal"] = r.status == SolveStatus::kOptimal ? 1.0 : 0.0;
+  st.counters["value_Nm"] = r.score.value;
+  st.counters["bound_Nm"] = r.bound;
+  st.counters["gap"] = r.gap;
+  st.counters["bound_over_value"] = r.score.value > 0.0 ? r.bound / r.score.value : 0.0;
+  st.counters["nodes"] = static_cast<double>(r.extra.value("nodes", 0LL));
+  const auto& h = r.extra.value("bound_history", nlohmann::json::array());
+  st.counters["fraction_done"] = h.empty() ? 0.0 : h.back().value("fraction_done", 0.0);
+}
+
+/// Twelve modules: the best known vehicle (omni-12) against the all-animals bound (target: gap
+/// bound / value − 1 ≤ 30 %).
+void BM_CertifyTwelveModulesGap(benchmark::State& st) {
+  optimize::CertifyResult r;
+  for (auto _ : st) {
+    optimize::CertifyOptions o;
+    o.modules = 12;
+    o.constraints.dof = 6;
+    o.start = builtin("omni-12").modules();
+    r = optimize::certify(o);
+  }
+  st.counters["value_Nm"] = r.score.value;
+  st.counters["bound_Nm"] = r.bound;
+  st.counters["bound_over_value_minus_1"] = r.bound / r.score.value - 1.0;
+}
+BENCHMARK(BM_CertifyTwelveModulesGap)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+/// The long certifications run only when asked for (they take 10 min and 1 h).
+[[maybe_unused]] const bool kLongRegistered = [] {
+  const char* long_runs = std::getenv("DODECA_BENCH_CERTIFY_LONG");
+  if (long_runs && std::string(long_runs) == "1")
+    benchmark::RegisterBenchmark("BM_CertifyGapAtTimeLimit", BM_CertifyGapAtTimeLimit)
+        ->Arg(7)
+        ->Arg(8)
+        ->Iterations(1)
+        ->Unit(benchmark::kSecond);
+  return true;
+}();
 
 }  // namespace
 
