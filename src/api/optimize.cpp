@@ -46,8 +46,10 @@ optimize::Constraints constraints_of(const OptimizeRequest& q) {
     throw InputError(std::string(q.checkpoint.empty() ? "--resume" : "--checkpoint") +
                      ": only for --method certify, not " + q.method);
   check(limits::kCheckpointInterval, q.checkpoint_interval);
-  if (q.exchange && q.method != "search")
-    throw InputError("--method " + q.method + ": runs in one process; the multi-process (island) search is --method search");
+  if ((q.exchange && q.method == "mip") || (q.certify_peers && q.method != "certify"))
+    throw InputError("--method " + q.method +
+                     ": runs in one process; the multi-process (island) search is --method search, the shared "
+                     "branch and bound --method certify");
   check(limits::kRounds, q.rounds);
   check(limits::kNodeLimit, q.node_limit);
   check(limits::kStartSamples, q.start_samples);
@@ -228,6 +230,12 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   co.cancel = q.cancel;
   co.checkpoint = q.checkpoint;
   co.checkpoint_interval = q.checkpoint_interval;
+  co.peers = q.certify_peers;
+  const bool ranks = q.certify_peers && q.certify_peers->size() > 1;
+  // One file per run: the ranks' states are not merged into one (each holds its share only).
+  if (ranks && (!q.checkpoint.empty() || !q.resume.empty()))
+    throw InputError(std::string(q.checkpoint.empty() ? "--resume" : "--checkpoint") +
+                     ": not supported over more than one rank");
   if (!q.resume.empty()) co.resume = optimize::load_checkpoint(q.resume);
   if (std::string w = co.validate(); !w.empty()) throw InputError("--method certify: " + w);
   // A resumed run has the checkpoint's incumbent: no search first unless asked for.
@@ -280,6 +288,11 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   out.extra["rotation_reduced"] = r.rotation_reduced;
   out.extra["lp_solves"] = r.lp_solves;
   out.extra["bound_over_all_animals"] = r.bound_over_all_animals;
+  if (co.peers) {  // dodeca-mpi: the counters above are the sums over the ranks
+    out.extra["nodes_all_ranks"] = r.nodes;
+    out.extra["nodes_per_rank"] = r.nodes_per_rank;
+    out.extra["animals_explored_per_rank"] = r.animals_explored_per_rank;
+  }
   nlohmann::json history = nlohmann::json::array();
   for (const auto& h : r.bound_history)
     history.push_back({{"seconds", h.seconds + spent},

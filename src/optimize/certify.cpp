@@ -545,7 +545,7 @@ Animal make_animal(std::vector<LatticePoint> pts, const std::vector<int>& allowe
 
 /// Counters and bounds of one worker thread, summed after the run.
 struct WorkerState {
-  long long nodes = 0, leaves = 0, quick_leaves = 0, lp_solves = 0, animals_pruned = 0;
+  long long nodes = 0, leaves = 0, quick_leaves = 0, lp_solves = 0, animals_pruned = 0, animals_explored = 0;
   double pruned_bound = -kInf;  // largest bound of a node cut off
   double leaf_upper = -kInf;    // largest certified upper value of a scored feasible candidate
   // Per-depth scratch of `descend` (child sums and their order), reused across nodes.
@@ -559,6 +559,12 @@ class BranchAndBound {
   BranchAndBound(const CertifyOptions& o, const ModuleParams& p, const ProgressCallback& cb)
       : o_(o), params_(p), progress_(cb), off_(subspace_offset(o.objective)), ws_(sphere_points(o.directions)),
         screen_ws_(sphere_points(std::min(o.screen_directions, o.directions))) {
+    if (o.peers && o.peers->size() > 1) {
+      peers_ = o.peers.get();
+      rank_ = static_cast<std::size_t>(peers_->rank());
+      size_ = static_cast<std::size_t>(peers_->size());
+      latest_.resize(size_);
+    }
     t_h_ = Wrench::Zero();
     t_h_(kFz) = o.modules * p.mass_kg * kGravity;
     start_ = Clock::now();
@@ -575,15 +581,30 @@ class BranchAndBound {
     if (o_.modules > kCertifyEnumeratedModules) return beyond_enumeration(w);
     auto pts = lattice_animals(o_.modules, res_.rotation_reduced);
     animals_.resize(pts.size());
-    // Pass 1: every animal's choices and root bound (few directions), to order them.
+    // Pass 1: every animal's choices and root bound (few directions), to order them; over ranks,
+    // this rank's share of the enumeration order (the same list on every rank), then every bound.
+    std::vector<std::size_t> share;
+    for (std::size_t k = 0; k < pts.size(); ++k) {
+      if (k % size_ == rank_)
+        share.push_back(k);
+      else
+        animals_[k].points = std::move(pts[k]);
+    }
     parallel(threads, [&](std::size_t t) {
-      for (std::size_t k = t; k < pts.size() && !stop_now(); k += static_cast<std::size_t>(threads))
-        screen(std::move(pts[k]), animals_[k], w[t]);
+      for (std::size_t j = t; j < share.size() && !stop_now(); j += static_cast<std::size_t>(threads))
+        screen(std::move(pts[share[j]]), animals_[share[j]], w[t]);
     });
     res_.animals = static_cast<long long>(animals_.size());
+    if (peers_) share_screening(share);
     screened_ = !stopped_.load();
-    std::sort(animals_.begin(), animals_.end(), [](const Animal& x, const Animal& y) { return x.root_bound > y.root_bound; });
+    // Stable: ties keep the enumeration order, so that every rank sorts to the same list.
+    std::stable_sort(animals_.begin(), animals_.end(),
+                     [](const Animal& x, const Animal& y) { return x.root_bound > y.root_bound; });
     done_ = std::vector<std::atomic<bool>>(animals_.size());
+    // Pass 2's share: every size_-th animal of the sorted list, so that each rank has its part of
+    // the best root bounds (which take most of the work).
+    for (std::size_t k = rank_; k < animals_.size(); k += size_) mine_.push_back(k);
+    for (std::size_t r = 0; r < latest_.size(); ++r) first_open_.push_back(r < animals_.size() ? animals_[r].root_bound : -kInf);
     if (o_.resume && screened_) resume(*o_.resume, w[0]);
     exploring_ = screened_;
     if (!o_.checkpoint.empty() && screened_) save_now();  // at once: a path that cannot be written fails now
@@ -591,8 +612,9 @@ class BranchAndBound {
     // by their first-pass bound alone.
     parallel(threads, [&](std::size_t t) {
       while (!stopped_.load()) {
-        const std::size_t k = next_.fetch_add(1);
-        if (k >= animals_.size()) break;
+        const std::size_t j = next_.fetch_add(1);
+        if (j >= mine_.size()) break;
+        const std::size_t k = mine_[j];
         if (done_[k].load()) continue;  // finished by the run the checkpoint came from
         const Animal& a = animals_[k];
         if (a.infeasible) {
@@ -601,6 +623,7 @@ class BranchAndBound {
           ++w[t].animals_pruned;
           w[t].pruned_bound = std::max(w[t].pruned_bound, a.root_bound);
         } else {
+          ++w[t].animals_explored;
           explore(a, w[t]);
         }
         if (!stopped_.load()) {
@@ -621,6 +644,86 @@ class BranchAndBound {
     double cur = a.load();
     while (v > cur && !a.compare_exchange_weak(cur, v)) {
     }
+  }
+
+  /// After pass 1 over ranks: every animal's root bound and infeasible flag from the rank that
+  /// bounded it (elementwise maxima, every other rank contributing −∞), and whether any rank
+  /// stopped before bounding its share (then no rank explores: the bound is the all-animals one).
+  void share_screening(const std::vector<std::size_t>& share) {
+    const std::size_t n = animals_.size();
+    std::vector<double> v(2 * n + 2, -kInf);
+    for (std::size_t k : share) {
+      v[k] = animals_[k].root_bound;
+      v[n + k] = animals_[k].infeasible ? 1.0 : 0.0;
+    }
+    v[2 * n] = stopped_.load() ? 1.0 : 0.0;
+    v[2 * n + 1] = interrupted_.load() ? 1.0 : 0.0;
+    {
+      const std::lock_guard<std::mutex> lock(peers_mutex_);
+      peers_->max_all(v);
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      if (k % size_ != rank_) {
+        animals_[k].root_bound = v[k];
+        animals_[k].infeasible = v[n + k] > 0.0;
+      }
+    if (v[2 * n] > 0.0) stopped_ = true;
+    if (v[2 * n + 1] > 0.0) interrupted_ = true;
+  }
+
+  /// Tells the other ranks this rank's incumbent value and progress (open: its open bound).
+  void post_news(double open) {
+    const std::lock_guard<std::mutex> lock(peers_mutex_);
+    last_open_ = open;
+    peers_->post({incumbent_.load(), open, static_cast<long long>(finished_.load()), nodes_.load()});
+  }
+
+  /// Takes the other ranks' news, when no other thread is at it: their incumbent values raise the
+  /// pruning threshold (each was scored by the rank that sent it, which holds the candidate).
+  void poll_news() {
+    const std::unique_lock<std::mutex> lock(peers_mutex_, std::try_to_lock);
+    if (!lock.owns_lock()) return;
+    peers_->poll(latest_);
+    for (std::size_t r = 0; r < latest_.size(); ++r)
+      if (r != rank_) raise(incumbent_, latest_[r].incumbent);
+  }
+
+  /// The end over ranks: the bound is the maximum of the ranks' (each covers its own animals), the
+  /// counters are summed, the best candidate comes from the rank with the best value (re-scored
+  /// here: `score` is deterministic), and a stop on any rank is a stop of the run.
+  void combine(double& bound, long long explored) {
+    {
+      const std::lock_guard<std::mutex> lock(peers_mutex_);
+      peers_->end_news(latest_);
+    }
+    std::vector<double> flags{bound, stopped_.load() ? 1.0 : 0.0, interrupted_.load() ? 1.0 : 0.0};
+    peers_->max_all(flags);
+    bound = flags[0];
+    if (flags[1] > 0.0) stopped_ = true;
+    if (flags[2] > 0.0) interrupted_ = true;
+    constexpr std::size_t kCounters = 6;
+    std::vector<long long> sums(kCounters + 2 * size_, 0);
+    sums[0] = res_.nodes, sums[1] = res_.leaves, sums[2] = res_.quick_leaves, sums[3] = res_.lp_solves;
+    sums[4] = res_.animals_pruned, sums[5] = static_cast<long long>(finished_.load());
+    sums[kCounters + rank_] = res_.nodes;
+    sums[kCounters + size_ + rank_] = explored;
+    peers_->sum_all(sums);
+    res_.nodes = sums[0], res_.leaves = sums[1], res_.quick_leaves = sums[2], res_.lp_solves = sums[3];
+    res_.animals_pruned = sums[4];
+    finished_all_ = sums[5];
+    res_.nodes_per_rank.assign(sums.begin() + kCounters, sums.begin() + static_cast<std::ptrdiff_t>(kCounters + size_));
+    res_.animals_explored_per_rank.assign(sums.begin() + static_cast<std::ptrdiff_t>(kCounters + size_), sums.end());
+    const auto [best, owner] = peers_->max_loc(res_.found ? res_.score.value : -kInf);
+    if (best == -kInf) return;  // no rank found a candidate
+    std::vector<ModuleSpec> m = res_.best;
+    double time_to_best = res_.time_to_best;
+    peers_->broadcast(m, time_to_best, owner);
+    if (static_cast<std::size_t>(owner) == rank_) return;
+    res_.best = m;
+    res_.score = score(m, params_, o_.objective, o_.constraints, o_.score);
+    res_.found = true;
+    res_.time_to_best = time_to_best;
+    incumbent_.store(res_.score.value);
   }
 
   /// Marks the checkpoint's finished animals done, takes its incumbent and its bound.
@@ -724,6 +827,7 @@ class BranchAndBound {
     } else if (std::chrono::duration<double>(Clock::now() - start_).count() >= o_.time_limit) {
       stopped_ = true;
     }
+    if (peers_) poll_news();
     report(false, -kInf);
     return stopped_.load();
   }
@@ -745,24 +849,47 @@ class BranchAndBound {
       p.has_incumbent = res_.found;
       p.incumbent = res_.score.value;
     }
-    // Sorted by root bound: the first animal not finished bounds every one not finished.
+    // Sorted by root bound: the first animal (of this rank's share) not finished bounds every one
+    // not finished.
     double open = final_bound;
     if (!force && !exploring_.load()) {
       open = all_animals_bound_;  // the first pass: no animal is bounded yet
     } else if (!force) {
-      const std::size_t k = std::min(next_.load(), animals_.size());
-      for (std::size_t j = 0; j < k && j < done_.size(); ++j)
-        if (!done_[j].load()) {
-          open = animals_[j].root_bound;
+      const std::size_t k = std::min(next_.load(), mine_.size());
+      for (std::size_t j = 0; j < k && !done_.empty(); ++j)
+        if (!done_[mine_[j]].load()) {
+          open = animals_[mine_[j]].root_bound;
           break;
         }
-      if (open == -kInf && k < animals_.size() && !done_.empty()) open = animals_[k].root_bound;
+      if (open == -kInf && k < mine_.size() && !done_.empty()) open = animals_[mine_[k]].root_bound;
+    }
+    p.nodes = nodes_.load();
+    long long finished = static_cast<long long>(finished_.load());
+    if (peers_ && force) {  // the end: the sums over the ranks
+      p.nodes = res_.nodes;
+      finished = finished_all_;
+    }
+    if (peers_ && !force && exploring_.load()) {
+      post_news(open);
+      // The other ranks' shares: each one's last open bound (no larger than the root bound of its
+      // first animal), nodes and finished animals; an incumbent value some rank has scored.
+      const double incumbent = incumbent_.load();
+      if (incumbent > -kInf && (!p.has_incumbent || incumbent > p.incumbent)) {
+        p.has_incumbent = true;
+        p.incumbent = incumbent;
+      }
+      const std::lock_guard<std::mutex> lock(peers_mutex_);
+      for (std::size_t r = 0; r < latest_.size(); ++r)
+        if (r != rank_) {
+          open = std::max(open, std::min(latest_[r].open_bound, first_open_[r]));
+          p.nodes += latest_[r].nodes;
+          finished += latest_[r].finished;
+        }
     }
     p.has_bound = std::isfinite(open);
     p.bound = std::max(open, p.has_incumbent ? p.incumbent : 0.0);
     p.gap = p.has_incumbent && p.has_bound && p.bound > 0.0 ? (p.bound - p.incumbent) / p.bound : 0.0;
-    p.nodes = nodes_.load();
-    p.fraction_done = animals_.empty() ? 0.0 : static_cast<double>(finished_.load()) / static_cast<double>(animals_.size());
+    p.fraction_done = animals_.empty() ? 0.0 : static_cast<double>(finished) / static_cast<double>(animals_.size());
     auto& h = res_.bound_history;
     if (force || h.empty() || h.back().has_incumbent != p.has_incumbent || h.back().has_bound != p.has_bound ||
         h.back().incumbent != p.incumbent || h.back().bound != p.bound)
@@ -776,15 +903,20 @@ class BranchAndBound {
     const Score s = score(m, params_, o_.objective, o_.constraints, o_.score);
     if (!s.feasible) return;
     w.leaf_upper = std::max(w.leaf_upper, std::max(s.upper, s.value));
-    const std::lock_guard<std::mutex> lock(best_mutex_);
-    if (!res_.found || s.value > res_.score.value * (1.0 + kImprovement)) {
-      res_.found = true;
-      res_.best = m;
-      res_.score = s;
-      res_.time_to_best = std::chrono::duration<double>(Clock::now() - start_).count();
-      if (is_start) res_.start_used = true;
-      incumbent_.store(s.value);
+    bool news = false;
+    {
+      const std::lock_guard<std::mutex> lock(best_mutex_);
+      if (!res_.found || s.value > res_.score.value * (1.0 + kImprovement)) {
+        res_.found = true;
+        res_.best = m;
+        res_.score = s;
+        res_.time_to_best = std::chrono::duration<double>(Clock::now() - start_).count();
+        if (is_start) res_.start_used = true;
+        news = s.value > incumbent_.load();
+        raise(incumbent_, s.value);  // another rank's value may be higher already
+      }
     }
+    if (news && peers_) post_news(last_open_.load());
   }
 
   void explore(const Animal& screened, WorkerState& w) {
@@ -928,7 +1060,12 @@ class BranchAndBound {
     res_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     for (const auto& w : ws) res_.leaves += w.leaves;
     res_.bound_over_all_animals = true;
-    res_.bound = res_.found ? std::max(all_animals_bound_, res_.score.value) : all_animals_bound_;
+    double bound = all_animals_bound_;
+    res_.ranks = static_cast<int>(size_);
+    res_.nodes_per_rank = {0};
+    res_.animals_explored_per_rank = {0};
+    if (peers_) combine(bound, 0);  // the best start over the ranks
+    res_.bound = res_.found ? std::max(bound, res_.score.value) : bound;
     if (res_.found) res_.gap = res_.bound > 0.0 ? (res_.bound - res_.score.value) / res_.bound : 0.0;
     if (all_animals_bound_ < 0.0) {
       res_.status = SolveStatus::kInfeasible;
@@ -945,16 +1082,18 @@ class BranchAndBound {
   CertifyResult finish(const std::vector<WorkerState>& ws) {
     res_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     double bound = -kInf;
+    long long explored = 0;
     for (const auto& w : ws) {
       res_.nodes += w.nodes;
       res_.leaves += w.leaves;
       res_.quick_leaves += w.quick_leaves;
       res_.lp_solves += w.lp_solves;
       res_.animals_pruned += w.animals_pruned;
+      explored += w.animals_explored;
       bound = std::max({bound, w.pruned_bound, w.leaf_upper});
     }
-    const bool stopped = stopped_.load();
-    for (std::size_t k = 0; k < animals_.size(); ++k) {
+    // This rank's share of pass 2 (every animal alone): the other ranks bound theirs.
+    for (std::size_t k : mine_) {
       const Animal& a = animals_[k];
       if (a.infeasible) continue;
       const bool finished = k < done_.size() && done_[k].load();
@@ -964,6 +1103,11 @@ class BranchAndBound {
     if (!screened_) bound = std::max(bound, all_animals_bound_);
     res_.bound_over_all_animals = !screened_;
     if (!o_.checkpoint.empty() && screened_) save_now();
+    res_.ranks = static_cast<int>(size_);
+    res_.nodes_per_rank = {res_.nodes};
+    res_.animals_explored_per_rank = {explored};
+    if (peers_) combine(bound, explored);
+    const bool stopped = stopped_.load();
     if (res_.found) bound = std::max(bound, res_.score.value);
     res_.bound = bound;
     if (res_.found) res_.gap = bound > 0.0 ? (bound - res_.score.value) / bound : 0.0;
@@ -1013,6 +1157,15 @@ class BranchAndBound {
   long long nodes_before_ = 0;  // nodes of the runs a checkpoint resumes
   bool screened_ = false;  // the first pass bounded every animal
   std::mutex best_mutex_, report_mutex_;
+  // Ranks sharing the run (certify_peers.hpp); null alone. Every call to it under peers_mutex_.
+  CertifyPeers* peers_ = nullptr;
+  std::size_t rank_ = 0, size_ = 1;
+  std::mutex peers_mutex_;
+  std::vector<CertifyNews> latest_;   // the last news of every rank
+  std::atomic<double> last_open_{kInf};  // the open bound this rank last posted
+  long long finished_all_ = 0;           // animals finished by every rank (at the end)
+  std::vector<double> first_open_;    // per rank: the root bound of its share's first animal
+  std::vector<std::size_t> mine_;     // pass 2: this rank's animals (sorted indices), in order
 };
 
 }  // namespace
@@ -1031,6 +1184,10 @@ std::string CertifyOptions::validate() const {
   if (!(checkpoint_interval > 0.0) || !std::isfinite(checkpoint_interval))
     return "checkpoint_interval: must be > 0 seconds";
   if (threads < 1 || threads > kMaxThreads) return "threads: expected 1.." + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
+  if (peers && peers->size() > 1 && (!checkpoint.empty() || resume))
+    return std::string(checkpoint.empty() ? "resume" : "checkpoint") + ": not supported over more than one rank";
+  if (peers && (peers->size() < 1 || peers->rank() < 0 || peers->rank() >= peers->size()))
+    return "peers: rank " + std::to_string(peers->rank()) + " of " + std::to_string(peers->size());
   if (start && static_cast<int>(start->size()) != modules) return "start: must have `modules` modules";
   if (std::string w = constraints.validate(); !w.empty()) return w;
   return score.validate();

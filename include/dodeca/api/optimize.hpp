@@ -4,6 +4,7 @@
 /// the C3v-symmetric sampler as a fallback) or by the certified branch and bound of small vehicles
 /// (certify.hpp), every result re-checked outside the model by the allocation / structure libraries.
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -57,6 +58,9 @@ struct OptimizeRequest {
   /// island) and the exchange of incumbents after every round (search.hpp); none by default.
   int island = 0;
   optimize::IslandExchange exchange;
+  /// Multi-process certify (dodeca-mpi): the processes sharing the branch and bound
+  /// (certify_peers.hpp); null by default. Its warm-start search uses `exchange` as islands.
+  std::shared_ptr<optimize::CertifyPeers> certify_peers;
 };
 
 /// The independent re-check of the returned configuration.

@@ -26,13 +26,19 @@
 /// than the incumbent (relative tolerance `relative_gap`). Status optimal then means: no candidate
 /// of `modules` modules satisfying the constraints scores more than `bound`, with
 /// (bound − value) ≤ relative_gap · bound.
+///
+/// Several processes can share one run (CertifyOptions::peers, certify_peers.hpp): each bounds and
+/// explores its share of the animals, incumbent values pass between them as they go, and the end
+/// reduces bound, counters and best candidate, so that every process returns the same proof.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "dodeca/cancel.hpp"
 #include "dodeca/optimize/certify_checkpoint.hpp"
+#include "dodeca/optimize/certify_peers.hpp"
 #include "dodeca/optimize/scoring.hpp"
 #include "dodeca/optimize/search.hpp"
 #include "dodeca/status.hpp"
@@ -80,6 +86,9 @@ struct CertifyOptions {
   /// Continues the certification that wrote it: its finished animals are not explored again and
   /// its incumbent is the first one. Its fingerprint must be this run's.
   std::optional<CertifyCheckpoint> resume;
+  /// Other processes sharing this certification (certify_peers.hpp); null or size 1: this process
+  /// alone. With more than one rank neither `checkpoint` nor `resume` may be given.
+  std::shared_ptr<CertifyPeers> peers;
   [[nodiscard]] std::string validate() const;
 };
 
@@ -95,10 +104,16 @@ struct CertifyResult {
   long long animals = 0;       ///< animals (one per rotation orbit when rotation_reduced)
   bool rotation_reduced = false;
   long long animals_pruned = 0;  ///< animals cut off by a root bound, unable to hover, or without a choice
+  /// The counters (animals_pruned, nodes, leaves, quick_leaves, lp_solves) are summed over the ranks
+  /// when `peers` share the run: the whole proof's, as in one process.
   long long nodes = 0;         ///< partial assignments whose bound was computed
   long long leaves = 0;        ///< complete candidates scored by `score`
   long long quick_leaves = 0;  ///< complete 6 × 6 candidates screened by their closed-form value
   long long lp_solves = 0;
+  int ranks = 1;               ///< processes that shared the run (peers)
+  /// Per rank (ranks entries): its nodes, and the animals its second pass explored (not cut off by
+  /// their root bound).
+  std::vector<long long> nodes_per_rank, animals_explored_per_rank;
   double seconds = 0.0;
   double time_to_best = 0.0;
   long long animals_resumed = 0;  ///< animals the resumed checkpoint had finished
