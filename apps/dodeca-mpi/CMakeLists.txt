@@ -1,7 +1,7 @@
 # dodeca-mpi: the optimize verb of the CLI (its sources, only that verb registered) over MPI
-# (island search). A separate executable, so that the dodeca CLI does not link MPI.
+# (island search, shared certify). A separate executable, so that the dodeca CLI does not link MPI.
 set(cli_dir ${PROJECT_SOURCE_DIR}/apps/dodeca)
-add_executable(dodeca_mpi main.cpp ${cli_dir}/cli_common.cpp ${cli_dir}/command_registry.cpp
+add_executable(dodeca_mpi main.cpp certify_peers_mpi.cpp ${cli_dir}/cli_common.cpp ${cli_dir}/command_registry.cpp
                           ${cli_dir}/commands/optimize.cpp)
 set_target_properties(dodeca_mpi PROPERTIES OUTPUT_NAME dodeca-mpi RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_include_directories(dodeca_mpi PRIVATE ${cli_dir})

@@ -1,7 +1,12 @@
-// dodeca-mpi: `dodeca optimize --method search` as an island model over MPI processes. Every rank
-// runs the search's rounds with its own chains (seed + rank); after each round the ranks exchange
-// incumbents (MPI_Allreduce of the best merit with its rank, then a broadcast of that rank's
-// configuration), so every rank continues from the best over all of them and they stop together.
+// dodeca-mpi: `dodeca optimize` over MPI processes, for two methods.
+//  - --method search as an island model: every rank runs the search's rounds with its own chains
+//    (seed + rank); after each round the ranks exchange incumbents (MPI_Allreduce of the best merit
+//    with its rank, then a broadcast of that rank's configuration), so every rank continues from
+//    the best over all of them and they stop together.
+//  - --method certify with shared work: the warm-start search runs as islands, then the ranks
+//    split the branch and bound's two passes over the animals, share incumbent values while they
+//    run and reduce bound, counters and best candidate at the end (certify_peers.hpp,
+//    certify_peers_mpi.cpp), so that every rank ends with the same proof.
 // Rank 0 prints and writes the result. Run: mpirun -np N dodeca-mpi optimize ...
 
 #include <mpi.h>
@@ -13,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "certify_peers_mpi.hpp"
 #include "cli_common.hpp"
 #include "command_registry.hpp"
 #include "commands/optimize_hook.hpp"
@@ -25,6 +31,10 @@ using dodeca::ExitCode;
 
 int g_rank = 0;
 int g_size = 1;
+int g_thread_level = MPI_THREAD_SINGLE;  // what MPI_Init_thread provided
+/// A certify run: its infeasibility is every rank's (proven on the request alone, or from the final
+/// reduction that gives every rank the same result), so it ends the run without an abort.
+bool g_certify = false;
 
 /// Integers per module in the broadcast: lattice (3), rotor, spin.
 constexpr int kIntsPerModule = 5;
@@ -91,12 +101,22 @@ void install_hook() {
   };
   hook.prepare = [](dodeca::api::OptimizeRequest& q) {
     q.island = g_rank;
-    if (g_size > 1) q.exchange = exchange;
+    if (g_size > 1) q.exchange = exchange;  // certify: its warm-start search
+    if (q.method == "certify") {
+      g_certify = true;
+      // certify's worker threads call the peers one at a time, but from different threads.
+      if (q.threads > 1 && g_size > 1 && g_thread_level < MPI_THREAD_SERIALIZED)
+        throw dodeca::InputError("--threads " + std::to_string(q.threads) +
+                                 ": certify over ranks with more than one thread needs MPI_THREAD_SERIALIZED, "
+                                 "which this MPI library does not provide; use --threads 1");
+      q.certify_peers = std::make_shared<dodeca::mpi::CertifyPeersMpi>();
+    }
   };
   hook.finish = [](dodeca::api::OptimizeReport& r) {
+    r.extra["ranks"] = g_size;
+    if (r.request.method == "certify") return;  // run_certify wrote nodes_all_ranks and the per-rank counts
     long long mine = r.extra.value("evaluations", 0LL), all = 0;
     MPI_Allreduce(&mine, &all, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
-    r.extra["ranks"] = g_size;
     r.extra["evaluations_all_ranks"] = all;
   };
 }
@@ -104,16 +124,19 @@ void install_hook() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  MPI_Init(&argc, &argv);
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &g_thread_level);
   // The solvers free and re-allocate workspaces at a high rate; keep those pages mapped.
   (void)dodeca::optimize::tune_allocator_for_solvers();
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   CLI::App app{
-      "dodeca-mpi: the configuration search of `dodeca optimize` (--method search) as islands on MPI processes: "
-      "each rank runs its own chains (seed + rank), incumbents are exchanged after every round (--rounds of "
-      "--iterations, or until --time-limit), the result is the best over all ranks; rank 0 prints it and writes -o. "
-      "`{rank}` in --start is replaced by the rank. Run with mpirun -np N (one rank per core, --threads 1)."};
+      "dodeca-mpi: `dodeca optimize` on MPI processes. --method search runs as islands: each rank runs its own "
+      "chains (seed + rank), incumbents are exchanged after every round (--rounds of --iterations, or until "
+      "--time-limit), the result is the best over all ranks. --method certify shares the branch and bound: the "
+      "ranks split its animals, share incumbent values as they go and reduce the bound, the counters (nodes: the "
+      "sum over the ranks) and the best candidate at the end (no --checkpoint/--resume over more than one rank). "
+      "Rank 0 prints the result and writes -o. `{rank}` in --start is replaced by the rank. Run with "
+      "mpirun -np N (one rank per core, --threads 1)."};
   app.require_subcommand(1);
   ExitCode code = ExitCode::kOk;
   for (const auto& entry : dodeca::cli::command_registry())
@@ -130,7 +153,10 @@ int main(int argc, char** argv) {
   } catch (const dodeca::InputError& e) {
     fail(ExitCode::kBadInput, "error", e.what());
   } catch (const dodeca::InfeasibleError& e) {
-    fail(ExitCode::kInfeasible, "infeasible", e.what());
+    if (!g_certify) fail(ExitCode::kInfeasible, "infeasible", e.what());
+    if (g_rank == 0) std::cerr << "dodeca-mpi: infeasible: " << e.what() << "\n";
+    MPI_Finalize();
+    return static_cast<int>(ExitCode::kInfeasible);
   } catch (const dodeca::SolverError& e) {
     fail(ExitCode::kSolverFailure, "solver failure", e.what());
   } catch (const std::exception& e) {

@@ -12,40 +12,14 @@
 #include <string>
 
 #include "cli_runner.hpp"
+#include "mpi_runner.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-using dodeca::testing::CliResult;
-using dodeca::testing::read_file;
+using dodeca::testing::kHangSeconds;
 using dodeca::testing::run_cli;
-
-/// A hang would take minutes (ranks blocked in a collective); `timeout` turns one into a failure.
-constexpr int kHangSeconds = 300;
-
-/// Runs `mpirun -np <np> dodeca-mpi <args>` (as root in CI containers, more ranks than cores).
-CliResult run_mpi(int np, const std::string& args) {
-  const auto dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(std::rand());
-  const auto out = dir / ("dodeca_mpi_out_" + tag), err = dir / ("dodeca_mpi_err_" + tag);
-  // Under `make sanitize`: Open MPI's libraries are built without frame pointers, so the fast
-  // unwinder stops at their first frame and LeakSanitizer cannot match the suppressions (by
-  // library) of their start-up allocations; the slow unwinder sees the whole stack. Ignored by
-  // an uninstrumented build.
-  const char* asan = std::getenv("ASAN_OPTIONS");
-  const std::string env = "ASAN_OPTIONS='" + std::string(asan ? asan : "") + ":fast_unwind_on_malloc=0' ";
-  const std::string cmd = env + "timeout " + std::to_string(kHangSeconds) + " " + DODECA_MPIEXEC +
-                          " --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " " + DODECA_MPI_CLI +
-                          " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
-}
+using dodeca::testing::run_mpi;
 
 /// The reproducible budget: one thread per rank, fixed seed, iterations and rounds.
 const std::string kArgs = "optimize --modules 6 --dof 6 --objective torque --threads 1 --seed 5 --iterations 3000 "

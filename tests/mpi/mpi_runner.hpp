@@ -1,0 +1,44 @@
+#pragma once
+// Runs dodeca-mpi under mpirun for the MPI tests: as root in CI containers, with more ranks than
+// cores, and under `timeout`, so that a hang (ranks blocked in a collective) fails the test.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include "cli_runner.hpp"
+
+namespace dodeca::testing {
+
+/// A hang would take minutes (ranks blocked in a collective); `timeout` turns one into a failure.
+inline constexpr int kHangSeconds = 300;
+
+/// Runs `mpirun -np <np> dodeca-mpi <args>` (as root in CI containers, more ranks than cores).
+inline CliResult run_mpi(int np, const std::string& args) {
+  namespace fs = std::filesystem;
+  const auto dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(std::rand());
+  const auto out = dir / ("dodeca_mpi_out_" + tag), err = dir / ("dodeca_mpi_err_" + tag);
+  // Under `make sanitize`: Open MPI's libraries are built without frame pointers, so the fast
+  // unwinder stops at their first frame and LeakSanitizer cannot match the suppressions (by
+  // library) of their start-up allocations; the slow unwinder sees the whole stack. Ignored by
+  // an uninstrumented build.
+  const char* asan = std::getenv("ASAN_OPTIONS");
+  const std::string env = "ASAN_OPTIONS='" + std::string(asan ? asan : "") + ":fast_unwind_on_malloc=0' ";
+  const std::string cmd = env + "timeout " + std::to_string(kHangSeconds) + " " + DODECA_MPIEXEC +
+                          " --allow-run-as-root --oversubscribe -np " + std::to_string(np) + " " + DODECA_MPI_CLI +
+                          " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+}  // namespace dodeca::testing
