@@ -2,8 +2,11 @@
 # Island search over MPI ranks (dodeca-mpi) at 1 and 2 ranks, one thread each, 10 s budget:
 # 12-module 6DOF torque vehicles (seeds 1-2) as ratios to the best known value (the built-in
 # omni-12), and 100-module 6DOF torque vehicles (seed 1), which have no best known value, as
-# ratios to the 1-rank value of the same seed. About 80 s. Run by scripts/run-benchmarks.sh when
-# dodeca-mpi is built.
+# ratios to the 1-rank value of the same seed. Then the certified branch and bound shared by the
+# ranks: the 6-module 6DOF certification from its known optimum (omni-6, no warm start), 60 s at 1
+# and at 2 ranks, as nodes per second of the branch and bound (all ranks' nodes over the seconds
+# after the first pass) and their ratio to 1 rank. About 3.5 minutes. Run by
+# scripts/run-benchmarks.sh when dodeca-mpi is built.
 set -euo pipefail
 build=${1:-build}
 mpi="$build/dodeca-mpi"
@@ -35,4 +38,22 @@ for modules in 12 100; do
         "$(jq .time_to_best_s <<<"$j")" "$(jq .rounds <<<"$j")"
     done
   done
+done
+# The certified branch and bound: the same certification at 1 and 2 ranks.
+certify() {  # ranks -> JSON of the certification
+  mpirun --allow-run-as-root --oversubscribe -np "$1" "$mpi" optimize --modules 6 --dof 6 --method certify \
+    --start omni-6 --warm-start 0 --threads 1 --time-limit 60 --json --quiet
+}
+echo
+printf '%-8s %-6s %-8s %-8s %-8s %-8s %-12s %-12s %-8s %-8s\n' modules ranks status wall_s bb_s pass1_s nodes nodes_per_s ratio gap
+ref=""
+for np in 1 2; do
+  t0=$(date +%s.%N)
+  j=$(certify "$np")
+  wall=$(jq -n "$(date +%s.%N) - $t0")
+  bb=$(jq '.seconds - .first_pass_s' <<<"$j")
+  rate=$(jq -n "$(jq .nodes_all_ranks <<<"$j") / $bb")
+  [ -z "$ref" ] && ref=$rate
+  printf '%-8s %-6s %-8s %-8.2f %-8.2f %-8.2f %-12s %-12.0f %-8.3f %-8.4f\n' 6 "$np" "$(jq -r .status <<<"$j")" "$wall" "$bb" \
+    "$(jq .first_pass_s <<<"$j")" "$(jq .nodes_all_ranks <<<"$j")" "$rate" "$(jq -n "$rate / $ref")" "$(jq .gap <<<"$j")"
 done

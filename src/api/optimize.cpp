@@ -288,6 +288,7 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   out.extra["rotation_reduced"] = r.rotation_reduced;
   out.extra["lp_solves"] = r.lp_solves;
   out.extra["bound_over_all_animals"] = r.bound_over_all_animals;
+  out.extra["first_pass_s"] = r.first_pass_seconds;
   if (co.peers) {  // dodeca-mpi: the counters above are the sums over the ranks
     out.extra["nodes_all_ranks"] = r.nodes;
     out.extra["nodes_per_rank"] = r.nodes_per_rank;

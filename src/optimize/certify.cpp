@@ -596,6 +596,7 @@ class BranchAndBound {
     });
     res_.animals = static_cast<long long>(animals_.size());
     if (peers_) share_screening(share);
+    res_.first_pass_seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     screened_ = !stopped_.load();
     // Stable: ties keep the enumeration order, so that every rank sorts to the same list.
     std::stable_sort(animals_.begin(), animals_.end(),

@@ -115,6 +115,7 @@ struct CertifyResult {
   /// their root bound).
   std::vector<long long> nodes_per_rank, animals_explored_per_rank;
   double seconds = 0.0;
+  double first_pass_seconds = 0.0;  ///< of `seconds`, the first pass (with its gather over ranks)
   double time_to_best = 0.0;
   long long animals_resumed = 0;  ///< animals the resumed checkpoint had finished
   double seconds_before = 0.0;    ///< time the runs before this one spent (resume)
