@@ -15,7 +15,7 @@ constexpr auto kIdleLook = std::chrono::milliseconds(2);
 
 }  // namespace
 
-CertifyPeersMpi::CertifyPeersMpi() {
+CertifyPeersMpi::CertifyPeersMpi(bool* reduced) : reduced_(reduced) {
   MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
@@ -45,6 +45,7 @@ std::pair<double, int> CertifyPeersMpi::max_loc(double value) {
     int rank;
   } mine{value, rank_}, best{};
   MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MAXLOC, comm_);
+  if (reduced_) *reduced_ = true;
   return {best.value, best.rank};
 }
 

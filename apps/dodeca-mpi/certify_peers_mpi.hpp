@@ -16,7 +16,9 @@ namespace dodeca::mpi {
 /// from several threads, which needs MPI_THREAD_SERIALIZED (checked by the caller).
 class CertifyPeersMpi final : public optimize::CertifyPeers {
  public:
-  CertifyPeersMpi();
+  /// `reduced` (if given) is set once every rank has entered the final reduction (max_loc): from
+  /// then on the ranks' results are the same, so is an outcome that follows from them.
+  explicit CertifyPeersMpi(bool* reduced = nullptr);
   ~CertifyPeersMpi() override;
   CertifyPeersMpi(const CertifyPeersMpi&) = delete;
   CertifyPeersMpi& operator=(const CertifyPeersMpi&) = delete;
@@ -42,6 +44,7 @@ class CertifyPeersMpi final : public optimize::CertifyPeers {
   void complete_sends(bool wait);
 
   MPI_Comm comm_ = MPI_COMM_NULL;
+  bool* reduced_ = nullptr;
   int rank_ = 0, size_ = 1;
   std::deque<Sending> sending_;       // deque: the buffers stay where MPI_Isend was given them
   std::vector<long long> sent_, received_;  // news per rank

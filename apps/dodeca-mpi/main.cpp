@@ -32,9 +32,9 @@ using dodeca::ExitCode;
 int g_rank = 0;
 int g_size = 1;
 int g_thread_level = MPI_THREAD_SINGLE;  // what MPI_Init_thread provided
-/// A certify run: its infeasibility is every rank's (proven on the request alone, or from the final
-/// reduction that gives every rank the same result), so it ends the run without an abort.
-bool g_certify = false;
+/// Set when certify's final reduction has given every rank the same result: a proven infeasibility
+/// is then every rank's, and ends the run without an abort.
+bool g_reduced = false;
 
 /// Integers per module in the broadcast: lattice (3), rotor, spin.
 constexpr int kIntsPerModule = 5;
@@ -103,13 +103,12 @@ void install_hook() {
     q.island = g_rank;
     if (g_size > 1) q.exchange = exchange;  // certify: its warm-start search
     if (q.method == "certify") {
-      g_certify = true;
       // certify's worker threads call the peers one at a time, but from different threads.
       if (q.threads > 1 && g_size > 1 && g_thread_level < MPI_THREAD_SERIALIZED)
         throw dodeca::InputError("--threads " + std::to_string(q.threads) +
                                  ": certify over ranks with more than one thread needs MPI_THREAD_SERIALIZED, "
                                  "which this MPI library does not provide; use --threads 1");
-      q.certify_peers = std::make_shared<dodeca::mpi::CertifyPeersMpi>();
+      q.certify_peers = std::make_shared<dodeca::mpi::CertifyPeersMpi>(&g_reduced);
     }
   };
   hook.finish = [](dodeca::api::OptimizeReport& r) {
@@ -153,7 +152,7 @@ int main(int argc, char** argv) {
   } catch (const dodeca::InputError& e) {
     fail(ExitCode::kBadInput, "error", e.what());
   } catch (const dodeca::InfeasibleError& e) {
-    if (!g_certify) fail(ExitCode::kInfeasible, "infeasible", e.what());
+    if (!g_reduced) fail(ExitCode::kInfeasible, "infeasible", e.what());
     if (g_rank == 0) std::cerr << "dodeca-mpi: infeasible: " << e.what() << "\n";
     MPI_Finalize();
     return static_cast<int>(ExitCode::kInfeasible);
