@@ -45,6 +45,8 @@ certify() {  # ranks -> JSON of the certification
     --start omni-6 --warm-start 0 --threads 1 --time-limit 60 --json --quiet
 }
 echo
+# Ranks share the cores with whatever else runs: the load says how far the ratio can be trusted.
+echo "certify over ranks (load average $(cut -d' ' -f1-3 /proc/loadavg), $(nproc) cores)"
 printf '%-8s %-6s %-8s %-8s %-8s %-8s %-12s %-12s %-8s %-8s\n' modules ranks status wall_s bb_s pass1_s nodes nodes_per_s ratio gap
 ref=""
 for np in 1 2; do
