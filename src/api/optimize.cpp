@@ -434,6 +434,7 @@ nlohmann::json progress_json(const optimize::Progress& p) {
                       {"gap", p.has_incumbent && p.has_bound ? num(p.gap) : nlohmann::json(nullptr)}};
   j[p.phase == "mip" || p.phase == "certify" ? "nodes" : "evaluations"] = p.nodes;
   if (p.fraction_done >= 0.0) j["fraction_done"] = p.fraction_done;
+  if (p.first_pass_done >= 0.0) j["first_pass_done"] = p.first_pass_done;
   return j;
 }
 

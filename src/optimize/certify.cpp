@@ -590,9 +590,12 @@ class BranchAndBound {
       else
         animals_[k].points = std::move(pts[k]);
     }
+    first_pass_total_ = share.size();
     parallel(threads, [&](std::size_t t) {
-      for (std::size_t j = t; j < share.size() && !stop_now(); j += static_cast<std::size_t>(threads))
+      for (std::size_t j = t; j < share.size() && !stop_now(); j += static_cast<std::size_t>(threads)) {
         screen(std::move(pts[share[j]]), animals_[share[j]], w[t]);
+        ++first_pass_done_;
+      }
     });
     res_.animals = static_cast<long long>(animals_.size());
     if (peers_) share_screening(share);
@@ -896,6 +899,8 @@ class BranchAndBound {
     p.bound = std::max(open, p.has_incumbent ? p.incumbent : 0.0);
     p.gap = p.has_incumbent && p.has_bound && p.bound > 0.0 ? (p.bound - p.incumbent) / p.bound : 0.0;
     p.fraction_done = animals_.empty() ? 0.0 : static_cast<double>(finished) / static_cast<double>(animals_.size());
+    if (!exploring_.load() && !force && first_pass_total_ > 0)  // minutes at 8 modules: say how far it is
+      p.first_pass_done = static_cast<double>(first_pass_done_.load()) / static_cast<double>(first_pass_total_);
     auto& h = res_.bound_history;
     if (force || h.empty() || h.back().has_incumbent != p.has_incumbent || h.back().has_bound != p.has_bound ||
         h.back().incumbent != p.incumbent || h.back().bound != p.bound)
@@ -1153,6 +1158,8 @@ class BranchAndBound {
   std::vector<Animal> animals_;
   std::vector<std::atomic<bool>> done_;
   std::atomic<std::size_t> next_{0}, finished_{0};
+  std::atomic<std::size_t> first_pass_done_{0};  // animals of this rank's share the first pass bounded
+  std::size_t first_pass_total_ = 0;
   std::atomic<long long> nodes_{0};
   std::atomic<double> incumbent_{-kInf};
   std::atomic<double> done_bound_{-kInf};  // bound of the finished animals (checkpoints)

@@ -39,6 +39,7 @@ void print_progress(const optimize::Progress& p) {
   o << "  incumbent " << (p.has_incumbent ? fmt(p.incumbent, 4) : std::string("-"));
   if (p.has_bound) o << "  bound " << fmt(p.bound, 4);
   if (p.has_incumbent && p.has_bound) o << "  gap " << fmt(100.0 * p.gap, 2) << "%";
+  if (p.first_pass_done >= 0.0) o << "  first pass " << fmt(100.0 * p.first_pass_done, 1) << "%";
   if (p.fraction_done >= 0.0) o << "  animals " << fmt(100.0 * p.fraction_done, 1) << "% done";
   o << "  " << (p.phase == "mip" || p.phase == "certify" ? "nodes " : "evaluations ") << p.nodes << "\n";
   std::cerr << o.str();

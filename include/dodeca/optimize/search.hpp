@@ -42,6 +42,8 @@ struct Progress {
   double gap = 0.0;            ///< relative gap |bound − incumbent| / |incumbent| when both exist
   long long nodes = 0;         ///< MIP nodes, or candidates evaluated by the search
   double fraction_done = -1.0; ///< certify: animals finished / animals (−1: not reported)
+  /// certify, while its first pass bounds the animals: the share bounded (−1: not in it).
+  double first_pass_done = -1.0;
   std::string phase;           ///< "search", "mip", ...
 };
 using ProgressCallback = std::function<void(const Progress&)>;
