@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,7 +15,6 @@
 namespace {
 
 namespace fs = std::filesystem;
-using dodeca::testing::kHangSeconds;
 using dodeca::testing::run_cli;
 using dodeca::testing::run_mpi;
 
@@ -92,19 +90,8 @@ TEST(MpiCertify, CheckpointsAreRefusedOverRanks) {
 TEST(MpiCertify, AFailingRankEndsEveryRankWithItsMessage) {
   // Rank 0 reads a valid start and certifies 6 modules (minutes), rank 1's start is missing
   // ({rank} in --start): rank 1 reports and aborts the run; non-zero exit, no hang.
-  const fs::path dir = fs::temp_directory_path() / ("dodeca_mpi_certify_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto made = run_cli("optimize --modules 6 --dof 6 --iterations 300 --quiet -o " + (dir / "start_0.json").string());
-  ASSERT_EQ(made.exit_code, 0) << made.err;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto r = run_mpi(2, "optimize --modules 6 --dof 6 --method certify --threads 1 --time-limit 100000 --start " +
-                                (dir / "start_{rank}.json").string());
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_NE(r.exit_code, 0) << r.err;
-  EXPECT_LT(wall, kHangSeconds - 1.0);
-  EXPECT_NE(r.err.find("dodeca-mpi: rank 1 of 2: error: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("start_1.json"), std::string::npos) << r.err;
-  fs::remove_all(dir);
+  dodeca::testing::expect_missing_start_on_rank_1_ends_every_rank(
+      "--modules 6 --dof 6 --method certify --threads 1 --time-limit 100000");
 }
 
 }  // namespace

@@ -4,9 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -16,8 +14,6 @@
 
 namespace {
 
-namespace fs = std::filesystem;
-using dodeca::testing::kHangSeconds;
 using dodeca::testing::run_cli;
 using dodeca::testing::run_mpi;
 
@@ -69,23 +65,12 @@ TEST(MpiOptimize, ExchangesBetweenRoundsAreReproducible) {
 TEST(MpiOptimize, AFailingRankEndsEveryRankWithItsMessage) {
   // Rank 0 reads a valid start, rank 1 a missing file ({rank} in --start): rank 1 reports and
   // aborts the run while rank 0 is searching; non-zero exit, no hang.
-  const fs::path dir = fs::temp_directory_path() / ("dodeca_mpi_start_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto made = run_cli("optimize --modules 6 --dof 6 --iterations 300 --quiet -o " + (dir / "start_0.json").string());
-  ASSERT_EQ(made.exit_code, 0) << made.err;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto r = run_mpi(2, "optimize --modules 6 --dof 6 --threads 1 --iterations 100000000 --time-limit 100000 --start " +
-                                (dir / "start_{rank}.json").string());
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_NE(r.exit_code, 0) << r.err;
-  EXPECT_LT(wall, kHangSeconds - 1.0);
-  EXPECT_NE(r.err.find("dodeca-mpi: rank 1 of 2: error: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("start_1.json"), std::string::npos) << r.err;
+  dodeca::testing::expect_missing_start_on_rank_1_ends_every_rank(
+      "--modules 6 --dof 6 --threads 1 --iterations 100000000 --time-limit 100000");
   // Bad input on every rank (a MIP run is one process): exit 2.
   const auto mip = run_mpi(2, "optimize --modules 6 --method mip");
   EXPECT_NE(mip.exit_code, 0);
   EXPECT_NE(mip.err.find("the multi-process (island) search is --method search"), std::string::npos) << mip.err;
-  fs::remove_all(dir);
 }
 
 }  // namespace

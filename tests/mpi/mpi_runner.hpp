@@ -5,6 +5,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -39,6 +42,25 @@ inline CliResult run_mpi(int np, const std::string& args) {
   fs::remove(out);
   fs::remove(err);
   return r;
+}
+
+/// Two ranks of `optimize <args> --start DIR/start_{rank}.json` where only rank 0's start exists
+/// (rank 1's is missing): rank 1 reports and ends every rank while rank 0 works; non-zero exit,
+/// no hang, the message naming rank 1 and its file.
+inline void expect_missing_start_on_rank_1_ends_every_rank(const std::string& args) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("dodeca_mpi_start_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const auto made = run_cli("optimize --modules 6 --dof 6 --iterations 300 --quiet -o " + (dir / "start_0.json").string());
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = run_mpi(2, "optimize " + args + " --start " + (dir / "start_{rank}.json").string());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_NE(r.exit_code, 0) << r.err;
+  EXPECT_LT(wall, kHangSeconds - 1.0);
+  EXPECT_NE(r.err.find("dodeca-mpi: rank 1 of 2: error: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("start_1.json"), std::string::npos) << r.err;
+  fs::remove_all(dir);
 }
 
 }  // namespace dodeca::testing
