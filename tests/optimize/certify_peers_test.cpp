@@ -15,6 +15,7 @@
 #include "dodeca/optimize/certify_peers.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/status.hpp"
+#include "certify_cases.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -117,12 +118,7 @@ std::vector<CertifyResult> certify_on_ranks(int ranks, F options_of, Hub& hub) {
   return out;
 }
 
-CertifyOptions four_modules_4dof() {
-  CertifyOptions o;
-  o.modules = 4;
-  o.constraints.dof = 4;
-  return o;
-}
+using test_cases::four_modules_4dof;
 
 TEST(CertifyPeers, TwoRanksProveTheOneProcessOptimumAndShareTheWork) {
   for (int threads : {1, 2}) {

@@ -17,6 +17,7 @@
 #include "dodeca/optimize/search.hpp"
 #include "../support/input_error.hpp"
 #include "optimize/all_animals_bound.hpp"
+#include "certify_cases.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -37,12 +38,7 @@ std::vector<int> two_rotors() {
   return {geometry::up_direction(), tilted};
 }
 
-CertifyOptions four_modules_4dof() {
-  CertifyOptions o;
-  o.modules = 4;
-  o.constraints.dof = 4;
-  return o;
-}
+using test_cases::four_modules_4dof;
 
 TEST(Certify, FourModuleOptimumEqualsEnumeration) {
   // Every 4-module animal with the 10 upward rotors and both spins: the branch and bound proves
