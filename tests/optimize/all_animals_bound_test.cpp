@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <random>
-#include <set>
 
 #include "dodeca/config/builtins.hpp"
 #include "dodeca/config/configuration.hpp"
@@ -13,6 +12,7 @@
 #include "dodeca/optimize/certify.hpp"
 #include "dodeca/optimize/lattice_animals.hpp"
 #include "optimize/all_animals_bound.hpp"
+#include "certify_cases.hpp"
 
 namespace dodeca::optimize {
 namespace {
@@ -54,16 +54,7 @@ TEST(AllAnimalsBound, ArmsOfEveryAnimalStayWithinTheirBoundsWhichTheStraightArmR
   }
 }
 
-/// A random connected animal of n points, grown one neighbour at a time.
-std::vector<LatticePoint> random_animal(int n, std::mt19937& rng) {
-  std::vector<LatticePoint> pts{{0, 0, 0}};
-  std::set<LatticePoint> used(pts.begin(), pts.end());
-  while (static_cast<int>(pts.size()) < n) {
-    const LatticePoint q = geometry::operator+(pts[rng() % pts.size()], geometry::neighbour_offsets()[rng() % 12]);
-    if (used.insert(q).second) pts.push_back(q);
-  }
-  return pts;
-}
+using test_cases::random_animal;
 
 TEST(AllAnimalsBound, NeverBelowAScoredCandidate) {
   const ModuleParams params;

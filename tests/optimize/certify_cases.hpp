@@ -1,6 +1,11 @@
 #pragma once
-// Shared certification cases of the certify tests (certify_test.cpp, certify_peers_test.cpp).
+// Shared certification cases and random animals of the certify and bound tests.
 
+#include <random>
+#include <set>
+#include <vector>
+
+#include "dodeca/geometry/lattice.hpp"
 #include "dodeca/optimize/certify.hpp"
 
 namespace dodeca::optimize::test_cases {
@@ -11,6 +16,17 @@ inline CertifyOptions four_modules_4dof() {
   o.modules = 4;
   o.constraints.dof = 4;
   return o;
+}
+
+/// A random connected animal of n points, grown one neighbour at a time.
+inline std::vector<LatticePoint> random_animal(int n, std::mt19937& rng) {
+  std::vector<LatticePoint> pts{{0, 0, 0}};
+  std::set<LatticePoint> used(pts.begin(), pts.end());
+  while (static_cast<int>(pts.size()) < n) {
+    const LatticePoint q = geometry::operator+(pts[rng() % pts.size()], geometry::neighbour_offsets()[rng() % 12]);
+    if (used.insert(q).second) pts.push_back(q);
+  }
+  return pts;
 }
 
 }  // namespace dodeca::optimize::test_cases
