@@ -12,6 +12,7 @@ PACKAGES=(
   libeigen3-dev libsuitesparse-dev libspectra-dev libopenblas-dev
   # optimisation back-ends (Sections III and V)
   coinor-libipopt-dev libsdp-dev coinor-libcbc-dev coinor-libclp-dev coinor-libcoinutils-dev coinor-libosi-dev coinor-libcgl-dev
+  libnlopt-dev
   # special functions, geometry
   libboost-dev libqhull-dev
   # CLI, JSON
