@@ -287,6 +287,8 @@ void run_certify(const OptimizeRequest& q, const optimize::Constraints& k, const
   out.extra["animals_pruned"] = r.animals_pruned;
   out.extra["rotation_reduced"] = r.rotation_reduced;
   out.extra["lp_solves"] = r.lp_solves;
+  out.extra["allocation_rows"] = r.allocation_rows;
+  out.extra["allocation_row_cuts"] = r.allocation_row_cuts;
   out.extra["bound_over_all_animals"] = r.bound_over_all_animals;
   out.extra["first_pass_s"] = r.first_pass_seconds;
   if (co.peers) {  // dodeca-mpi: the counters above are the sums over the ranks

@@ -18,6 +18,7 @@
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/enumerate.hpp"
 #include "all_animals_bound.hpp"
+#include "allocation_bound.hpp"
 #include "dodeca/tolerances.hpp"
 #include "small_lp.hpp"
 
@@ -63,6 +64,7 @@ struct Animal {
   std::vector<LatticePoint> points;
   std::vector<std::vector<Choice>> choices;  // per module (emptied after the first pass)
   std::vector<Vector6> root_dirs;            // the root's LP directions
+  std::vector<detail::AllocationRow> root_rows;  // and its allocation row (none if not used)
   double root_bound = -kInf;
   bool infeasible = false;                   // some module has no choice, or too many layers
 };
@@ -305,33 +307,38 @@ class DirectionLp {
   bool loaded_ = false;
 };
 
-/// The direction table of one animal: per direction d (‖S d‖ = 1) the constant
-/// −⟨d, t^h⟩, every choice's term and every module's largest term.
+/// The bound table of one animal: per row k — a direction d (‖S d‖ = 1), then an allocation row
+/// (allocation_bound.hpp) — the constant (−⟨d, t^h⟩, or ⟨ν, t^h⟩ with its slack), every choice's
+/// term and every module's largest term. Every row bounds every node by constant + Σ_i its terms.
 struct Table {
   std::vector<Vector6> dirs;
-  std::vector<double> constant;                        // [d]
-  std::vector<std::vector<std::vector<double>>> term;  // [i][c][d]
-  std::vector<std::vector<std::vector<double>>> pair;  // [i][g][d]: the larger of rotor g's two spins
-  std::vector<std::vector<double>> most;               // [i][d]
+  std::vector<detail::AllocationRow> rows;
+  std::vector<double> constant;                        // [k]
+  std::vector<std::vector<std::vector<double>>> term;  // [i][c][k]
+  std::vector<std::vector<std::vector<double>>> pair;  // [i][g][k]: the larger of rotor g's two spins
+  std::vector<std::vector<double>> most;               // [i][k]
 
-  void build(const Animal& a, const Wrench& t_h, const ModuleParams& params) {
-    const std::size_t nd = dirs.size(), n = a.choices.size();
-    constant.assign(nd, 0.0);
-    for (std::size_t k = 0; k < nd; ++k) constant[k] = -dirs[k].dot(t_h);
+  void build(const Animal& a, const detail::AllocationBoxes& box) {
+    const std::size_t nd = dirs.size(), nk = nd + rows.size(), n = a.choices.size();
+    constant.assign(nk, 0.0);
+    for (std::size_t k = 0; k < nd; ++k) constant[k] = -dirs[k].dot(box.t_h);
+    for (std::size_t k = nd; k < nk; ++k) constant[k] = detail::allocation_constant(rows[k - nd], box);
     term.assign(n, {});
     pair.assign(n, {});
-    most.assign(n, std::vector<double>(nd, -kInf));
+    most.assign(n, std::vector<double>(nk, -kInf));
     for (std::size_t i = 0; i < n; ++i) {
-      term[i].assign(a.choices[i].size(), std::vector<double>(nd));
+      term[i].assign(a.choices[i].size(), std::vector<double>(nk));
       for (std::size_t c = 0; c < a.choices[i].size(); ++c)
-        for (std::size_t k = 0; k < nd; ++k) {
-          const double t = optimize::term(dirs[k], a.choices[i][c].column, params.u_min, params.u_max);
+        for (std::size_t k = 0; k < nk; ++k) {
+          const Vector6& m = a.choices[i][c].column;
+          const double t = k < nd ? optimize::term(dirs[k], m, box.u_min, box.u_max)
+                                  : detail::allocation_term(rows[k - nd], m, box);
           term[i][c][k] = t;
           most[i][k] = std::max(most[i][k], t);
         }
       pair[i].assign(a.choices[i].size() / 2, std::vector<double>(nd));
       for (std::size_t g = 0; g < pair[i].size(); ++g)
-        for (std::size_t k = 0; k < nd; ++k) pair[i][g][k] = std::max(term[i][2 * g][k], term[i][2 * g + 1][k]);
+        for (std::size_t k = 0; k < nk; ++k) pair[i][g][k] = std::max(term[i][2 * g][k], term[i][2 * g + 1][k]);
     }
   }
   /// The terms of module i in `state`.
@@ -363,7 +370,7 @@ using MixVars = std::vector<std::pair<std::size_t, std::size_t>>;  // (module, c
 /// The mixture LP of `mixed_bound` in equality form for the dense simplex: columns r⁺, r⁻, the
 /// choice weights y_v and one slack per direction row; λ_k = |dual of row k|. Nothing if it fails.
 std::optional<std::vector<double>> mixed_weights_dense(const Table& t, const MixVars& var, std::size_t n) {
-  const std::size_t nd = t.dirs.size(), nv = var.size();
+  const std::size_t nd = t.constant.size(), nv = var.size();
   const auto m = static_cast<Eigen::Index>(nd + n), N = static_cast<Eigen::Index>(2 + nv + nd);
   Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, N);
   Eigen::VectorXd b(m), c = Eigen::VectorXd::Zero(N);
@@ -388,7 +395,7 @@ std::optional<std::vector<double>> mixed_weights_dense(const Table& t, const Mix
 
 /// The same LP by Clp (bounds 0 ≤ y ≤ 1, r free, inequality rows). Nothing if Clp fails.
 std::optional<std::vector<double>> mixed_weights_clp(const Table& t, const MixVars& var, std::size_t n) {
-  const std::size_t nd = t.dirs.size();
+  const std::size_t nd = t.constant.size();
   const int cols = 1 + static_cast<int>(var.size());
   CoinPackedMatrix rows(false, 0, 0);
   rows.setDimensions(0, cols);
@@ -445,7 +452,7 @@ std::optional<std::vector<double>> mixed_weights_clp(const Table& t, const MixVa
 /// Σ_i Σ_c y_ic term_ikc for every k, Σ_c y_ic = 1, y ≥ 0" (Clp); the bound is then evaluated
 /// from those λ directly, so that it holds whatever Clp's accuracy. +∞ if Clp fails.
 double mixed_bound(const Animal& a, const Table& t, const std::vector<int>& fixed) {
-  const std::size_t n = a.choices.size(), nd = t.dirs.size();
+  const std::size_t n = a.choices.size(), nd = t.constant.size();
   if (nd == 0) return kInf;
   MixVars var;
   for (std::size_t i = 0; i < n; ++i)
@@ -498,6 +505,24 @@ bool add_lp_directions(const NodeView& v, const std::vector<Vector3>& ws, int of
   return true;
 }
 
+/// Adds to `table` (not rebuilt) the allocation row of a node from the fixed start of
+/// `best_allocation_row` (the same row for the same node on every thread and rank). Returns its
+/// bound, inflated like `bound_of`; +∞ when the optimiser gave none or a module has no choice.
+double add_allocation_row(const NodeView& v, const detail::AllocationBoxes& box, Table& table, double cut) {
+  const std::size_t n = v.animal->choices.size();
+  std::vector<std::vector<Vector6>> cols(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& ch = v.animal->choices[i];
+    for (std::size_t c = 0; c < ch.size(); ++c)
+      if (active(v.fixed[i], static_cast<int>(c))) cols[i].push_back(ch[c].column);
+    if (cols[i].empty()) return kInf;
+  }
+  const auto r = detail::best_allocation_row(cols, box, nullptr, cut);
+  if (!r) return kInf;
+  table.rows.push_back(r->row);
+  return r->bound + kBoundRounding * std::max(std::abs(r->bound), 1.0);
+}
+
 /// The points' positions about their centre of mass (metres): the torque arms of M_tt.
 std::vector<Vector3> centred_positions(const std::vector<LatticePoint>& pts, const ModuleParams& params) {
   Vector3 c = Vector3::Zero();
@@ -546,6 +571,8 @@ Animal make_animal(std::vector<LatticePoint> pts, const std::vector<int>& allowe
 /// Counters and bounds of one worker thread, summed after the run.
 struct WorkerState {
   long long nodes = 0, leaves = 0, quick_leaves = 0, lp_solves = 0, animals_pruned = 0, animals_explored = 0;
+  long long row_solves = 0;     // allocation rows optimised
+  long long row_pruned = 0;     // spin nodes and leaves cut off by their allocation row
   double pruned_bound = -kInf;  // largest bound of a node cut off
   double leaf_upper = -kInf;    // largest certified upper value of a scored feasible candidate
   // Per-depth scratch of `descend` (child sums and their order), reused across nodes.
@@ -567,6 +594,12 @@ class BranchAndBound {
     }
     t_h_ = Wrench::Zero();
     t_h_(kFz) = o.modules * p.mass_kg * kGravity;
+    box_.subspace_offset = off_;
+    box_.t_h = t_h_;
+    box_.u_min = p.u_min;
+    box_.u_max = p.u_max;
+    // The rows bound Program III.3 through M_tt C = I: only when the rank must be 6.
+    use_rows_ = o.allocation_rows && o.constraints.dof == 6;
     start_ = Clock::now();
     last_report_ = start_;
   }
@@ -705,16 +738,18 @@ class BranchAndBound {
     bound = flags[0];
     if (flags[1] > 0.0) stopped_ = true;
     if (flags[2] > 0.0) interrupted_ = true;
-    constexpr std::size_t kCounters = 6;
+    constexpr std::size_t kCounters = 8;
     std::vector<long long> sums(kCounters + 2 * size_, 0);
     sums[0] = res_.nodes, sums[1] = res_.leaves, sums[2] = res_.quick_leaves, sums[3] = res_.lp_solves;
     sums[4] = res_.animals_pruned, sums[5] = static_cast<long long>(finished_.load());
+    sums[6] = res_.allocation_rows, sums[7] = res_.allocation_row_cuts;
     sums[kCounters + rank_] = res_.nodes;
     sums[kCounters + size_ + rank_] = explored;
     peers_->sum_all(sums);
     res_.nodes = sums[0], res_.leaves = sums[1], res_.quick_leaves = sums[2], res_.lp_solves = sums[3];
     res_.animals_pruned = sums[4];
     finished_all_ = sums[5];
+    res_.allocation_rows = sums[6], res_.allocation_row_cuts = sums[7];
     res_.nodes_per_rank.assign(sums.begin() + kCounters, sums.begin() + static_cast<std::ptrdiff_t>(kCounters + size_));
     res_.animals_explored_per_rank.assign(sums.begin() + static_cast<std::ptrdiff_t>(kCounters + size_), sums.end());
     const auto [best, owner] = peers_->max_loc(res_.found ? res_.score.value : -kInf);
@@ -817,9 +852,16 @@ class BranchAndBound {
       a.infeasible = true;
       return;
     }
-    t.build(a, t_h_, params_);
-    if (static_cast<int>(a.points.size()) <= kKeepRootDirectionsUpTo) a.root_dirs = t.dirs;
+    t.build(a, box_);
     a.root_bound = bound_of(t.sums(root.fixed));
+    if (use_rows_ && a.root_bound > threshold()) {
+      ++w.row_solves;
+      a.root_bound = std::min(a.root_bound, add_allocation_row(root, box_, t, threshold()));
+    }
+    if (static_cast<int>(a.points.size()) <= kKeepRootDirectionsUpTo) {
+      a.root_dirs = t.dirs;
+      a.root_rows = t.rows;
+    }
   }
 
   /// Prune a node whose bound does not exceed this.
@@ -934,10 +976,13 @@ class BranchAndBound {
     const Animal a = [&] {
       Animal full = make_animal(screened.points, allowed_, o_.constraints, params_);
       full.root_dirs = screened.root_dirs;
+      full.root_rows = screened.root_rows;
       return full;
     }();
     Table t;
     t.dirs = a.root_dirs;
+    t.rows = a.root_rows;
+    const bool rebuilt = t.dirs.empty();  // not kept by the first pass (more than kKeepRootDirectionsUpTo)
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
     if (t.dirs.empty() && !add_lp_directions(root, screen_ws_, off_, t_h_, params_, t, w.lp_solves)) {
       ++w.animals_pruned;  // not kept by the first pass, which found them (it found hover attainable)
@@ -951,7 +996,11 @@ class BranchAndBound {
       ++w.animals_pruned;
       return;
     }
-    t.build(a, t_h_, params_);
+    if (rebuilt && use_rows_) {
+      ++w.row_solves;
+      (void)add_allocation_row(root, box_, t, -kInf);
+    }
+    t.build(a, box_);
     const std::vector<double> sums = t.sums(root.fixed);
     double b = bound_of(sums);
     if (b > threshold() && o_.mix_depth > 0) {
@@ -979,11 +1028,30 @@ class BranchAndBound {
 
   /// Depth k < n fixes the rotor of module order[k]; depth n + k its spin; depth 2n is a leaf.
   void descend(const Animal& a, const Table& t, std::vector<int>& fixed, const std::vector<double>& sums,
-               const std::vector<int>& order, std::size_t depth, WorkerState& w) {
+               const std::vector<int>& order, std::size_t depth, WorkerState& w,
+               const detail::AllocationRow* row = nullptr) {
     const std::size_t n = order.size();
     if (depth == 2 * n) {
-      leaf(a, fixed, w);
+      leaf(a, fixed, w, row);
       return;
+    }
+    // Every rotor fixed, the spins open: above rank the table's rows, made for the whole animal,
+    // are loose here; the node's own allocation row (from the animal's) bounds its 2ⁿ leaves
+    // nearly as their scores would, for the price of a few of them.
+    detail::AllocationRow local;
+    if (depth == n && use_rows_ && static_cast<int>(n) >= o_.spin_node_rows_from) {
+      ++w.row_solves;
+      const auto r = spin_node_row(a, fixed, t.rows.empty() ? nullptr : &t.rows[0], threshold());
+      if (r) {
+        const double b = r->bound + kBoundRounding * std::max(std::abs(r->bound), 1.0);
+        if (b <= threshold()) {
+          w.pruned_bound = std::max(w.pruned_bound, b);
+          ++w.row_pruned;
+          return;
+        }
+        local = r->row;
+        row = &local;
+      }
     }
     const bool rotor_level = depth < n;
     const auto i = static_cast<std::size_t>(order[rotor_level ? depth : depth - n]);
@@ -1025,16 +1093,27 @@ class BranchAndBound {
         continue;
       }
       fixed[i] = states[c];
-      descend(a, t, fixed, child[c], order, depth + 1, w);
+      descend(a, t, fixed, child[c], order, depth + 1, w, row);
     }
     fixed[i] = before;
   }
 
   /// A complete candidate: when n = rank = 6 its value is closed form (C = M_tt⁻¹), and one that
   /// clearly cannot beat the incumbent is dropped without the full `score`.
-  void leaf(const Animal& a, const std::vector<int>& fixed, WorkerState& w) {
+  void leaf(const Animal& a, const std::vector<int>& fixed, WorkerState& w, const detail::AllocationRow* row) {
     const std::size_t n = a.points.size();
     const double cut = threshold();
+    if (row) {  // the spin node's row at this candidate: a proof, no full score needed below it
+      double b = detail::allocation_constant(*row, box_);
+      for (std::size_t i = 0; i < n; ++i)
+        b += detail::allocation_term(*row, a.choices[i][static_cast<std::size_t>(fixed[i])].column, box_);
+      b += kBoundRounding * std::max(std::abs(b), 1.0);
+      if (b <= cut) {
+        w.pruned_bound = std::max(w.pruned_bound, b);
+        ++w.row_pruned;
+        return;
+      }
+    }
     if (n == 6 && o_.constraints.dof == 6 && cut > 0.0 && o_.constraints.min_authority.empty()) {
       Eigen::Matrix<double, 6, 6> M;
       for (std::size_t i = 0; i < n; ++i)
@@ -1063,6 +1142,17 @@ class BranchAndBound {
       m[i].spin = c.spin;
     }
     offer(m, false, w);
+  }
+
+  /// The allocation row of a node whose modules have their rotors fixed, from `start`.
+  [[nodiscard]] std::optional<detail::AllocationRowResult> spin_node_row(const Animal& a, const std::vector<int>& fixed,
+                                                                         const detail::AllocationRow* start,
+                                                                         double cut) const {
+    std::vector<std::vector<Vector6>> cols(a.choices.size());
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      for (std::size_t c = 0; c < a.choices[i].size(); ++c)
+        if (active(fixed[i], static_cast<int>(c))) cols[i].push_back(a.choices[i][c].column);
+    return detail::best_allocation_row(cols, box_, start, cut, detail::kAllocationNodeRowEvaluations);
   }
 
   /// More modules than the animals that can be held: the start (if any) is the incumbent and the
@@ -1099,6 +1189,8 @@ class BranchAndBound {
       res_.leaves += w.leaves;
       res_.quick_leaves += w.quick_leaves;
       res_.lp_solves += w.lp_solves;
+      res_.allocation_rows += w.row_solves;
+      res_.allocation_row_cuts += w.row_pruned;
       res_.animals_pruned += w.animals_pruned;
       explored += w.animals_explored;
       bound = std::max({bound, w.pruned_bound, w.leaf_upper});
@@ -1152,6 +1244,8 @@ class BranchAndBound {
   int off_;
   std::vector<Vector3> ws_, screen_ws_;
   Wrench t_h_;
+  detail::AllocationBoxes box_;
+  bool use_rows_ = false;
   Clock::time_point start_, last_report_;
   CertifyResult res_;
   std::vector<int> allowed_;  // the rotor directions allowed
@@ -1194,6 +1288,7 @@ std::string CertifyOptions::validate() const {
   if (directions < 4) return "directions: expected >= 4, got " + std::to_string(directions);
   if (screen_directions < 4) return "screen_directions: expected >= 4, got " + std::to_string(screen_directions);
   if (mix_depth < 0) return "mix_depth: must be >= 0";
+  if (spin_node_rows_from < 1) return "spin_node_rows_from: expected >= 1, got " + std::to_string(spin_node_rows_from);
   if (!(checkpoint_interval > 0.0) || !std::isfinite(checkpoint_interval))
     return "checkpoint_interval: must be > 0 seconds";
   if (threads < 1 || threads > kMaxThreads) return "threads: expected 1.." + std::to_string(kMaxThreads) + ", got " + std::to_string(threads);
@@ -1236,7 +1331,7 @@ double candidate_bound(const std::vector<ModuleSpec>& modules, const ModuleParam
   long long solves = 0;
   const NodeView v{&a, std::vector<int>(modules.size(), 0)};
   if (!add_lp_directions(v, sphere_points(directions), subspace_offset(objective), t_h, params, t, solves)) return -kInf;
-  t.build(a, t_h, params);
+  t.build(a, {subspace_offset(objective), t_h, params.u_min, params.u_max});
   return bound_of(t.sums(v.fixed));
 }
 

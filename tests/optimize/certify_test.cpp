@@ -261,6 +261,29 @@ TEST(Certify, BoundOfACandidateIsNeverBelowItsValue) {
   EXPECT_GE(feasible, 20);
 }
 
+TEST(Certify, AllocationRowsProveTheSameOptimumAsTheDirectionsAlone) {
+  // 6DOF torque on six modules, the rotors up or 41.8° tilted: with the rows at the roots and (here from
+  // six modules) at every node whose rotors are fixed, the branch and bound proves the optimum the
+  // directions alone prove, and the rows did cut nodes off.
+  CertifyOptions o;
+  o.modules = 6;
+  o.constraints.allowed_rotors = {geometry::up_direction()};
+  for (const auto& d : geometry::rotor_directions())
+    if (d.tilt_group == 1) o.constraints.allowed_rotors.push_back(d.index);
+  o.allocation_rows = false;
+  const CertifyResult plain = certify(o);
+  o.allocation_rows = true;
+  o.spin_node_rows_from = 6;
+  const CertifyResult rows = certify(o);
+  ASSERT_EQ(plain.status, SolveStatus::kOptimal) << plain.message;
+  ASSERT_EQ(rows.status, SolveStatus::kOptimal) << rows.message;
+  EXPECT_EQ(plain.allocation_rows, 0);
+  EXPECT_GT(rows.allocation_rows, 0);
+  EXPECT_GT(rows.allocation_row_cuts, 0);
+  EXPECT_NEAR(rows.score.value, plain.score.value, kSameOptimum * plain.score.value);
+  EXPECT_LE(rows.leaves, plain.leaves);
+}
+
 TEST(Certify, BadOptionsAreNamed) {
   CertifyOptions o;
   o.objective = Objective::kPower;

@@ -77,6 +77,15 @@ struct CertifyOptions {
   /// Nodes up to this depth (rotors fixed) are also bounded by the LP of one choice mixture for
   /// all directions (one LP per node; at 6 modules depth 2 lowered the bound faster than 4).
   int mix_depth = 2;
+  /// At 6 DOF, bound each animal's root also by an allocation row (Program III.3's linear allocation
+  /// serving all of S at once; src/optimize/allocation_bound.hpp), found by L-BFGS in about a
+  /// millisecond: much tighter than the directions when n > rank, where their zonotope's inscribed
+  /// ball exceeds what a linear allocation reaches.
+  bool allocation_rows = true;
+  /// With allocation_rows, from this many modules each node with every rotor fixed (its spins open)
+  /// gets its own row too, which then screens its leaves before `score`: above rank the animal's
+  /// rows are loose at the leaves, and a row costs less than a few of the 2ⁿ scores it saves.
+  int spin_node_rows_from = 7;
   int threads = 1;  ///< animals are explored by this many threads (one incumbent, shared)
   CancelToken cancel;
   /// Saves the state (certify_checkpoint.hpp) to this file every `checkpoint_interval` seconds of
@@ -104,12 +113,15 @@ struct CertifyResult {
   long long animals = 0;       ///< animals (one per rotation orbit when rotation_reduced)
   bool rotation_reduced = false;
   long long animals_pruned = 0;  ///< animals cut off by a root bound, unable to hover, or without a choice
-  /// The counters (animals_pruned, nodes, leaves, quick_leaves, lp_solves) are summed over the ranks
+  /// The counters (animals_pruned, nodes, leaves, quick_leaves, lp_solves, allocation_rows,
+  /// allocation_row_cuts) are summed over the ranks
   /// when `peers` share the run: the whole proof's, as in one process.
   long long nodes = 0;         ///< partial assignments whose bound was computed
   long long leaves = 0;        ///< complete candidates scored by `score`
   long long quick_leaves = 0;  ///< complete 6 × 6 candidates screened by their closed-form value
   long long lp_solves = 0;
+  long long allocation_rows = 0;      ///< allocation rows optimised (roots and spin nodes)
+  long long allocation_row_cuts = 0;  ///< spin nodes and leaves cut off by their allocation row
   int ranks = 1;               ///< processes that shared the run (peers)
   /// Per rank (ranks entries): its nodes, and the animals its second pass explored (not cut off by
   /// their root bound).
