@@ -1,6 +1,9 @@
 #include "all_animals_bound.hpp"
 
+#include <nlopt.h>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -21,6 +24,16 @@ constexpr int kCoordinatePasses = 4;
 /// against the subspace part's k_th ρ, so a few hundred covers every minimiser of a module of
 /// a few kilograms.
 constexpr double kFreeRange = 200.0;
+
+/// The largest Σ_i ψ(ρ_i) over the arms a connected animal allows, ψ convex and nondecreasing.
+template <class Psi>
+double largest_arm_total(int n, double arm, double arm_sum, const Psi& psi) {
+  if (arm <= 0.0) return n * psi(0.0);
+  const int full = std::min(n, static_cast<int>(std::floor(arm_sum / arm)));
+  double h = full * psi(arm);
+  if (full < n) h += psi(arm_sum - full * arm) + (n - full - 1) * psi(0.0);
+  return h;
+}
 
 /// One allowed choice at the centre of mass: its column m(0) and its force k_th η.
 struct CentredChoice {
@@ -66,14 +79,7 @@ class AllAnimalsBound {
       }
       return most;
     };
-    double h = 0.0;
-    if (arm_ <= 0.0) {
-      h = n_ * psi(0.0);
-    } else {
-      const int full = std::min(n_, static_cast<int>(std::floor(arm_sum_ / arm_)));
-      h = full * psi(arm_);
-      if (full < n_) h += psi(arm_sum_ - full * arm_) + (n_ - full - 1) * psi(0.0);
-    }
+    const double h = largest_arm_total(n_, arm_, arm_sum_, psi);
     return (h - d.dot(t_h_)) / d.segment<3>(off_).norm();
   }
 
@@ -124,7 +130,98 @@ class AllAnimalsBound {
   Vector6 t_h_;
 };
 
+/// Evaluations of the derivative-free minimisation over rows, and its first step in every
+/// coordinate (D's entries start at 1/3, ν's at 0: both of order 0.1 at the minimiser).
+constexpr int kRowEvaluations = 20000;
+constexpr double kInitialStep = 0.05;
+
+struct RowProblem {
+  int n;
+  Objective objective;
+  const ModuleParams* params;
+  const std::vector<int>* allowed;
+};
+
+double row_objective(unsigned, const double* x, double*, void* data) {
+  const auto& p = *static_cast<const RowProblem*>(data);
+  const int off = p.objective == Objective::kThrust ? 0 : 3;
+  AllocationRow r;
+  r.D = Eigen::Map<const Eigen::Matrix<double, 6, 3>>(x);
+  const double trace = r.D(off, 0) + r.D(off + 1, 1) + r.D(off + 2, 2);
+  for (int k = 0; k < 3; ++k) r.D(off + k, k) += (1.0 - trace) / 3.0;
+  r.nu = Eigen::Map<const Vector6>(x + 18);
+  const double b = all_animals_row_bound(p.n, p.objective, *p.params, *p.allowed, r);
+  return std::isfinite(b) ? b : std::numeric_limits<double>::max();
+}
+
 }  // namespace
+
+double all_animals_row_bound(int n, Objective objective, const ModuleParams& params,
+                             const std::vector<int>& allowed_rotors, const AllocationRow& row) {
+  AllocationBoxes box;
+  box.subspace_offset = objective == Objective::kThrust ? 0 : 3;
+  box.t_h(kFz) = n * params.mass_kg * kGravity;
+  box.u_min = params.u_min;
+  box.u_max = params.u_max;
+  const double h = 0.5 * (params.u_max - params.u_min), mid = 0.5 * (params.u_max + params.u_min);
+  // Per choice at the centre of mass: a0 = ⟨ν, m(0)⟩, g0 = ‖Dᵀ m(0)‖ and the slopes in ρ.
+  struct Slopes {
+    double a0, g0, alpha, beta;
+  };
+  std::vector<Slopes> choices;
+  const Eigen::Matrix3d D_tau_t = row.D.bottomRows<3>().transpose();
+  for (int r : allowed_rotors)
+    for (Spin s : {Spin::kCW, Spin::kCCW}) {
+      const Wrench m = actuation_column(r, s, Vector3::Zero(), params);
+      const Vector3 f = m.head<3>();
+      Eigen::Matrix3d cross;
+      cross << 0, -f(2), f(1), f(2), 0, -f(0), -f(1), f(0), 0;
+      const Eigen::Matrix3d A = D_tau_t * cross;  // Dᵀ m(p) = Dᵀ m(0) − A p
+      const double beta = std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>()
+                                                       .computeDirect(A.transpose() * A, Eigen::EigenvaluesOnly)
+                                                       .eigenvalues()(2)));
+      // Rounding of the 3 × 3 eigenvalue, relative: the slope is only ever made larger.
+      choices.push_back({row.nu.dot(m), (row.D.transpose() * m).norm(), f.cross(row.nu.tail<3>()).norm(),
+                         beta * (1.0 + 1e-12) + 1e-15});
+    }
+  if (choices.empty()) return std::numeric_limits<double>::infinity();
+  auto psi = [&](double rho) {
+    double most = -std::numeric_limits<double>::infinity();
+    for (const auto& c : choices) {
+      const double da = rho * c.alpha;
+      most = std::max({most, -params.u_min * c.a0 + std::abs(params.u_min) * da, -params.u_max * c.a0 + std::abs(params.u_max) * da,
+                       h * (c.g0 + rho * c.beta) - mid * c.a0 + std::abs(mid) * da});
+    }
+    return most;
+  };
+  return allocation_constant(row, box) + largest_arm_total(n, largest_arm(n, params), largest_arm_sum(n, params), psi);
+}
+
+double all_animals_rows_bound(int n, Objective objective, const ModuleParams& params,
+                              const std::vector<int>& allowed_rotors) {
+  const int off = objective == Objective::kThrust ? 0 : 3;
+  AllocationRow s0;
+  for (int k = 0; k < 3; ++k) s0.D(off + k, k) = 1.0 / 3.0;
+  RowProblem p{n, objective, &params, &allowed_rotors};
+  std::array<double, 24> x{};
+  std::copy(s0.D.data(), s0.D.data() + 18, x.begin());
+  std::copy(s0.nu.data(), s0.nu.data() + 6, x.begin() + 18);
+  double best = row_objective(24, x.data(), nullptr, &p);
+  if (nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, 24)) {
+    nlopt_set_min_objective(opt, row_objective, &p);
+    nlopt_set_maxeval(opt, kRowEvaluations);
+    std::array<double, 24> step;
+    step.fill(kInitialStep);
+    nlopt_set_initial_step(opt, step.data());
+    double value = 0.0;
+    // Whatever its outcome, x is the best point Sbplx evaluated; it is evaluated again here.
+    (void)nlopt_optimize(opt, x.data(), &value);
+    nlopt_destroy(opt);
+    best = std::min(best, row_objective(24, x.data(), nullptr, &p));
+  }
+  if (!std::isfinite(best) || best >= std::numeric_limits<double>::max()) return std::numeric_limits<double>::infinity();
+  return best + kBoundRounding * std::max(std::abs(best), 1.0);
+}
 
 double largest_arm(int n, const ModuleParams& params) {
   return geometry::kNeighbourDistance * params.inradius_m * (n - 1) / 2.0;

@@ -20,6 +20,7 @@
 
 #include "dodeca/config/module_params.hpp"
 #include "dodeca/optimize/scoring.hpp"
+#include "allocation_bound.hpp"
 
 namespace dodeca::optimize::detail {
 
@@ -32,5 +33,18 @@ namespace dodeca::optimize::detail {
 /// directions, inflated against rounding. Below zero: no candidate of n modules hovers.
 [[nodiscard]] double all_animals_bound(int n, Objective objective, const ModuleParams& params,
                                        const std::vector<int>& allowed_rotors);
+
+/// The same with an allocation row (allocation_bound.hpp, 6 DOF) in place of a direction. A choice's
+/// term φ(‖Dᵀ m‖, ⟨ν, m⟩) at arm ρ is at most its three pieces with ‖Dᵀ m‖ ≤ ‖Dᵀ m(0)‖ + ρ ‖D_τᵀ [f]×‖₂
+/// and |⟨ν, m⟩ − ⟨ν, m(0)⟩| ≤ ρ ‖f × ν_τ‖ (f = k_th η, the column's force): affine and nondecreasing
+/// in ρ, so their maximum is convex and nondecreasing and the vertex argument above holds. Not
+/// inflated.
+[[nodiscard]] double all_animals_row_bound(int n, Objective objective, const ModuleParams& params,
+                                           const std::vector<int>& allowed_rotors, const AllocationRow& row);
+
+/// all_animals_row_bound minimised over rows (NLopt's derivative-free Sbplx from D = E/3, ν = 0),
+/// inflated against rounding; +∞ if no row gave a finite bound.
+[[nodiscard]] double all_animals_rows_bound(int n, Objective objective, const ModuleParams& params,
+                                            const std::vector<int>& allowed_rotors);
 
 }  // namespace dodeca::optimize::detail

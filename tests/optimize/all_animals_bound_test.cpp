@@ -1,6 +1,7 @@
 // The bound over every animal (optimize/all_animals_bound.hpp): its two facts about arms checked on
-// every animal up to 6 modules and shown tight, and the bound never below a scored candidate,
-// a proven optimum or the best known 12-module vehicle.
+// every animal up to 6 modules and shown tight, and the bound (by directions, by any allocation row,
+// by the minimised row) never below a scored candidate, a proven optimum or the best known
+// 12-module vehicle.
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,58 @@ TEST(AllAnimalsBound, NeverBelowAScoredCandidate) {
       }
       EXPECT_GE(feasible, 10) << n << " " << to_string(objective);
     }
+}
+
+TEST(AllAnimalsBound, AnyAllocationRowBoundsEveryScoredCandidate) {
+  // The row version holds for every row, not only for the minimiser's: random rows (the S block's
+  // trace set to 1) against random 6DOF candidates of 6, 8 and 12 modules, torque and thrust.
+  const ModuleParams params;
+  const auto& up = upward_rotors();
+  std::mt19937 rng(17);
+  std::normal_distribution<double> g;
+  for (Objective objective : {Objective::kTorque, Objective::kThrust})
+    for (int n : {6, 8, 12}) {
+      const int off = objective == Objective::kThrust ? 0 : 3;
+      std::vector<double> bounds;
+      for (int k = 0; k < 20; ++k) {
+        detail::AllocationRow row;
+        for (int i = 0; i < 18; ++i) row.D.data()[i] = 0.2 * g(rng);
+        for (int i = 0; i < 6; ++i) row.nu(i) = 0.2 * g(rng);
+        const double trace = row.D(off, 0) + row.D(off + 1, 1) + row.D(off + 2, 2);
+        for (int i = 0; i < 3; ++i) row.D(off + i, i) += (1.0 - trace) / 3.0;
+        bounds.push_back(detail::all_animals_row_bound(n, objective, params, up, row));
+      }
+      const double optimised = detail::all_animals_rows_bound(n, objective, params, up);
+      int feasible = 0;
+      for (int trial = 0; trial < 3000 && feasible < 15; ++trial) {
+        std::vector<ModuleSpec> m;
+        for (const auto& p : random_animal(n, rng)) m.push_back({p, up[rng() % up.size()], rng() % 2 ? Spin::kCW : Spin::kCCW});
+        Constraints k;
+        k.wake = false;
+        const Score s = score(m, params, objective, k);
+        if (!s.feasible) continue;
+        ++feasible;
+        for (double b : bounds) EXPECT_GE(b, s.value) << n << " " << to_string(objective);
+        EXPECT_GE(optimised, s.value) << n << " " << to_string(objective);
+      }
+      EXPECT_GE(feasible, 8) << n << " " << to_string(objective);
+    }
+}
+
+TEST(AllAnimalsBound, RowsAboveTheOptimaAndTighterThanTheDirections) {
+  const ModuleParams params;
+  for (const char* name : {"omni-6", "omni-12"}) {
+    const std::vector<ModuleSpec> m = builtin(name).modules();
+    const int n = static_cast<int>(m.size());
+    const Score s = score(m, params, Objective::kTorque, {}, {});
+    ASSERT_TRUE(s.feasible) << name;
+    const double rows = detail::all_animals_rows_bound(n, Objective::kTorque, params, upward_rotors());
+    const double dirs = detail::all_animals_bound(n, Objective::kTorque, params, upward_rotors());
+    EXPECT_GE(rows, s.value) << name;
+    // One allocation row for all of S instead of arms turned for each direction separately.
+    EXPECT_LT(rows, dirs / 2.0) << name;
+    RecordProperty(std::string(name) + "_rows_bound_over_value", std::to_string(rows / s.value));
+  }
 }
 
 TEST(AllAnimalsBound, AboveTheProvenAndTheBestKnownOptima) {
