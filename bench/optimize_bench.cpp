@@ -169,8 +169,9 @@ void BM_CertifySixModulesDefaultCommand(benchmark::State& st) {
 }
 BENCHMARK(BM_CertifySixModulesDefaultCommand)->Iterations(1)->Unit(benchmark::kSecond);
 
-/// Certification at a time limit (arg: modules; 7 → 600 s, 8 → 3600 s) from the search's best after
-/// 30 s: the gap (bound / value − 1 is gap / (1 − gap)) and the share of animals finished.
+/// Certification at a time limit (arg: modules; 7 → 600 s, 8 → 3600 s, the targets) from the
+/// search's best after 30 s: whether it proved the optimum and when (ratio_to_limit), else the gap
+/// (bound / value − 1 is gap / (1 − gap)) and the share of animals finished.
 void BM_CertifyGapAtTimeLimit(benchmark::State& st) {
   const int n = static_cast<int>(st.range(0));
   api::OptimizeReport r;
@@ -188,7 +189,10 @@ void BM_CertifyGapAtTimeLimit(benchmark::State& st) {
   st.counters["bound_Nm"] = r.bound;
   st.counters["gap"] = r.gap;
   st.counters["bound_over_value"] = r.score.value > 0.0 ? r.bound / r.score.value : 0.0;
+  st.counters["seconds"] = r.seconds;
+  st.counters["ratio_to_limit"] = r.seconds / (n == 7 ? 600.0 : 3600.0);
   st.counters["nodes"] = static_cast<double>(r.extra.value("nodes", 0LL));
+  st.counters["allocation_row_cuts"] = static_cast<double>(r.extra.value("allocation_row_cuts", 0LL));
   const auto& h = r.extra.value("bound_history", nlohmann::json::array());
   st.counters["fraction_done"] = h.empty() ? 0.0 : h.back().value("fraction_done", 0.0);
 }
@@ -210,12 +214,13 @@ void BM_CertifyTwelveModulesGap(benchmark::State& st) {
 }
 BENCHMARK(BM_CertifyTwelveModulesGap)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-/// The long certifications run only when asked for (they take 10 min and 1 h).
+// 7 modules proves its optimum in about two minutes with the allocation rows; 8 modules runs only
+// when asked for (up to an hour).
+BENCHMARK(BM_CertifyGapAtTimeLimit)->Arg(7)->Iterations(1)->Unit(benchmark::kSecond);
 [[maybe_unused]] const bool kLongRegistered = [] {
   const char* long_runs = std::getenv("DODECA_BENCH_CERTIFY_LONG");
   if (long_runs && std::string(long_runs) == "1")
     benchmark::RegisterBenchmark("BM_CertifyGapAtTimeLimit", BM_CertifyGapAtTimeLimit)
-        ->Arg(7)
         ->Arg(8)
         ->Iterations(1)
         ->Unit(benchmark::kSecond);

@@ -611,6 +611,9 @@ class BranchAndBound {
     std::vector<WorkerState> w(static_cast<std::size_t>(threads));
     if (o_.start) offer(*o_.start, true, w[0]);
     all_animals_bound_ = detail::all_animals_bound(o_.modules, o_.objective, params_, allowed_);
+    if (use_rows_)
+      all_animals_bound_ =
+          std::min(all_animals_bound_, detail::all_animals_rows_bound(o_.modules, o_.objective, params_, allowed_));
     if (o_.modules > kCertifyEnumeratedModules) return beyond_enumeration(w);
     auto pts = lattice_animals(o_.modules, res_.rotation_reduced);
     animals_.resize(pts.size());

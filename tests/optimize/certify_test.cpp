@@ -40,6 +40,12 @@ std::vector<int> two_rotors() {
 
 using test_cases::four_modules_4dof;
 
+/// The all-animals bound certify uses at 6DOF torque: the smaller of the directions' and the row's.
+double all_animals(int n) {
+  return std::min(detail::all_animals_bound(n, Objective::kTorque, {}, upward_rotors()),
+                  detail::all_animals_rows_bound(n, Objective::kTorque, {}, upward_rotors()));
+}
+
 TEST(Certify, FourModuleOptimumEqualsEnumeration) {
   // Every 4-module animal with the 10 upward rotors and both spins: the branch and bound proves
   // the optimum that exhaustive enumeration finds by scoring all 161 × 20⁴ candidates.
@@ -185,7 +191,7 @@ TEST(Certify, TimeLimitReportsAProvenBoundAboveTheIncumbent) {
   ASSERT_TRUE(last.has_bound);
   EXPECT_NEAR(last.bound, r.bound, 1e-12 * r.bound);
   if (r.bound_over_all_animals) {
-    EXPECT_GE(r.bound, detail::all_animals_bound(6, Objective::kTorque, {}, upward_rotors()) * (1.0 - 1e-12));
+    EXPECT_GE(r.bound, all_animals(6) * (1.0 - 1e-12));
   }
   EXPECT_EQ(last.incumbent, r.score.value);
   EXPECT_LT(last.fraction_done, 1.0);
@@ -209,7 +215,7 @@ TEST(Certify, BeyondTheEnumeratedSizesTheStartAndTheAllAnimalsBound) {
   EXPECT_EQ(r.best, omni12);
   EXPECT_TRUE(r.bound_over_all_animals);
   EXPECT_EQ(r.animals, 0);
-  EXPECT_DOUBLE_EQ(r.bound, detail::all_animals_bound(12, Objective::kTorque, {}, upward_rotors()));
+  EXPECT_DOUBLE_EQ(r.bound, all_animals(12));
   EXPECT_GT(r.bound, r.score.value);
   EXPECT_NEAR(r.gap, (r.bound - r.score.value) / r.bound, 1e-12);
   ASSERT_FALSE(r.bound_history.empty());

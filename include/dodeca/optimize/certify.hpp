@@ -19,7 +19,11 @@
 /// unique and the bound of a complete candidate equals its value (the LP minimisers are facet
 /// normals of the parallelotope A, the nearest facet among them), so the bound is tight at the
 /// leaves and loose only through the open modules. Near the root a second LP tightens it: one
-/// mixture of each open module's choices for all directions at once (`mix_depth`).
+/// mixture of each open module's choices for all directions at once (`mix_depth`). At 6 DOF the
+/// table also holds allocation rows (src/optimize/allocation_bound.hpp): bounds of the same
+/// one-term-per-module form that see Program III.3's linear allocation, which the zonotope does not
+/// when n > rank — one per animal's root and, from `spin_node_rows_from` modules, one per node whose
+/// rotors are all fixed, which also screens that node's leaves before `score`.
 ///
 /// Animals are taken one per 120°-rotation orbit when that is exact (enumerate.hpp), ordered by
 /// their root bound, best first; the search stops when the best remaining root bound is no larger
