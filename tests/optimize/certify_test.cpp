@@ -8,6 +8,7 @@
 #include <random>
 
 #include "dodeca/config/builtins.hpp"
+#include "dodeca/config/config_io.hpp"
 #include "dodeca/config/configuration.hpp"
 #include "dodeca/geometry/rotor_directions.hpp"
 #include "dodeca/optimize/certify.hpp"
@@ -97,9 +98,8 @@ TEST(Certify, SearchNeverExceedsTheCertifiedOptimum) {
   }
 }
 
-// The built-in omni-6 is the proven 6-module 6DOF optimum (a 6-minute certificate, too long to
-// repeat here; its first pass alone takes a minute): no search, from it or from random starts,
-// may score above it.
+// The built-in omni-6 is the proven 6-module 6DOF optimum (a certificate of half a minute, too
+// long to repeat here): no search, from it or from random starts, may score above it.
 TEST(Certify, NothingBeatsTheBuiltInSixModuleOptimum) {
   const std::vector<ModuleSpec> omni6 = builtin("omni-6").modules();
   const Score best = score(omni6, {}, Objective::kTorque, {}, {});
@@ -114,6 +114,32 @@ TEST(Certify, NothingBeatsTheBuiltInSixModuleOptimum) {
     const SearchResult r = search(s);
     ASSERT_TRUE(r.score.feasible) << seed;
     EXPECT_LE(r.score.value, best.value * (1.0 + kSameOptimum)) << seed;
+  }
+}
+
+// examples/proved-optimum-7.json and -8.json are the 7- and 8-module 6DOF optima that certify
+// proved with the allocation rows (1.5 and 15 minutes: bench/HISTORY.md): no search, from them or
+// from random starts, may score above them, and each is above the 6-module optimum's value.
+TEST(Certify, NothingBeatsTheProvedSevenAndEightModuleOptima) {
+  const Score six = score(builtin("omni-6").modules(), {}, Objective::kTorque, {}, {});
+  for (int n : {7, 8}) {
+    const std::string path = std::string(DODECA_SOURCE_DIR) + "/examples/proved-optimum-" + std::to_string(n) + ".json";
+    const std::vector<ModuleSpec> proved = load_config_file(path).modules();
+    ASSERT_EQ(static_cast<int>(proved.size()), n);
+    const Score best = score(proved, {}, Objective::kTorque, {}, {});
+    ASSERT_TRUE(best.feasible) << best.reason;
+    EXPECT_GT(best.value, six.value);
+    for (unsigned long long seed : {0ULL, 1ULL, 2ULL}) {
+      SearchOptions s;
+      s.modules = n;
+      s.iterations = 10000;
+      s.threads = 1;
+      s.seed = seed;
+      if (seed == 0) s.start = proved;
+      const SearchResult r = search(s);
+      ASSERT_TRUE(r.score.feasible) << n << " " << seed;
+      EXPECT_LE(r.score.value, best.value * (1.0 + kSameOptimum)) << n << " " << seed;
+    }
   }
 }
 
