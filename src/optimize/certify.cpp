@@ -336,7 +336,7 @@ struct Table {
           term[i][c][k] = t;
           most[i][k] = std::max(most[i][k], t);
         }
-      pair[i].assign(a.choices[i].size() / 2, std::vector<double>(nd));
+      pair[i].assign(a.choices[i].size() / 2, std::vector<double>(nk));
       for (std::size_t g = 0; g < pair[i].size(); ++g)
         for (std::size_t k = 0; k < nk; ++k) pair[i][g][k] = std::max(term[i][2 * g][k], term[i][2 * g + 1][k]);
     }
