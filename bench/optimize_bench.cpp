@@ -159,6 +159,9 @@ void BM_CertifySixModulesDefaultCommand(benchmark::State& st) {
     q.modules = 6;
     q.dof = 6;
     q.method = "certify";
+    // The CLI's rule when neither --rounds nor --iterations is given: the warm-start search runs
+    // rounds until its 15 s (the struct's default, one round, ends it within a few seconds).
+    q.rounds = api::rounds_or_default(std::nullopt, false);
     r = api::optimize(q);
   }
   st.counters["optimal"] = r.status == SolveStatus::kOptimal ? 1.0 : 0.0;
@@ -182,6 +185,7 @@ void BM_CertifyGapAtTimeLimit(benchmark::State& st) {
     q.method = "certify";
     q.time_limit = n == 7 ? 600.0 : 3600.0;
     q.warm_start = 30.0;
+    q.rounds = api::rounds_or_default(std::nullopt, false);  // as the CLI: search rounds for the 30 s
     r = api::optimize(q);
   }
   st.counters["optimal"] = r.status == SolveStatus::kOptimal ? 1.0 : 0.0;
