@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <random>
 
 #include "dodeca/config/builtins.hpp"
@@ -55,7 +56,7 @@ TEST(AllAnimalsBound, ArmsOfEveryAnimalStayWithinTheirBoundsWhichTheStraightArmR
   }
 }
 
-using test_cases::random_animal;
+using test_cases::random_modules;
 
 TEST(AllAnimalsBound, NeverBelowAScoredCandidate) {
   const ModuleParams params;
@@ -66,12 +67,10 @@ TEST(AllAnimalsBound, NeverBelowAScoredCandidate) {
       const double bound = detail::all_animals_bound(n, objective, params, up);
       int feasible = 0;
       for (int trial = 0; trial < 3000 && feasible < 25; ++trial) {
-        std::vector<ModuleSpec> m;
-        for (const auto& p : random_animal(n, rng)) m.push_back({p, up[rng() % up.size()], rng() % 2 ? Spin::kCW : Spin::kCCW});
         Constraints k;
         k.wake = false;
         k.dof = 6;  // full rank: t^h is in range, and random rotors often hover
-        const Score s = score(m, params, objective, k);
+        const Score s = score(random_modules(n, rng), params, objective, k);
         if (!s.feasible) continue;
         ++feasible;
         EXPECT_GE(bound, s.value) << n << " " << to_string(objective);
@@ -92,21 +91,17 @@ TEST(AllAnimalsBound, AnyAllocationRowBoundsEveryScoredCandidate) {
       const int off = objective == Objective::kThrust ? 0 : 3;
       std::vector<double> bounds;
       for (int k = 0; k < 20; ++k) {
-        detail::AllocationRow row;
-        for (int i = 0; i < 18; ++i) row.D.data()[i] = 0.2 * g(rng);
-        for (int i = 0; i < 6; ++i) row.nu(i) = 0.2 * g(rng);
-        const double trace = row.D(off, 0) + row.D(off + 1, 1) + row.D(off + 2, 2);
-        for (int i = 0; i < 3; ++i) row.D(off + i, i) += (1.0 - trace) / 3.0;
+        std::array<double, detail::kAllocationRowVariables> x;
+        for (double& v : x) v = 0.2 * g(rng);
+        const detail::AllocationRow row = detail::allocation_row_from(x.data(), off);
         bounds.push_back(detail::all_animals_row_bound(n, objective, params, up, row));
       }
       const double optimised = detail::all_animals_rows_bound(n, objective, params, up);
       int feasible = 0;
       for (int trial = 0; trial < 3000 && feasible < 15; ++trial) {
-        std::vector<ModuleSpec> m;
-        for (const auto& p : random_animal(n, rng)) m.push_back({p, up[rng() % up.size()], rng() % 2 ? Spin::kCW : Spin::kCCW});
         Constraints k;
         k.wake = false;
-        const Score s = score(m, params, objective, k);
+        const Score s = score(random_modules(n, rng), params, objective, k);
         if (!s.feasible) continue;
         ++feasible;
         for (double b : bounds) EXPECT_GE(b, s.value) << n << " " << to_string(objective);

@@ -42,9 +42,8 @@ struct Candidate {
 /// A random candidate of n modules on a random animal, scored 6DOF torque without the wake model;
 /// nothing when it is infeasible.
 std::optional<Candidate> random_candidate(int n, std::mt19937& rng, Objective objective = Objective::kTorque) {
-  const auto& up = upward_rotors();
   Candidate c;
-  for (const auto& p : random_animal(n, rng)) c.modules.push_back({p, up[rng() % up.size()], rng() % 2 ? Spin::kCW : Spin::kCCW});
+  c.modules = test_cases::random_modules(n, rng);
   Constraints k;
   k.wake = false;
   c.score = score(c.modules, {}, objective, k);

@@ -29,4 +29,13 @@ inline std::vector<LatticePoint> random_animal(int n, std::mt19937& rng) {
   return pts;
 }
 
+/// A random candidate of n modules: a random animal, each module an upward rotor and a spin drawn
+/// at random.
+inline std::vector<ModuleSpec> random_modules(int n, std::mt19937& rng) {
+  const auto& up = upward_rotors();
+  std::vector<ModuleSpec> m;
+  for (const auto& p : random_animal(n, rng)) m.push_back({p, up[rng() % up.size()], rng() % 2 ? Spin::kCW : Spin::kCCW});
+  return m;
+}
+
 }  // namespace dodeca::optimize::test_cases
