@@ -144,12 +144,7 @@ struct RowProblem {
 
 double row_objective(unsigned, const double* x, double*, void* data) {
   const auto& p = *static_cast<const RowProblem*>(data);
-  const int off = p.objective == Objective::kThrust ? 0 : 3;
-  AllocationRow r;
-  r.D = Eigen::Map<const Eigen::Matrix<double, 6, 3>>(x);
-  const double trace = r.D(off, 0) + r.D(off + 1, 1) + r.D(off + 2, 2);
-  for (int k = 0; k < 3; ++k) r.D(off + k, k) += (1.0 - trace) / 3.0;
-  r.nu = Eigen::Map<const Vector6>(x + 18);
+  const AllocationRow r = allocation_row_from(x, p.objective == Objective::kThrust ? 0 : 3);
   const double b = all_animals_row_bound(p.n, p.objective, *p.params, *p.allowed, r);
   return std::isfinite(b) ? b : std::numeric_limits<double>::max();
 }
@@ -199,25 +194,21 @@ double all_animals_row_bound(int n, Objective objective, const ModuleParams& par
 
 double all_animals_rows_bound(int n, Objective objective, const ModuleParams& params,
                               const std::vector<int>& allowed_rotors) {
-  const int off = objective == Objective::kThrust ? 0 : 3;
-  AllocationRow s0;
-  for (int k = 0; k < 3; ++k) s0.D(off + k, k) = 1.0 / 3.0;
+  constexpr auto kVariables = static_cast<unsigned>(kAllocationRowVariables);
   RowProblem p{n, objective, &params, &allowed_rotors};
-  std::array<double, 24> x{};
-  std::copy(s0.D.data(), s0.D.data() + 18, x.begin());
-  std::copy(s0.nu.data(), s0.nu.data() + 6, x.begin() + 18);
-  double best = row_objective(24, x.data(), nullptr, &p);
-  if (nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, 24)) {
+  std::array<double, kVariables> x{};  // zero: D = E/3, ν = 0
+  double best = row_objective(kVariables, x.data(), nullptr, &p);
+  if (nlopt_opt opt = nlopt_create(NLOPT_LN_SBPLX, kVariables)) {
     nlopt_set_min_objective(opt, row_objective, &p);
     nlopt_set_maxeval(opt, kRowEvaluations);
-    std::array<double, 24> step;
+    std::array<double, kVariables> step;
     step.fill(kInitialStep);
     nlopt_set_initial_step(opt, step.data());
     double value = 0.0;
     // Whatever its outcome, x is the best point Sbplx evaluated; it is evaluated again here.
     (void)nlopt_optimize(opt, x.data(), &value);
     nlopt_destroy(opt);
-    best = std::min(best, row_objective(24, x.data(), nullptr, &p));
+    best = std::min(best, row_objective(kVariables, x.data(), nullptr, &p));
   }
   if (!std::isfinite(best) || best >= std::numeric_limits<double>::max()) return std::numeric_limits<double>::infinity();
   return best + kBoundRounding * std::max(std::abs(best), 1.0);

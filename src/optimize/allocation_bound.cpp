@@ -20,22 +20,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::array<double, 3> kTemperatures{1e-1, 1e-2, 1e-3};
 /// L-BFGS stops a temperature when the smoothed bound improves by less than this (relative).
 constexpr double kRelativeImprovement = 1e-7;
-/// Variables: Z (6 × 3, column-major) then ν; D = Z + (1 − tr Z_S)/3 · E keeps tr D_S = 1.
-constexpr unsigned kVariables = 24;
+constexpr auto kVariables = static_cast<unsigned>(kAllocationRowVariables);
 
 Matrix63 unit_block(int off) {
   Matrix63 E = Matrix63::Zero();
   for (int k = 0; k < 3; ++k) E(off + k, k) = 1.0;
   return E;
-}
-
-AllocationRow row_of(const double* x, int off) {
-  AllocationRow r;
-  r.D = Eigen::Map<const Matrix63>(x);
-  const double trace = r.D(off, 0) + r.D(off + 1, 1) + r.D(off + 2, 2);
-  r.D += (1.0 - trace) / 3.0 * unit_block(off);
-  r.nu = Eigen::Map<const Vector6d>(x + 18);
-  return r;
 }
 
 /// The smoothed bound and its gradient for one temperature; remembers the best exact bound seen.
@@ -53,7 +43,7 @@ struct Smoothed {
 
   double operator()(const double* x, double* grad) {
     const int off = box.subspace_offset;
-    const AllocationRow r = row_of(x, off);
+    const AllocationRow r = allocation_row_from(x, off);
     const double h = 0.5 * (box.u_max - box.u_min), mid = 0.5 * (box.u_max + box.u_min);
     double smooth = r.nu.dot(box.t_h), exact = smooth;
     Matrix63 gD = Matrix63::Zero();
@@ -104,6 +94,15 @@ double smoothed_objective(unsigned, const double* x, double* grad, void* data) {
 
 }  // namespace
 
+AllocationRow allocation_row_from(const double* x, int subspace_offset) {
+  AllocationRow r;
+  r.D = Eigen::Map<const Matrix63>(x);
+  const double trace = r.D(subspace_offset, 0) + r.D(subspace_offset + 1, 1) + r.D(subspace_offset + 2, 2);
+  r.D += (1.0 - trace) / 3.0 * unit_block(subspace_offset);
+  r.nu = Eigen::Map<const Vector6d>(x + 18);
+  return r;
+}
+
 double allocation_term(const AllocationRow& row, const Vector6d& m, const AllocationBoxes& box) {
   const double a = row.nu.dot(m);
   const double g = (row.D.transpose() * m).norm();
@@ -119,16 +118,10 @@ std::optional<AllocationRowResult> best_allocation_row(const std::vector<std::ve
                                                        const AllocationBoxes& box, const AllocationRow* start,
                                                        double cut, int evaluations) {
   if (columns.empty()) return std::nullopt;
-  std::array<double, kVariables> x{};
-  {
-    AllocationRow r0;
-    if (start) {
-      r0 = *start;
-    } else {
-      r0.D = unit_block(box.subspace_offset) / 3.0;
-    }
-    std::copy(r0.D.data(), r0.D.data() + 18, x.begin());
-    std::copy(r0.nu.data(), r0.nu.data() + 6, x.begin() + 18);
+  std::array<double, kVariables> x{};  // zero: D = E/3, ν = 0
+  if (start) {  // its D has trace 1 on S already, so the parametrisation gives it back
+    std::copy(start->D.data(), start->D.data() + 18, x.begin());
+    std::copy(start->nu.data(), start->nu.data() + 6, x.begin() + 18);
   }
   Smoothed s(columns, box);
   s.cut = cut;
@@ -151,7 +144,7 @@ std::optional<AllocationRowResult> best_allocation_row(const std::vector<std::ve
   }
   nlopt_destroy(opt);
   AllocationRowResult out;
-  out.row = row_of(s.best_x.data(), box.subspace_offset);
+  out.row = allocation_row_from(s.best_x.data(), box.subspace_offset);
   double b = allocation_constant(out.row, box);
   for (const auto& cols : columns) {
     double top = -kInf;

@@ -44,6 +44,12 @@ struct AllocationRow {
   Vector6d nu = Vector6d::Zero();
 };
 
+/// The variables the optimisers move: Z (6 × 3, column-major) then ν, 24 numbers.
+inline constexpr int kAllocationRowVariables = 24;
+/// The row of variables x: D = Z + (1 − tr Z_S)/3 · E, so that tr D_S = 1 for every x; x = 0 gives
+/// D = E/3, ν = 0, the optimisers' start.
+[[nodiscard]] AllocationRow allocation_row_from(const double* x, int subspace_offset);
+
 /// The input box and hover wrench the rows are evaluated with.
 struct AllocationBoxes {
   int subspace_offset = 3;  ///< 3: torque (rows 3..5 of the wrench), 0: thrust

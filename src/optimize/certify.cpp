@@ -505,18 +505,22 @@ bool add_lp_directions(const NodeView& v, const std::vector<Vector3>& ws, int of
   return true;
 }
 
+/// The columns of each module's choices that the states `fixed` leave active.
+std::vector<std::vector<Vector6>> active_columns(const Animal& a, const std::vector<int>& fixed) {
+  std::vector<std::vector<Vector6>> cols(a.choices.size());
+  for (std::size_t i = 0; i < cols.size(); ++i)
+    for (std::size_t c = 0; c < a.choices[i].size(); ++c)
+      if (active(fixed[i], static_cast<int>(c))) cols[i].push_back(a.choices[i][c].column);
+  return cols;
+}
+
 /// Adds to `table` (not rebuilt) the allocation row of a node from the fixed start of
 /// `best_allocation_row` (the same row for the same node on every thread and rank). Returns its
 /// bound, inflated like `bound_of`; +∞ when the optimiser gave none or a module has no choice.
 double add_allocation_row(const NodeView& v, const detail::AllocationBoxes& box, Table& table, double cut) {
-  const std::size_t n = v.animal->choices.size();
-  std::vector<std::vector<Vector6>> cols(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto& ch = v.animal->choices[i];
-    for (std::size_t c = 0; c < ch.size(); ++c)
-      if (active(v.fixed[i], static_cast<int>(c))) cols[i].push_back(ch[c].column);
-    if (cols[i].empty()) return kInf;
-  }
+  const std::vector<std::vector<Vector6>> cols = active_columns(*v.animal, v.fixed);
+  for (const auto& c : cols)
+    if (c.empty()) return kInf;
   const auto r = detail::best_allocation_row(cols, box, nullptr, cut);
   if (!r) return kInf;
   table.rows.push_back(r->row);
@@ -987,7 +991,7 @@ class BranchAndBound {
     t.rows = a.root_rows;
     const bool rebuilt = t.dirs.empty();  // not kept by the first pass (more than kKeepRootDirectionsUpTo)
     const NodeView root{&a, std::vector<int>(a.points.size(), kOpen)};
-    if (t.dirs.empty() && !add_lp_directions(root, screen_ws_, off_, t_h_, params_, t, w.lp_solves)) {
+    if (rebuilt && !add_lp_directions(root, screen_ws_, off_, t_h_, params_, t, w.lp_solves)) {
       ++w.animals_pruned;  // not kept by the first pass, which found them (it found hover attainable)
       return;
     }
@@ -1151,11 +1155,8 @@ class BranchAndBound {
   [[nodiscard]] std::optional<detail::AllocationRowResult> spin_node_row(const Animal& a, const std::vector<int>& fixed,
                                                                          const detail::AllocationRow* start,
                                                                          double cut) const {
-    std::vector<std::vector<Vector6>> cols(a.choices.size());
-    for (std::size_t i = 0; i < cols.size(); ++i)
-      for (std::size_t c = 0; c < a.choices[i].size(); ++c)
-        if (active(fixed[i], static_cast<int>(c))) cols[i].push_back(a.choices[i][c].column);
-    return detail::best_allocation_row(cols, box_, start, cut, detail::kAllocationNodeRowEvaluations);
+    return detail::best_allocation_row(active_columns(a, fixed), box_, start, cut,
+                                       detail::kAllocationNodeRowEvaluations);
   }
 
   /// More modules than the animals that can be held: the start (if any) is the incumbent and the
