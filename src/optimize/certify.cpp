@@ -614,10 +614,6 @@ class BranchAndBound {
     const int threads = std::max(1, o_.threads);
     std::vector<WorkerState> w(static_cast<std::size_t>(threads));
     if (o_.start) offer(*o_.start, true, w[0]);
-    all_animals_bound_ = detail::all_animals_bound(o_.modules, o_.objective, params_, allowed_);
-    if (use_rows_)
-      all_animals_bound_ =
-          std::min(all_animals_bound_, detail::all_animals_rows_bound(o_.modules, o_.objective, params_, allowed_));
     if (o_.modules > kCertifyEnumeratedModules) return beyond_enumeration(w);
     auto pts = lattice_animals(o_.modules, res_.rotation_reduced);
     animals_.resize(pts.size());
@@ -911,7 +907,7 @@ class BranchAndBound {
     // not finished.
     double open = final_bound;
     if (!force && !exploring_.load()) {
-      open = all_animals_bound_;  // the first pass: no animal is bounded yet
+      open = all_animals_bound();  // the first pass: no animal is bounded yet
     } else if (!force) {
       const std::size_t k = std::min(next_.load(), mine_.size());
       for (std::size_t j = 0; j < k && !done_.empty(); ++j)
@@ -1159,20 +1155,33 @@ class BranchAndBound {
                                        detail::kAllocationNodeRowEvaluations);
   }
 
+  /// The bound of every animal not bounded otherwise (the smaller of the directions' and, at 6 DOF,
+  /// the rows' all-animals bounds), computed on first use: about 40 ms that a run whose first
+  /// pass bounds every animal never needs.
+  double all_animals_bound() {
+    std::call_once(all_animals_once_, [this] {
+      all_animals_bound_ = detail::all_animals_bound(o_.modules, o_.objective, params_, allowed_);
+      if (use_rows_)
+        all_animals_bound_ =
+            std::min(all_animals_bound_, detail::all_animals_rows_bound(o_.modules, o_.objective, params_, allowed_));
+    });
+    return all_animals_bound_;
+  }
+
   /// More modules than the animals that can be held: the start (if any) is the incumbent and the
   /// bound is the all-animals bound, proven without enumerating an animal.
   CertifyResult beyond_enumeration(const std::vector<WorkerState>& ws) {
     res_.seconds = std::chrono::duration<double>(Clock::now() - start_).count();
     for (const auto& w : ws) res_.leaves += w.leaves;
     res_.bound_over_all_animals = true;
-    double bound = all_animals_bound_;
+    double bound = all_animals_bound();
     res_.ranks = static_cast<int>(size_);
     res_.nodes_per_rank = {0};
     res_.animals_explored_per_rank = {0};
     if (peers_) combine(bound, 0);  // the best start over the ranks
     res_.bound = res_.found ? std::max(bound, res_.score.value) : bound;
     if (res_.found) res_.gap = res_.bound > 0.0 ? (res_.bound - res_.score.value) / res_.bound : 0.0;
-    if (all_animals_bound_ < 0.0) {
+    if (all_animals_bound() < 0.0) {
       res_.status = SolveStatus::kInfeasible;
       res_.message = "no candidate of " + std::to_string(o_.modules) + " modules can hover (the all-animals bound is negative)";
     } else {
@@ -1207,7 +1216,7 @@ class BranchAndBound {
       if (!finished) bound = std::max(bound, a.root_bound);  // stopped while open: its root bound holds
     }
     // Stopped in the first pass: the animals it did not reach are bounded by the all-animals bound.
-    if (!screened_) bound = std::max(bound, all_animals_bound_);
+    if (!screened_) bound = std::max(bound, all_animals_bound());
     res_.bound_over_all_animals = !screened_;
     if (!o_.checkpoint.empty() && screened_) save_now();
     res_.ranks = static_cast<int>(size_);
@@ -1261,7 +1270,8 @@ class BranchAndBound {
   std::atomic<long long> nodes_{0};
   std::atomic<double> incumbent_{-kInf};
   std::atomic<double> done_bound_{-kInf};  // bound of the finished animals (checkpoints)
-  double all_animals_bound_ = kInf;        // detail::all_animals_bound: every animal not bounded otherwise
+  std::once_flag all_animals_once_;
+  double all_animals_bound_ = kInf;  // set by all_animals_bound()
   std::atomic<bool> stopped_{false}, interrupted_{false};
   std::atomic<bool> exploring_{false};     // in the second pass: a checkpoint can be written
   Clock::time_point last_checkpoint_ = Clock::now();
