@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?= -DCMAKE_BUILD_TYPE=Release
 
-.PHONY: all deps configure build demo test bench fuzz sanitize clean
+.PHONY: all deps configure build demo test bench fuzz sanitize sanitize-bounds clean
 
 all: build
 
@@ -60,6 +60,15 @@ sanitize-fast: deps
 	@cmake --build build-sanitize -j $(JOBS) --target $(SANITIZE_FAST_MODULES:%=dodeca_%_tests)
 	@set -e; for m in $(SANITIZE_FAST_MODULES); do \
 	  echo "sanitize-fast: $$m"; $(SANITIZE_ENV) ./build-sanitize/tests/dodeca_$${m}_tests --gtest_brief=1; done
+
+# The certified bounds of the optimize suite (certify, allocation rows, all-animals bounds) under
+# the same sanitizers: not in CI (the optimize build adds about 11 min, the tests about 7 min on
+# 2 cores); run after a change to them.
+SANITIZE_BOUNDS_TESTS = Certify*:AllAnimalsBound.*:AllocationBound.*
+sanitize-bounds: deps
+	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDODECA_SANITIZE=ON >/dev/null
+	@cmake --build build-sanitize -j $(JOBS) --target dodeca_optimize_tests
+	@$(SANITIZE_ENV) ./build-sanitize/tests/dodeca_optimize_tests --gtest_filter='$(SANITIZE_BOUNDS_TESTS)' --gtest_brief=1
 
 # The fuzz smoke of CI: every target (configuration loader, --set parser, HTTP evaluate body) for
 # 60 s each from its committed corpus. The evaluate target links every module: from scratch the
