@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "dodeca/dynamics/pseudo_inverse.hpp"
 #include "dodeca/config/builtins.hpp"
@@ -256,6 +257,58 @@ TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
       EXPECT_LT((d.K.transpose() * d.K - Eigen::MatrixXd::Identity(d.rank, d.rank)).norm(), 1e-12);
     }
   }
+}
+
+TEST(Projector, FullRankGramProvesOnlyWhatTheEigenvaluesProve) {
+  // M_tt = U diag(σ) Vᵀ with σ_min / σ_max prescribed: full_rank_gram answers only when rank 6
+  // is proven, its bound tr G · tr G⁻¹ ≤ 1 / kGramFullRankRatio being sufficient for the eigenvalue
+  // screen (λ_min / λ_max ≥ kGramFullRankRatio; σ² = λ); M_tt⁺ and M_tt⁺ t from it agree with
+  // the factors.
+  std::srand(29);
+  for (int n : {6, 12, 30}) {
+    const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ();
+    const Eigen::MatrixXd V =
+        Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(n, 6)).householderQ() *
+        Eigen::MatrixXd::Identity(n, 6);
+    int answered = 0;
+    for (double ratio : {1.0, 0.3, 1e-2, 1e-3, 1e-4, 1e-8, 1e-11}) {
+      Eigen::VectorXd s(6);
+      s << 40.0, 30.0, 22.0, 15.0, 9.0, 40.0 * ratio;
+      const ActuationMatrix M = U * s.asDiagonal() * V.transpose();
+      const auto f = dynamics::full_rank_gram(M);
+      const Eigen::VectorXd lambda = s.cwiseAbs2();
+      const double bound = lambda.sum() * lambda.cwiseInverse().sum();  // tr G · tr G⁻¹ from the factors
+      if (!f) {
+        EXPECT_GT(bound * tol::kGramFullRankRatio, 1.0 - 1e-9) << n << " columns, ratio " << ratio;
+        continue;
+      }
+      ++answered;
+      EXPECT_LE(bound * tol::kGramFullRankRatio, 1.0 + 1e-9) << n << " columns, ratio " << ratio;
+      EXPECT_GE(lambda.minCoeff(), tol::kGramFullRankRatio * lambda.maxCoeff());
+      EXPECT_EQ(degrees_of_freedom(M), 6);
+      const Eigen::MatrixXd exact = V * s.cwiseInverse().asDiagonal() * U.transpose();
+      const AllocationMatrix pinv = dynamics::pseudo_inverse(M, *f);
+      EXPECT_LT((pinv - exact).norm(), 1e-14 / ratio * exact.norm()) << n << " columns, ratio " << ratio;
+      EXPECT_LT((pinv - dynamics::range_decomposition(M).pinv).norm(), 1e-13 / ratio * exact.norm());
+      const Wrench t = Wrench::Random();
+      const VectorX u = dynamics::min_norm_solution(M, *f, t);
+      EXPECT_LT((u - exact * t).norm(), 1e-14 / ratio * (exact * t).norm()) << n << " columns, ratio " << ratio;
+      EXPECT_LT((M * u - t).norm(), 1e-13 * t.norm());
+      EXPECT_NEAR(f->trace, lambda.sum(), 1e-12 * lambda.sum());
+      EXPECT_LE(s(0), std::sqrt(f->trace) * (1.0 + 1e-15));
+    }
+    EXPECT_GE(answered, 3) << n << " columns";  // 1, 0.3 and 1e-2 are far inside the bound
+  }
+  // Rank-deficient, too narrow, and the built-in 4-DOF vehicles: never answered.
+  EXPECT_FALSE(dynamics::full_rank_gram(Eigen::MatrixXd::Random(6, 5) * Eigen::MatrixXd::Random(5, 12)));
+  EXPECT_FALSE(dynamics::full_rank_gram(ActuationMatrix(Eigen::MatrixXd::Random(6, 5))));
+  EXPECT_FALSE(dynamics::full_rank_gram(actuation_matrix(builtin("quadrotor"))));
+  EXPECT_FALSE(dynamics::full_rank_gram(actuation_matrix(builtin("array-4x4"))));
+  EXPECT_TRUE(dynamics::full_rank_gram(actuation_matrix(builtin("omni-12"))));
+  EXPECT_THROW((void)dynamics::full_rank_gram(ActuationMatrix(6, 0)), InputError);
+  ActuationMatrix bad = actuation_matrix(builtin("omni-12"));
+  bad(2, 3) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW((void)dynamics::full_rank_gram(bad), InputError);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 /// Part of the dynamics library: the vehicle summary reports the minimum-norm hover input, and the
 /// allocation programs of Section III, built on these functions, depend on dynamics.
 
+#include <optional>
+
 #include "dodeca/tolerances.hpp"
 #include "dodeca/types.hpp"
 
@@ -37,6 +39,28 @@ struct RangeDecomposition {
 
 /// The decomposition above. @throws InputError for an empty or non-finite M_tt.
 [[nodiscard]] RangeDecomposition range_decomposition(const ActuationMatrix& M_tt);
+
+/// The Gram matrix G = M_tt M_ttᵀ of a 6 × n M_tt whose rank 6 its Cholesky factor proves.
+struct FullRankGram {
+  Matrix6 inverse;     ///< G⁻¹
+  double trace = 0.0;  ///< tr G = Σ σ_i², so σ_max ≤ √tr G ≤ √6 σ_max
+};
+
+/// Rank 6 without an eigen solve: λ_max ≤ tr G and λ_min ≥ 1 / tr G⁻¹, so
+/// tr G · tr G⁻¹ ≤ 1 / tol::kGramFullRankRatio implies gram_proves_full_rank (the rank of
+/// range_decomposition and degrees_of_freedom). The bound is at most 36 times looser than
+/// λ_max / λ_min, so some rank-6 matrices it cannot prove: nullopt, and the caller takes
+/// range_decomposition. A fraction of range_decomposition's cost; the search prepares every
+/// candidate through it (allocation::RangeBasis::kAnyWhenFullRank).
+/// @throws InputError for an empty or non-finite M_tt.
+[[nodiscard]] std::optional<FullRankGram> full_rank_gram(const ActuationMatrix& M_tt);
+
+/// M_tt⁺ = M_ttᵀ G⁻¹ from full_rank_gram, refined once as range_decomposition's Gram route.
+[[nodiscard]] AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt, const FullRankGram& gram);
+
+/// M_tt⁺ t = M_ttᵀ G⁻¹ t from full_rank_gram, refined once (u ← u + M_ttᵀ G⁻¹ (t − M_tt u)),
+/// without forming M_tt⁺: the minimum-norm solution of M_tt u = t.
+[[nodiscard]] VectorX min_norm_solution(const ActuationMatrix& M_tt, const FullRankGram& gram, const Wrench& t);
 
 /// Residuals of the two conditions of Fact III.1 for a candidate allocation matrix C.
 struct ProperCheck {
