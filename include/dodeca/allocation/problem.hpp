@@ -52,16 +52,37 @@ struct PreparedProblem {
   Eigen::Matrix<double, 6, Eigen::Dynamic> K;
   Matrix6 H = Matrix6::Zero();
   int rank = 0;
-  double sigma_max = 0.0;  ///< largest singular value of M_tt (used to scale the programs)
+  double sigma_max = 0.0;  ///< largest singular value of M_tt, or √tr(M_tt M_ttᵀ) ≤ √6 of it (RangeBasis); scales the programs
   [[nodiscard]] int n() const noexcept { return static_cast<int>(M_tt.cols()); }
 };
+
+/// Which orthonormal basis K of range(M_tt) prepare() gives.
+enum class RangeBasis {
+  /// The left singular vectors of M_tt (descending), sigma_max exact.
+  kSingularVectors,
+  /// K = I when dynamics::full_rank_gram proves rank 6, sigma_max then its bound √tr(M_tt M_ttᵀ);
+  /// otherwise kSingularVectors. Every program's result is the same in any basis (they work in
+  /// range coordinates Kᵀ t); the search prepares each candidate this way, at a fifth of the cost.
+  kAnyWhenFullRank,
+};
+
+/// Why try_prepare could not prepare a problem: the exception prepare() throws, as a value.
+struct PrepareError {
+  bool infeasible = false;  ///< true: InfeasibleError (cannot hover), false: InputError
+  std::string message;
+};
+
+/// prepare() reporting a failure as a value: the search prepares every candidate, and many cannot
+/// hover (an exception each cost it about 4 % of its time). `out` is unspecified on failure.
+[[nodiscard]] std::optional<PrepareError> try_prepare(const AllocationProblem& problem, PreparedProblem& out,
+                                                      RangeBasis basis = RangeBasis::kSingularVectors);
 
 /// Validates and derives. @throws InputError for malformed data (sizes, non-finite entries,
 /// u_min ≥ u_max, a given u_h with M_tt u_h ≠ t_h or outside the box — the message names
 /// `hover_input[j]`); @throws InfeasibleError if t^h ∉ range(M_tt) or the default
 /// u_h = M_tt⁺ t^h is on or outside the box (the message says which module and suggests
 /// --hover-input).
-[[nodiscard]] PreparedProblem prepare(const AllocationProblem& problem);
+[[nodiscard]] PreparedProblem prepare(const AllocationProblem& problem, RangeBasis basis = RangeBasis::kSingularVectors);
 
 /// The margin a hover input must exceed to be strictly inside [u_min, u_max]:
 /// tol::kHoverMargin of the range (the test of `prepare`).
