@@ -65,13 +65,10 @@ bool common_checks(const std::vector<ModuleSpec>& modules, const ModuleParams& p
     }
     ap.u_h = std::move(h.u);
   }
-  try {
-    prepared = allocation::prepare(ap);
-  } catch (const InfeasibleError& e) {
-    out = infeasible(std::string("cannot hover: ") + e.what());
-    return false;
-  } catch (const InputError& e) {  // a uniform u^h outside the input box
-    out = infeasible(std::string("cannot hover: ") + e.what());
+  // Either failure (a uniform u^h outside the input box is an InputError of prepare) means the
+  // candidate cannot hover. Any basis of range(M_tt) gives the same score: the cheapest.
+  if (const auto e = allocation::try_prepare(ap, prepared, allocation::RangeBasis::kAnyWhenFullRank)) {
+    out = infeasible("cannot hover: " + e->message);
     return false;
   }
   if (prepared.rank != constraints.dof) {
