@@ -62,6 +62,7 @@ TEST(SearchMoves, EveryMoveKeepsAConnectedSetOfDistinctSites) {
 }
 
 TEST(SearchMoves, BranchOfIsTheSmallerSideAndShiftsKeepValidity) {
+  int shifted = 0;
   for (unsigned long long seed = 1; seed <= 10; ++seed) {
     const auto c = random_vehicle(8, seed);
     for (std::size_t i = 0; i < c.size(); ++i)
@@ -72,13 +73,43 @@ TEST(SearchMoves, BranchOfIsTheSmallerSideAndShiftsKeepValidity) {
         for (char f : moved) count += f != 0;
         EXPECT_LE(2 * count, c.size());
         for (const auto& d : geometry::neighbour_offsets()) {
+          // Independently: the moved modules translated by d, the rest in place; valid iff the
+          // sites stay distinct and connected. shift must succeed exactly then.
+          std::vector<LatticePoint> want;
+          for (std::size_t k = 0; k < c.size(); ++k)
+            want.push_back(moved[k] ? geometry::operator+(c[k].lattice, d) : c[k].lattice);
+          const bool valid = std::set<LatticePoint>(want.begin(), want.end()).size() == want.size() && is_connected(want);
           auto s = c;
-          if (!annealing::shift(s, moved, d)) continue;
-          const auto pts = points(s);
-          EXPECT_TRUE(is_connected(pts));
-          EXPECT_EQ(std::set<LatticePoint>(pts.begin(), pts.end()).size(), pts.size());
+          ASSERT_EQ(annealing::shift(s, moved, d), valid);
+          if (!valid) continue;
+          ++shifted;
+          EXPECT_EQ(points(s), want);
         }
       }
+  }
+  EXPECT_GT(shifted, 100);
+}
+
+TEST(SearchMoves, RelocationSitesAreTheFreeSitesNextToTheRest) {
+  // Against a brute force over a box around the vehicle: every free site (not the module's own)
+  // adjacent to another module, each once, in lexicographic order.
+  for (unsigned long long seed = 1; seed <= 10; ++seed) {
+    const auto c = random_vehicle(9, seed);
+    for (std::size_t skip = 0; skip < c.size(); ++skip) {
+      std::vector<LatticePoint> want;
+      for (int x = -12; x <= 12; ++x)
+        for (int y = -12; y <= 12; ++y)
+          for (int z = -12; z <= 12; ++z) {
+            const LatticePoint q{x, y, z};
+            bool occupied = false, adjacent = false;
+            for (std::size_t k = 0; k < c.size(); ++k) {
+              occupied = occupied || c[k].lattice == q;
+              adjacent = adjacent || (k != skip && geometry::are_neighbours(c[k].lattice, q));
+            }
+            if (!occupied && adjacent) want.push_back(q);  // std::array's order: lexicographic
+          }
+      EXPECT_EQ(annealing::relocation_sites(c, skip), want) << "seed " << seed << ", module " << skip;
+    }
   }
 }
 

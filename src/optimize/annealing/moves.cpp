@@ -2,7 +2,6 @@
 #include "moves.hpp"
 
 #include <algorithm>
-#include <iterator>
 
 #include "dodeca/geometry/lattice.hpp"
 
@@ -12,17 +11,33 @@ bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip) {
   return is_connected(m, static_cast<int>(skip));
 }
 
-std::set<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip) {
-  std::set<LatticePoint> occ;
+namespace {
+/// The lattice points of the modules not in `skip`, sorted (for binary_search).
+std::vector<LatticePoint> sorted_points(const std::vector<ModuleSpec>& m, const std::vector<char>& skip) {
+  std::vector<LatticePoint> pts;
+  pts.reserve(m.size());
   for (std::size_t k = 0; k < m.size(); ++k)
-    if (k != skip) occ.insert(m[k].lattice);
-  std::set<LatticePoint> frontier;
+    if (!skip[k]) pts.push_back(m[k].lattice);
+  std::sort(pts.begin(), pts.end());
+  return pts;
+}
+}  // namespace
+
+std::vector<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip) {
+  // Sorted vectors rather than std::set (the same sites in the same order): a third of the
+  // search's moves ask for these, and the tree's node allocations were 5 % of its time.
+  std::vector<char> without(m.size(), 0);
+  without[skip] = 1;
+  const std::vector<LatticePoint> occ = sorted_points(m, without);
+  std::vector<LatticePoint> sites;
+  sites.reserve(occ.size() * geometry::neighbour_offsets().size());
   for (const auto& q : occ)
-    for (const auto& d : geometry::neighbour_offsets()) {
-      const LatticePoint s = geometry::operator+(q, d);
-      if (!occ.count(s) && s != m[skip].lattice) frontier.insert(s);
-    }
-  return frontier;
+    for (const auto& d : geometry::neighbour_offsets()) sites.push_back(geometry::operator+(q, d));
+  std::sort(sites.begin(), sites.end());
+  sites.erase(std::unique(sites.begin(), sites.end()), sites.end());
+  const LatticePoint own = m[skip].lattice;
+  std::erase_if(sites, [&](const LatticePoint& s) { return s == own || std::binary_search(occ.begin(), occ.end(), s); });
+  return sites;
 }
 
 std::vector<char> branch_of(const std::vector<ModuleSpec>& c, std::size_t i, std::size_t j) {
@@ -47,19 +62,13 @@ std::vector<char> branch_of(const std::vector<ModuleSpec>& c, std::size_t i, std
 }
 
 bool shift(std::vector<ModuleSpec>& c, const std::vector<char>& moved, const LatticePoint& d) {
-  std::set<LatticePoint> rest;
-  for (std::size_t k = 0; k < c.size(); ++k)
-    if (!moved[k]) rest.insert(c[k].lattice);
-  std::vector<LatticePoint> pts;
-  pts.reserve(c.size());
+  const std::vector<LatticePoint> rest = sorted_points(c, moved);  // the modules that stay
   for (std::size_t k = 0; k < c.size(); ++k) {
-    if (moved[k]) {
-      c[k].lattice = geometry::operator+(c[k].lattice, d);
-      if (rest.count(c[k].lattice)) return false;
-    }
-    pts.push_back(c[k].lattice);
+    if (!moved[k]) continue;
+    c[k].lattice = geometry::operator+(c[k].lattice, d);
+    if (std::binary_search(rest.begin(), rest.end(), c[k].lattice)) return false;
   }
-  return is_connected(pts);
+  return is_connected(c);
 }
 
 std::vector<std::size_t> neighbours_of(const std::vector<ModuleSpec>& c, std::size_t i) {
@@ -91,11 +100,9 @@ std::optional<Move> propose(const std::vector<ModuleSpec>& cur, const std::vecto
   if (kind < 3 && n > 1) {
     const std::size_t i = rng.below(n);
     if (!connected_without(c, i)) return std::nullopt;
-    const std::set<LatticePoint> frontier = relocation_sites(c, i);
+    const std::vector<LatticePoint> frontier = relocation_sites(c, i);
     if (frontier.empty()) return std::nullopt;
-    auto it = frontier.begin();
-    std::advance(it, static_cast<long>(rng.below(frontier.size())));
-    c[i].lattice = *it;
+    c[i].lattice = frontier[rng.below(frontier.size())];
     // A module moved with its old rotor rarely fits its new site (wake, arm): refit it.
     mv.refit = static_cast<int>(i);
     return mv;

@@ -4,7 +4,6 @@
 
 #include <optional>
 #include <random>
-#include <set>
 #include <vector>
 
 #include "dodeca/optimize/search.hpp"
@@ -24,8 +23,8 @@ struct Rng {
 [[nodiscard]] bool connected_without(const std::vector<ModuleSpec>& m, std::size_t skip);
 
 /// Free lattice sites adjacent to the modules other than `skip`, without skip's own site: where
-/// module `skip` can be relocated (ordered, so the draw from it is reproducible).
-[[nodiscard]] std::set<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip);
+/// module `skip` can be relocated (sorted and distinct, so the draw from it is reproducible).
+[[nodiscard]] std::vector<LatticePoint> relocation_sites(const std::vector<ModuleSpec>& m, std::size_t skip);
 
 /// A proposed move: the candidate state, and the element whose rotor and spin are to be refitted
 /// (chosen as the best of every allowed rotor and spin at its new site), or −1; `known`: the
