@@ -52,16 +52,6 @@ int layer_of(const LatticePoint& q) noexcept {
   return s >= 0 ? s / 2 : -((-s + 1) / 2);
 }
 
-bool are_neighbours(const LatticePoint& a, const LatticePoint& b) noexcept {
-  int ones = 0, zeros = 0;
-  for (int i = 0; i < 3; ++i) {
-    const int d = std::abs(a[static_cast<std::size_t>(i)] - b[static_cast<std::size_t>(i)]);
-    ones += d == 1;
-    zeros += d == 0;
-  }
-  return ones == 2 && zeros == 1;
-}
-
 LatticePoint operator+(const LatticePoint& a, const LatticePoint& b) noexcept {
   return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
 }

@@ -37,8 +37,17 @@ inline constexpr int kNumNeighbours = 12;
 /// Layer index (i + j + k) / 2 of a lattice point.
 [[nodiscard]] int layer_of(const LatticePoint& q) noexcept;
 
-/// True if a and b are lattice neighbours (connected modules).
-[[nodiscard]] bool are_neighbours(const LatticePoint& a, const LatticePoint& b) noexcept;
+/// True if a and b are lattice neighbours (connected modules): they differ by a permutation of
+/// (±1, ±1, 0). Inline: the connectivity and shape checks call it for every pair of a candidate.
+[[nodiscard]] inline bool are_neighbours(const LatticePoint& a, const LatticePoint& b) noexcept {
+  int ones = 0, zeros = 0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int d = a[i] - b[i];
+    ones += d == 1 || d == -1;
+    zeros += d == 0;
+  }
+  return ones == 2 && zeros == 1;
+}
 
 [[nodiscard]] LatticePoint operator+(const LatticePoint& a, const LatticePoint& b) noexcept;
 [[nodiscard]] LatticePoint operator-(const LatticePoint& a, const LatticePoint& b) noexcept;
