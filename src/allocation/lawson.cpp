@@ -62,9 +62,11 @@ const Matrix6& cached_psd_pseudo_inverse(const Matrix6& Q) {
 }  // namespace
 
 std::string LawsonOptions::validate() const {
+  // The stream only on failure: the search validates the options of every candidate it scores.
+  if ((tolerance > 0.0 && std::isfinite(tolerance)) && max_iterations >= 1) return {};
   std::ostringstream m;
   if (!(tolerance > 0.0) || !std::isfinite(tolerance)) m << "lawson tolerance: must be finite and > 0, got " << tolerance;
-  else if (max_iterations < 1) m << "lawson max_iterations: must be >= 1, got " << max_iterations;
+  else m << "lawson max_iterations: must be >= 1, got " << max_iterations;
   return m.str();
 }
 
