@@ -100,7 +100,9 @@ MinimaxResult lawson_iteration(const PreparedProblem& p, const Matrix6& Qp, cons
   double lower_s = 0.0;
   // Minimum-norm correction onto P D = I_r: Dᵀ += (I − P D)ᵀ (P Pᵀ)⁻¹ P.
   const Small PPt = P.lazyProduct(P.transpose());
-  const Small PPt_inv = PPt.ldlt().solve(Small::Identity(r, r));
+  const Small PPt_inv = p.range_gram_inverse.rows() == r && p.range_gram_inverse.cols() == r
+                            ? Small(p.range_gram_inverse)
+                            : Small(PPt.ldlt().solve(Small::Identity(r, r)));
   const Wide PPt_inv_P = PPt_inv.lazyProduct(P);
   // A bound on cond(P)² = cond(P Pᵀ) for the choice of solver of each iteration: λ_max ≤ trace and
   // 1/λ_min ≤ ‖(P Pᵀ)⁻¹‖_F, at most r^{3/2} times the true value and cheaper than its eigenvalues

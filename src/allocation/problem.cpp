@@ -33,6 +33,7 @@ std::optional<PrepareError> try_prepare(const AllocationProblem& in, PreparedPro
     p.rank = 6;
     p.H = Matrix6::Identity();
     p.sigma_max = std::sqrt(gram->trace);
+    p.range_gram_inverse = gram->inverse;
   } else {
     dynamics::RangeDecomposition svd = dynamics::range_decomposition(in.M_tt);
     p.K = std::move(svd.K);

@@ -42,14 +42,23 @@ TEST(Prepare, EitherBasisGivesTheSameProblem) {
     EXPECT_LT((s.H - f.H).norm(), 1e-12);
     EXPECT_LT((s.u_h - f.u_h).norm(), 1e-12 * s.u_h.norm());
     EXPECT_LT((s.margin - f.margin).cwiseAbs().maxCoeff(), 1e-12);
+    // The Cholesky route hands the Lawson iteration (M Mᵀ)⁻¹; the SVD route nothing.
+    EXPECT_EQ(s.range_gram_inverse.size(), 0);
+    ASSERT_EQ(f.range_gram_inverse.rows(), 6);
+    const Matrix6 G = f.M_tt * f.M_tt.transpose();
+    EXPECT_LT((Matrix6(f.range_gram_inverse) * G - Matrix6::Identity()).norm(), 1e-10);
     // σ_max exact on one route, its bound √tr(M Mᵀ) ≤ √6 σ_max on the other.
     EXPECT_GE(f.sigma_max, s.sigma_max * (1 - 1e-15));
     EXPECT_LE(f.sigma_max, std::sqrt(6.0) * s.sigma_max);
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), subspace_projector(Subspace::kTorque3d)}) {
       const MinimaxResult a = minimax_ellipse(s, Q, tight());
       const MinimaxResult b = minimax_ellipse(f, Q, tight());
-      ASSERT_TRUE(a.converged && b.converged);
+      PreparedProblem f_without = f;  // the same basis, the iteration factoring M Mᵀ itself
+      f_without.range_gram_inverse.resize(0, 0);
+      const MinimaxResult c = minimax_ellipse(f_without, Q, tight());
+      ASSERT_TRUE(a.converged && b.converged && c.converged);
       EXPECT_NEAR(a.radius, b.radius, kAgreement * a.radius);
+      EXPECT_NEAR(c.radius, b.radius, kAgreement * a.radius);
       EXPECT_LT((f.M_tt * b.C - f.H).cwiseAbs().maxCoeff(), 1e-9);  // Fact III.1 in the new basis
     }
   }

@@ -53,6 +53,9 @@ struct PreparedProblem {
   Matrix6 H = Matrix6::Zero();
   int rank = 0;
   double sigma_max = 0.0;  ///< largest singular value of M_tt, or √tr(M_tt M_ttᵀ) ≤ √6 of it (RangeBasis); scales the programs
+  /// (Kᵀ M_tt M_ttᵀ K)⁻¹ when prepare has it (RangeBasis::kAnyWhenFullRank with K = I), else 0 × 0:
+  /// the Lawson iteration's projection onto P D = I needs it, and would factor it again.
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6> range_gram_inverse;
   [[nodiscard]] int n() const noexcept { return static_cast<int>(M_tt.cols()); }
 };
 
