@@ -50,14 +50,6 @@ void check_actuation(const ActuationMatrix& M_tt) {
   if (!M_tt.allFinite()) throw InputError("actuation matrix: contains a non-finite entry");
 }
 
-/// One refinement step X ← X + X (I − M_tt X) of a pseudo-inverse X in range(M_ttᵀ): M_tt X = I − E
-/// becomes I − E², so a Gram route's cond(G) ε becomes the SVD's accuracy.
-void refine_inverse(const ActuationMatrix& M_tt, AllocationMatrix& X) {
-  Matrix6 E = -M_tt.lazyProduct(X);
-  E.diagonal().array() += 1.0;
-  X += X.lazyProduct(E);
-}
-
 RangeSvd decompose(const ActuationMatrix& M_tt) {
   check_actuation(M_tt);
   const Eigen::Index n = M_tt.cols();
@@ -99,7 +91,13 @@ RangeDecomposition range_decomposition(const ActuationMatrix& M_tt) {
   d.K = r.U.leftCols(r.rank);
   // M_tt⁺ = V_r Σ_r⁻¹ U_rᵀ over the singular values above the threshold.
   d.pinv = (r.V.leftCols(r.rank) * r.s.head(r.rank).cwiseInverse().asDiagonal()).lazyProduct(d.K.transpose());
-  if (r.from_gram) refine_inverse(M_tt, d.pinv);
+  if (r.from_gram) {
+    // One refinement step X ← X + X (I − M_tt X): M_tt X = I − E becomes I − E², and X stays in
+    // range(M_ttᵀ); the Gram route's cond(G) ε becomes the SVD's accuracy.
+    Matrix6 E = -M_tt.lazyProduct(d.pinv);
+    E.diagonal().array() += 1.0;
+    d.pinv += d.pinv.lazyProduct(E);
+  }
   d.singular_values = std::move(r.s);
   return d;
 }
@@ -118,12 +116,6 @@ std::optional<FullRankGram> full_rank_gram(const ActuationMatrix& M_tt) {
   const double tr_inv = g.inverse.trace();
   if (!(g.trace > 0.0 && tr_inv > 0.0 && g.trace * tr_inv * tol::kGramFullRankRatio <= 1.0)) return std::nullopt;
   return g;
-}
-
-AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt, const FullRankGram& gram) {
-  AllocationMatrix X = M_tt.transpose().lazyProduct(gram.inverse);
-  refine_inverse(M_tt, X);
-  return X;
 }
 
 VectorX min_norm_solution(const ActuationMatrix& M_tt, const FullRankGram& gram, const Wrench& t) {

@@ -222,6 +222,22 @@ TEST(Projector, DecompositionAgreesWithAnIndependentOneAtEveryWidth) {
   }
 }
 
+/// M_tt = U diag(σ) Vᵀ with random orthonormal U (6 × 6) and V (n × 6), drawn from std::rand in
+/// that order, and σ = (40, 30, 22, 15, 9, 40 · ratio): σ_min / σ_max = ratio.
+struct Factors {
+  Eigen::MatrixXd U, V;
+  explicit Factors(int n)
+      : U(Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ()),
+        V(Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(n, 6)).householderQ() *
+          Eigen::MatrixXd::Identity(n, 6)) {}
+  static Eigen::VectorXd sigma(double ratio) {
+    Eigen::VectorXd s(6);
+    s << 40.0, 30.0, 22.0, 15.0, 9.0, 40.0 * ratio;
+    return s;
+  }
+  [[nodiscard]] ActuationMatrix matrix(const Eigen::VectorXd& s) const { return U * s.asDiagonal() * V.transpose(); }
+};
+
 TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
   // A well-conditioned M_tt (σ_min / σ_max ≥ 1e-3) is decomposed, and its DOF decided, from the
   // eigenvalues of M_tt M_ttᵀ, any other by the SVD. M_tt = U diag(σ) Vᵀ with prescribed ratios either side of
@@ -229,14 +245,10 @@ TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
   // agree with a plain JacobiSVD and Eigen's complete orthogonal decomposition on both routes.
   std::srand(13);
   for (int n : {6, 12, 30}) {
-    const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ();
-    const Eigen::MatrixXd V =
-        Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(n, 6)).householderQ() *
-        Eigen::MatrixXd::Identity(n, 6);
+    const Factors F(n);
     for (double ratio : {0.3, 1e-2, 1.2e-3, 0.8e-3, 1e-5, 1e-8, 1e-11}) {
-      Eigen::VectorXd s(6);
-      s << 40.0, 30.0, 22.0, 15.0, 9.0, 40.0 * ratio;
-      const ActuationMatrix M = U * s.asDiagonal() * V.transpose();
+      const Eigen::VectorXd s = Factors::sigma(ratio);
+      const ActuationMatrix M = F.matrix(s);
       const auto d = dynamics::range_decomposition(M);
       const int expected_rank = ratio > tol::kRankRelative ? 6 : 5;
       EXPECT_EQ(d.rank, expected_rank) << n << " columns, ratio " << ratio;
@@ -247,7 +259,7 @@ TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
       // M_tt⁺ from the factors (σ_6 dropped below the threshold) against the computed one; its
       // norm is 1/σ_min, and its relative error grows with the condition on either route.
       const Eigen::VectorXd s_inv = (s.array() > tol::kRankRelative * s(0)).select(s.cwiseInverse(), 0.0);
-      const Eigen::MatrixXd exact = V * s_inv.asDiagonal() * U.transpose();
+      const Eigen::MatrixXd exact = F.V * s_inv.asDiagonal() * F.U.transpose();
       const double rel = (d.pinv - exact).norm() / exact.norm();
       EXPECT_LT(rel, 1e-14 / std::max(ratio, 1e-9)) << n << " columns, ratio " << ratio;
       // H M_tt = M_tt but for the dropped direction.
@@ -262,19 +274,15 @@ TEST(Projector, DecompositionOnEitherSideOfTheGramScreen) {
 TEST(Projector, FullRankGramProvesOnlyWhatTheEigenvaluesProve) {
   // M_tt = U diag(σ) Vᵀ with σ_min / σ_max prescribed: full_rank_gram answers only when rank 6
   // is proven, its bound tr G · tr G⁻¹ ≤ 1 / kGramFullRankRatio being sufficient for the eigenvalue
-  // screen (λ_min / λ_max ≥ kGramFullRankRatio; σ² = λ); M_tt⁺ and M_tt⁺ t from it agree with
-  // the factors.
+  // screen (λ_min / λ_max ≥ kGramFullRankRatio; σ² = λ); M_tt⁺ t from it (and M_tt⁺, column by
+  // column) agrees with the factors.
   std::srand(29);
   for (int n : {6, 12, 30}) {
-    const Eigen::MatrixXd U = Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(6, 6)).householderQ();
-    const Eigen::MatrixXd V =
-        Eigen::HouseholderQR<Eigen::MatrixXd>(Eigen::MatrixXd::Random(n, 6)).householderQ() *
-        Eigen::MatrixXd::Identity(n, 6);
+    const Factors F(n);
     int answered = 0;
     for (double ratio : {1.0, 0.3, 1e-2, 1e-3, 1e-4, 1e-8, 1e-11}) {
-      Eigen::VectorXd s(6);
-      s << 40.0, 30.0, 22.0, 15.0, 9.0, 40.0 * ratio;
-      const ActuationMatrix M = U * s.asDiagonal() * V.transpose();
+      const Eigen::VectorXd s = Factors::sigma(ratio);
+      const ActuationMatrix M = F.matrix(s);
       const auto f = dynamics::full_rank_gram(M);
       const Eigen::VectorXd lambda = s.cwiseAbs2();
       const double bound = lambda.sum() * lambda.cwiseInverse().sum();  // tr G · tr G⁻¹ from the factors
@@ -286,8 +294,9 @@ TEST(Projector, FullRankGramProvesOnlyWhatTheEigenvaluesProve) {
       EXPECT_LE(bound * tol::kGramFullRankRatio, 1.0 + 1e-9) << n << " columns, ratio " << ratio;
       EXPECT_GE(lambda.minCoeff(), tol::kGramFullRankRatio * lambda.maxCoeff());
       EXPECT_EQ(degrees_of_freedom(M), 6);
-      const Eigen::MatrixXd exact = V * s.cwiseInverse().asDiagonal() * U.transpose();
-      const AllocationMatrix pinv = dynamics::pseudo_inverse(M, *f);
+      const Eigen::MatrixXd exact = F.V * s.cwiseInverse().asDiagonal() * F.U.transpose();
+      AllocationMatrix pinv(M.cols(), 6);  // M_tt⁺ by columns: M_tt⁺ e_i
+      for (int i = 0; i < 6; ++i) pinv.col(i) = dynamics::min_norm_solution(M, *f, Wrench::Unit(i));
       EXPECT_LT((pinv - exact).norm(), 1e-14 / ratio * exact.norm()) << n << " columns, ratio " << ratio;
       EXPECT_LT((pinv - dynamics::range_decomposition(M).pinv).norm(), 1e-13 / ratio * exact.norm());
       const Wrench t = Wrench::Random();

@@ -55,9 +55,6 @@ struct FullRankGram {
 /// @throws InputError for an empty or non-finite M_tt.
 [[nodiscard]] std::optional<FullRankGram> full_rank_gram(const ActuationMatrix& M_tt);
 
-/// M_tt⁺ = M_ttᵀ G⁻¹ from full_rank_gram, refined once as range_decomposition's Gram route.
-[[nodiscard]] AllocationMatrix pseudo_inverse(const ActuationMatrix& M_tt, const FullRankGram& gram);
-
 /// M_tt⁺ t = M_ttᵀ G⁻¹ t from full_rank_gram, refined once (u ← u + M_ttᵀ G⁻¹ (t − M_tt u)),
 /// without forming M_tt⁺: the minimum-norm solution of M_tt u = t.
 [[nodiscard]] VectorX min_norm_solution(const ActuationMatrix& M_tt, const FullRankGram& gram, const Wrench& t);
