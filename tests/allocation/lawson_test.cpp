@@ -16,20 +16,12 @@
 namespace dodeca::allocation {
 namespace {
 
-/// Relative agreement of two certified brackets converged to kTightGap, and with Ipopt (tol 1e-10).
+/// Relative agreement of two certified brackets converged to testing::kTightGap, and with Ipopt (tol 1e-10).
 constexpr double kAgreement = 1e-7;
-constexpr double kTightGap = 1e-9;
 
 ProgramOptions ipopt() {
   ProgramOptions o;
   o.solver = Backend::kIpopt;
-  return o;
-}
-
-LawsonOptions tight() {
-  LawsonOptions o;
-  o.tolerance = kTightGap;
-  o.max_iterations = 200000;
   return o;
 }
 
@@ -43,11 +35,11 @@ TEST(Lawson, BothRoutesOfATightSolveAgreeWithIpoptFromTwoStarts) {
   for (int n : {10, 14}) {
     const PreparedProblem p = prepare(testing::synthetic_problem(n, 4));
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), subspace_projector(Subspace::kTorque3d)}) {
-      const MinimaxResult uniform = minimax_ellipse(p, Q, tight());
+      const MinimaxResult uniform = minimax_ellipse(p, Q, testing::tight_lawson());
       LawsonHint spread;
       spread.weights = VectorX::Ones(p.n());
       for (int j = 0; j < p.n(); j += 2) spread.weights(j) = 1e-12;
-      const MinimaxResult skewed = minimax_ellipse(p, Q, tight(), &spread);
+      const MinimaxResult skewed = minimax_ellipse(p, Q, testing::tight_lawson(), &spread);
       const ProgramResult ref = largest_ellipse(p, Q, ipopt());
       ASSERT_EQ(ref.status, SolveStatus::kOptimal) << ref.solver_status;
       ASSERT_TRUE(uniform.converged);
@@ -89,7 +81,7 @@ TEST(Lawson, IllConditionedActuationTakesTheQrRouteAndStaysCertified) {
   const PreparedProblem p = prepare(ap);
   ASSERT_EQ(p.rank, 6);
   const Matrix6 Q = Matrix6::Identity();
-  const MinimaxResult m = minimax_ellipse(p, Q, tight());
+  const MinimaxResult m = minimax_ellipse(p, Q, testing::tight_lawson());
   const ProgramResult ref = largest_ellipse(p, Q, ipopt());
   ASSERT_EQ(ref.status, SolveStatus::kOptimal) << ref.solver_status;
   ASSERT_TRUE(m.converged);
@@ -100,7 +92,7 @@ TEST(Lawson, IllConditionedActuationTakesTheQrRouteAndStaysCertified) {
   AllocationProblem scaled = ap;
   scaled.M_tt *= 10.0;
   scaled.t_h *= 10.0;
-  const MinimaxResult m10 = minimax_ellipse(prepare(scaled), Q, tight());
+  const MinimaxResult m10 = minimax_ellipse(prepare(scaled), Q, testing::tight_lawson());
   ASSERT_TRUE(m10.converged);
   EXPECT_NEAR(m10.radius, 10.0 * m.radius, 10.0 * kAgreement * m.radius);
 }

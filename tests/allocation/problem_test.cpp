@@ -14,16 +14,8 @@
 namespace dodeca::allocation {
 namespace {
 
-/// Relative agreement of two tight Lawson solves (gap 1e-9) and of Ipopt (tol 1e-10) with itself
-/// on two scalings of the same program.
+/// Relative agreement of two tight Lawson solves (testing::tight_lawson).
 constexpr double kAgreement = 1e-7;
-
-LawsonOptions tight() {
-  LawsonOptions o;
-  o.tolerance = 1e-9;
-  o.max_iterations = 200000;
-  return o;
-}
 
 std::vector<AllocationProblem> full_rank_problems() {
   std::vector<AllocationProblem> v{testing::synthetic_problem(8, 3), testing::synthetic_problem(12, 5),
@@ -51,11 +43,11 @@ TEST(Prepare, EitherBasisGivesTheSameProblem) {
     EXPECT_GE(f.sigma_max, s.sigma_max * (1 - 1e-15));
     EXPECT_LE(f.sigma_max, std::sqrt(6.0) * s.sigma_max);
     for (const Matrix6& Q : {Matrix6(Matrix6::Identity()), subspace_projector(Subspace::kTorque3d)}) {
-      const MinimaxResult a = minimax_ellipse(s, Q, tight());
-      const MinimaxResult b = minimax_ellipse(f, Q, tight());
+      const MinimaxResult a = minimax_ellipse(s, Q, testing::tight_lawson());
+      const MinimaxResult b = minimax_ellipse(f, Q, testing::tight_lawson());
       PreparedProblem f_without = f;  // the same basis, the iteration factoring M Mᵀ itself
       f_without.range_gram_inverse.resize(0, 0);
-      const MinimaxResult c = minimax_ellipse(f_without, Q, tight());
+      const MinimaxResult c = minimax_ellipse(f_without, Q, testing::tight_lawson());
       ASSERT_TRUE(a.converged && b.converged && c.converged);
       EXPECT_NEAR(a.radius, b.radius, kAgreement * a.radius);
       EXPECT_NEAR(c.radius, b.radius, kAgreement * a.radius);

@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <random>
 
+#include "dodeca/allocation/lawson.hpp"
 #include "dodeca/allocation/problem.hpp"
 
 namespace dodeca::allocation::testing {
@@ -32,6 +33,17 @@ inline AllocationProblem synthetic_problem(int n, unsigned seed, double hover_fr
   pr.u_min = 0.0;
   pr.u_max = 1.0;
   return pr;
+}
+
+/// Relative gap of a tight Lawson solve in the tests: two such solves agree to about 1e-7.
+inline constexpr double kTightGap = 1e-9;
+
+/// Lawson options converged to kTightGap, with iterations enough for the late, slow ones.
+inline LawsonOptions tight_lawson() {
+  LawsonOptions o;
+  o.tolerance = kTightGap;
+  o.max_iterations = 200000;
+  return o;
 }
 
 }  // namespace dodeca::allocation::testing
